@@ -1,0 +1,35 @@
+#include "core/element.hpp"
+
+namespace cablenet {
+
+std::vector<UnknownBlock> ClosurePath::reads() const {
+  std::vector<UnknownBlock> out;
+  for (const Leg& leg : legs)
+    for (UnknownBlock b : leg.cable->node_blocks()) out.push_back(b);
+  return out;
+}
+
+void ClosurePath::evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq) const {
+  for (const Leg& leg : legs) leg.cable->add_chord(ctx, sink, eq, leg.sign);
+  double* r = sink.residual(eq);
+  for (int i = 0; i < 3; ++i) r[i] -= target[i];
+}
+
+Eigen::Vector3d NodeElement::velocity(const StateView& state) const {
+  if (ports_.empty()) return Eigen::Vector3d::Zero();
+  return to_eigen(port_velocity(ports_.front(), state.cur(ports_.front().node)));
+}
+
+void NodeElement::accept(const EvalContext& ctx) {
+  if (prescribed()) {
+    position_ = prescribed_position(ctx.time.t_new);
+    return;
+  }
+  if (ctx.time.steady() || ports_.empty()) return;
+  const CablePort& p = ports_.front();
+  const Eigen::Vector3d v_new = to_eigen(port_velocity(p, ctx.state.cur(p.node)));
+  const Eigen::Vector3d v_old = to_eigen(port_velocity(p, ctx.state.old(p.node)));
+  position_ += ctx.time.dt() * (ctx.time.w_new * v_new + ctx.time.w_old * v_old);
+}
+
+}  // namespace cablenet

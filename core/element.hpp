@@ -1,0 +1,162 @@
+#pragma once
+// The one plug-in interface (DESIGN.md): an element declares blocks, evaluates its
+// equations into a sink, and reports its outputs. Topology nodes (ship, anchor,
+// junction, bodies) derive from NodeElement and are wired to cables through ports.
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/blocks.hpp"
+#include "core/eval.hpp"
+#include "core/frames.hpp"
+
+namespace cablenet {
+
+class Element {
+ public:
+  /// `id`: the user's name; `where`: JSON pointer of its definition (for messages).
+  Element(std::string id, std::string where) : id_(std::move(id)), where_(std::move(where)) {}
+  virtual ~Element() = default;
+  Element(const Element&) = delete;
+  Element& operator=(const Element&) = delete;
+
+  const std::string& id() const { return id_; }
+  const std::string& where() const { return where_; }
+  virtual std::string_view type() const = 0;
+
+  /// Declares unknown and equation blocks. Called once, after all ports are bound.
+  virtual void declare(BlockRegistry& blocks) = 0;
+  /// Adds this element's residual rows (and Jacobian entries when the sink wants them).
+  virtual void evaluate(const EvalContext& ctx, ResidualSink& sink) const = 0;
+  /// Called once a step (or the steady solve) is accepted: update states kept outside
+  /// the Newton unknowns, such as integrated positions.
+  virtual void accept(const EvalContext& /*ctx*/) {}
+
+ private:
+  std::string id_;
+  std::string where_;
+};
+
+/// Local layout of a cable node's unknowns (model.md 2.1).
+enum CableUnknown : int { kTension = 0, kVt, kVn, kVb, kTheta, kPhi, kCableUnknowns };
+
+enum class CableEnd { kStart, kEnd };
+
+class CableBase;
+struct ClosurePath;
+
+/// A cable end as seen by what is attached to it.
+struct CablePort {
+  const CableBase* cable = nullptr;
+  CableEnd end = CableEnd::kStart;
+  UnknownBlock node;                              ///< the 6 unknowns of the end node
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  ///< [C]: the cable's angle frame
+  const ClosurePath* closure = nullptr;           ///< steady closure replacing this end's velocity condition
+  /// The cable pulls on what is at its start with +T t, at its end with -T t (model.md 4).
+  double pull_sign() const { return end == CableEnd::kStart ? 1.0 : -1.0; }
+};
+
+/// Geometric closure of model.md section 6 / docs/model.md: along a path of cables,
+/// sum of signed chords = target separation. Built by the topology builder.
+struct ClosurePath {
+  struct Leg {
+    const CableBase* cable;
+    double sign;  ///< +1 when the path runs from the cable's start to its end
+  };
+  std::vector<Leg> legs;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< required sum of signed chords [m]
+  std::vector<UnknownBlock> reads() const;
+  /// Adds (sum of signed chords - target) to rows 0..2 of `eq`.
+  void evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq) const;
+};
+
+/// What a cable offers to nodes, to closures and to the builder.
+class CableBase : public Element {
+ public:
+  using Element::Element;
+  virtual CablePort port(CableEnd end) const = 0;
+  virtual const std::vector<UnknownBlock>& node_blocks() const = 0;
+  virtual double length() const = 0;  ///< unstretched [m]
+  /// Adds sign * (R_end - R_start) (trapezoidal shape, model.md 2.4) to rows 0..2 of eq.
+  virtual void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
+                         double sign) const = 0;
+  /// Positions [m] and tensions [N] of every mesh node, from the start position.
+  virtual void shape(const StateView& state, const Eigen::Vector3d& start,
+                     std::vector<Eigen::Vector3d>& positions, std::vector<double>& tensions) const = 0;
+  /// Steady-start guess: integrate the steady equations along the cable from `from`,
+  /// where the attached body needs the cable to pull on it with `pull` [N, inertial],
+  /// for a rigid tow at velocity U. Writes every node's 6 unknowns and returns the pull
+  /// the cable then exerts on what is attached at its other end.
+  virtual Eigen::Vector3d guess_from(CableEnd from, const Eigen::Vector3d& pull,
+                                     const Eigen::Vector3d& U, double* x,
+                                     const std::vector<int>& offsets) const = 0;
+  /// Guess for a cable hanging between two known points at rest (a catenary).
+  virtual void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
+                             const std::vector<int>& offsets) const = 0;
+};
+
+/// A topology node: ship, anchor, junction, depressor, drogue, vehicle.
+class NodeElement : public Element {
+ public:
+  using Element::Element;
+
+  /// Binds a cable end. Called by the builder before declare().
+  void attach(const CablePort& port) { ports_.push_back(port); }
+  const std::vector<CablePort>& ports() const { return ports_; }
+  std::vector<CablePort>& ports_mutable() { return ports_; }
+  /// Number of cable ends this kind of node accepts.
+  virtual int min_ports() const { return 1; }
+  virtual int max_ports() const { return 1; }
+
+  /// Prescribed-motion nodes (ship, anchor) fix their position as a function of time.
+  virtual bool prescribed() const { return false; }
+  virtual Eigen::Vector3d prescribed_position(double /*t*/) const { return position_; }
+  /// Velocity of the rigid steady tow this node imposes (prescribed nodes) [m/s].
+  virtual Eigen::Vector3d steady_velocity() const { return Eigen::Vector3d::Zero(); }
+
+  /// Steady-start guess: external force [N, inertial] on the node in a rigid tow at
+  /// velocity U (weight, buoyancy, drag). The cables must balance it.
+  virtual Eigen::Vector3d steady_external_force(const Eigen::Vector3d& /*U*/) const {
+    return Eigen::Vector3d::Zero();
+  }
+  /// Writes the guess of the node's own unknowns (if any) for a rigid tow at velocity U.
+  virtual void guess(const Eigen::Vector3d& /*U*/, double* /*x*/, const std::vector<int>& /*offsets*/) const {}
+
+  /// Position of the point where port `i` attaches [m].
+  virtual Eigen::Vector3d port_position(int /*i*/) const { return position_; }
+  /// Sets the node's position from the position of port i's attachment point.
+  virtual void place(int /*i*/, const Eigen::Vector3d& p) { position_ = p; }
+  /// Reference position of the node (body centre) [m] and its velocity [m/s].
+  const Eigen::Vector3d& position() const { return position_; }
+  virtual Eigen::Vector3d velocity(const StateView& state) const;
+
+  /// Output: extra column names (with units) and values beyond t, x, y, z, vx, vy, vz.
+  virtual std::vector<std::string> extra_columns() const { return {}; }
+  virtual void extra_values(const StateView& /*state*/, std::vector<double>& /*out*/) const {}
+
+  /// Integrates the position trapezoidally with the scheme's weights (model.md 2.4).
+  void accept(const EvalContext& ctx) override;
+
+ protected:
+  Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
+
+ private:
+  std::vector<CablePort> ports_;
+};
+
+/// Inertial velocity of a port's cable end: [C][D](vt, vn, vb) (model.md 1.2, 4).
+template <class S>
+V3<S> port_velocity(const CablePort& p, const S* y) {
+  const CableFrame<S> f = cable_frame(y[kTheta], y[kPhi]);
+  return apply(p.frame, from_local(f, y[kVt], y[kVn], y[kVb]));
+}
+
+/// Force the cable exerts on what is attached at this port: pull_sign * T [C] t.
+template <class S>
+V3<S> port_pull(const CablePort& p, const S* y) {
+  const CableFrame<S> f = cable_frame(y[kTheta], y[kPhi]);
+  return apply(p.frame, (p.pull_sign() * y[kTension]) * f.t);
+}
+
+}  // namespace cablenet

@@ -1,0 +1,28 @@
+#pragma once
+// A built model: the elements of one topology, wired through ports, with their blocks
+// declared. Built by topologies/ (loader + builder), solved by solver/.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/blocks.hpp"
+#include "core/element.hpp"
+#include "core/environment.hpp"
+
+namespace cablenet {
+
+class Model {
+ public:
+  Environment env;
+  std::vector<std::unique_ptr<CableBase>> cables;
+  std::vector<std::unique_ptr<NodeElement>> nodes;
+  std::vector<std::unique_ptr<ClosurePath>> closures;  ///< steady closure conditions (owned)
+  BlockRegistry blocks;
+
+  /// Every element, in evaluation order (cables, then nodes).
+  std::vector<const Element*> elements() const;
+  NodeElement* find_node(const std::string& id) const;
+  CableBase* find_cable(const std::string& id) const;
+};
+
+}  // namespace cablenet

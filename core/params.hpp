@@ -1,0 +1,66 @@
+#pragma once
+// The one JSON layer every element parses its parameters through: typed getters that
+// know the JSON pointer of what they read, check it, and record problems in shared
+// Diagnostics. `finish()` reports keys nobody asked for, with a did-you-mean.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.hpp"
+
+namespace cablenet {
+
+using Json = nlohmann::json;
+
+class Params {
+ public:
+  Params(const Json& object, std::string pointer, Diagnostics& diag);
+
+  bool has(const std::string& key) const;
+  std::string pointer(const std::string& key) const { return pointer_ + "/" + key; }
+  const std::string& pointer() const { return pointer_; }
+  Diagnostics& diagnostics() const { return *diag_; }
+  /// Marks a key as understood without reading it (read elsewhere).
+  void accept(const std::string& key) { used_.insert(key); }
+
+  /// Finite number; `def` when absent. Required when no default is given.
+  double number(const std::string& key, std::optional<double> def = std::nullopt);
+  /// Number > 0.
+  double positive(const std::string& key, std::optional<double> def = std::nullopt);
+  /// Number >= 0.
+  double non_negative(const std::string& key, std::optional<double> def = std::nullopt);
+  /// Integer in [min, max].
+  long integer(const std::string& key, std::optional<long> def, long min, long max);
+  bool boolean(const std::string& key, bool def);
+  std::string string(const std::string& key, std::optional<std::string> def = std::nullopt);
+  /// One of the listed words.
+  std::string choice(const std::string& key, const std::vector<std::string>& options,
+                     std::optional<std::string> def = std::nullopt);
+  Eigen::Vector3d vec3(const std::string& key, std::optional<Eigen::Vector3d> def = std::nullopt);
+  /// Non-empty array of finite numbers.
+  std::vector<double> numbers(const std::string& key);
+  /// A nested object (empty when absent and optional).
+  Params object(const std::string& key, bool required = false);
+  const Json* raw(const std::string& key);
+
+  /// Reports unknown keys. Call once all getters have run.
+  void finish();
+
+ private:
+  const Json* lookup(const std::string& key, bool required, const char* expected);
+  bool check_number(const Json& v, const std::string& key, double& out);
+
+  const Json* json_;
+  std::string pointer_;
+  Diagnostics* diag_;
+  std::set<std::string> used_;
+  static const Json kEmpty;
+};
+
+/// Escapes a key for use inside a JSON pointer (RFC 6901).
+std::string pointer_escape(const std::string& key);
+
+}  // namespace cablenet

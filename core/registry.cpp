@@ -1,0 +1,47 @@
+#include "core/registry.hpp"
+
+#include <stdexcept>
+
+namespace cablenet {
+
+void ElementRegistry::add_node(const std::string& type, std::string summary, NodeFactory f) {
+  if (nodes_.count(type) || cables_.count(type))
+    throw std::logic_error("element type registered twice: " + type);
+  nodes_[type] = std::move(f);
+  summaries_[type] = std::move(summary);
+}
+
+void ElementRegistry::add_cable(const std::string& type, std::string summary, CableFactory f) {
+  if (nodes_.count(type) || cables_.count(type))
+    throw std::logic_error("element type registered twice: " + type);
+  cables_[type] = std::move(f);
+  summaries_[type] = std::move(summary);
+}
+
+const NodeFactory* ElementRegistry::node(const std::string& type) const {
+  auto it = nodes_.find(type);
+  return it == nodes_.end() ? nullptr : &it->second;
+}
+
+const CableFactory* ElementRegistry::cable(const std::string& type) const {
+  auto it = cables_.find(type);
+  return it == cables_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> ElementRegistry::node_types() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : nodes_) out.push_back(k);
+  return out;
+}
+
+std::vector<std::string> ElementRegistry::cable_types() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : cables_) out.push_back(k);
+  return out;
+}
+
+const std::string& ElementRegistry::summary(const std::string& type) const {
+  return summaries_.at(type);
+}
+
+}  // namespace cablenet

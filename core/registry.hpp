@@ -1,0 +1,57 @@
+#pragma once
+// ElementRegistry: JSON "type" string -> factory (DESIGN.md). One explicit
+// register_builtin_elements() adds the shipped types; a plug-in calls the same add_*().
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/element.hpp"
+#include "core/environment.hpp"
+#include "core/params.hpp"
+
+namespace cablenet {
+
+/// Physical properties shared by cables of one named type (topology "cable_types").
+struct CableType {
+  std::string name;
+  double mass_per_length = 0.0;   ///< m [kg/m] per unit unstretched length
+  double diameter = 0.0;          ///< d [m]
+  double tangential_drag = 0.0;   ///< Ct (multiplies pi d, model.md 2.2)
+  double normal_drag = 0.0;       ///< Cn
+  double axial_stiffness = 0.0;   ///< EA [N]; e = 1/EA
+};
+
+/// What a factory may use besides its own JSON object.
+struct BuildContext {
+  const Environment* env = nullptr;
+  const std::map<std::string, CableType>* cable_types = nullptr;
+  std::string base_dir;  ///< folder of the topology file, for relative data paths
+};
+
+using NodeFactory =
+    std::function<std::unique_ptr<NodeElement>(const std::string& id, Params& p, const BuildContext& ctx)>;
+using CableFactory =
+    std::function<std::unique_ptr<CableBase>(const std::string& id, Params& p, const BuildContext& ctx)>;
+
+class ElementRegistry {
+ public:
+  void add_node(const std::string& type, std::string summary, NodeFactory f);
+  void add_cable(const std::string& type, std::string summary, CableFactory f);
+  const NodeFactory* node(const std::string& type) const;
+  const CableFactory* cable(const std::string& type) const;
+  std::vector<std::string> node_types() const;
+  std::vector<std::string> cable_types() const;
+  const std::string& summary(const std::string& type) const;
+
+ private:
+  std::map<std::string, NodeFactory> nodes_;
+  std::map<std::string, CableFactory> cables_;
+  std::map<std::string, std::string> summaries_;
+};
+
+/// Adds every element type shipped with cablenet (elements/register_builtin.cpp).
+void register_builtin_elements(ElementRegistry& registry);
+
+}  // namespace cablenet

@@ -1,0 +1,8 @@
+#include "core/registry.hpp"
+
+namespace cablenet {
+
+// Placeholder until the element family lands.
+void register_vehicle_elements(ElementRegistry& /*registry*/) {}
+
+}  // namespace cablenet

@@ -1,0 +1,102 @@
+#include "solver/jacobian_check.hpp"
+
+#include <cmath>
+
+namespace cablenet {
+
+DenseEvaluator::DenseEvaluator(const BlockRegistry& blocks, std::vector<const Element*> elements)
+    : blocks_(&blocks), elements_(std::move(elements)), dofs_(blocks) {
+  const auto& eqs = blocks.equations();
+  couplings_.resize(eqs.size());
+  const int ncol = dofs_.unknowns();
+  for (std::size_t e = 0; e < eqs.size(); ++e) {
+    for (UnknownBlock u : eqs[e].reads) {
+      std::vector<int> slots;
+      const int rows = eqs[e].size(), cols = blocks.info(u).size();
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < cols; ++j)
+          slots.push_back((dofs_.equation_offsets()[e] + i) * ncol + dofs_.unknown_offsets()[u.id] + j);
+      slot_storage_.push_back(std::move(slots));
+    }
+  }
+  std::size_t k = 0;
+  for (std::size_t e = 0; e < eqs.size(); ++e)
+    for (UnknownBlock u : eqs[e].reads) couplings_[e].push_back({u.id, slot_storage_[k++].data()});
+}
+
+Eigen::VectorXd DenseEvaluator::residual(const TimeLevels& time, const Environment& env,
+                                         const Eigen::VectorXd& x, const Eigen::VectorXd& x_old) const {
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(dofs_.equations());
+  ResidualSink sink;
+  sink.bind(r.data(), dofs_.equation_offsets(), nullptr, couplings_);
+  EvalContext ctx{time, &env, blocks_, StateView(dofs_.unknown_offsets(), x.data(), x_old.data())};
+  for (const Element* e : elements_) e->evaluate(ctx, sink);
+  return r;
+}
+
+Eigen::VectorXd DenseEvaluator::residual(const TimeLevels& time, const Environment& env,
+                                         const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                                         Eigen::MatrixXd& jacobian) const {
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(dofs_.equations());
+  // Row-major dense storage so that slot = row * ncol + col.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> j =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(dofs_.equations(),
+                                                                                   dofs_.unknowns());
+  ResidualSink sink;
+  sink.bind(r.data(), dofs_.equation_offsets(), j.data(), couplings_);
+  EvalContext ctx{time, &env, blocks_, StateView(dofs_.unknown_offsets(), x.data(), x_old.data())};
+  for (const Element* e : elements_) e->evaluate(ctx, sink);
+  jacobian = j;
+  return r;
+}
+
+bool DenseEvaluator::couplings_cover(const Eigen::MatrixXd& fd, double tol, std::string* where) const {
+  Eigen::MatrixXi declared = Eigen::MatrixXi::Zero(fd.rows(), fd.cols());
+  const auto& eqs = blocks_->equations();
+  for (std::size_t e = 0; e < eqs.size(); ++e)
+    for (UnknownBlock u : eqs[e].reads)
+      for (int i = 0; i < eqs[e].size(); ++i)
+        for (int c = 0; c < blocks_->info(u).size(); ++c)
+          declared(dofs_.equation_offsets()[e] + i, dofs_.unknown_offsets()[u.id] + c) = 1;
+  for (int i = 0; i < fd.rows(); ++i)
+    for (int c = 0; c < fd.cols(); ++c)
+      if (!declared(i, c) && std::abs(fd(i, c)) > tol) {
+        if (where)
+          *where = dofs_.describe_equation(*blocks_, i) + " depends on undeclared " +
+                   dofs_.describe_unknown(*blocks_, c);
+        return false;
+      }
+  return true;
+}
+
+JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& blocks,
+                             const TimeLevels& time, const Environment& env, const Eigen::VectorXd& x,
+                             const Eigen::VectorXd& x_old, double h) {
+  JacobianCheck out;
+  Eigen::MatrixXd jad;
+  const Eigen::VectorXd r0 = ev.residual(time, env, x, x_old, jad);
+  out.finite = r0.allFinite() && jad.allFinite();
+  const auto& scales = ev.dofs().unknown_scales();
+  const auto& eq_scales = ev.dofs().equation_scales();
+  for (int c = 0; c < x.size(); ++c) {
+    const double step = h * scales[c];
+    Eigen::VectorXd xp = x, xm = x;
+    xp[c] += step;
+    xm[c] -= step;
+    const Eigen::VectorXd col = (ev.residual(time, env, xp, x_old) - ev.residual(time, env, xm, x_old)) / (2 * step);
+    if (!col.allFinite()) out.finite = false;
+    for (int i = 0; i < col.size(); ++i) {
+      // Error relative to the entry, floored by the natural size of an entry of this row
+      // and column so that round-off in near-zero entries does not count.
+      const double floor = 1e-6 * eq_scales[i] / scales[c];
+      const double err = std::abs(jad(i, c) - col[i]) / (std::abs(col[i]) + floor);
+      if (!(err <= out.max_error)) {
+        out.max_error = err;
+        out.worst = ev.dofs().describe_equation(blocks, i) + " / " + ev.dofs().describe_unknown(blocks, c);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace cablenet
