@@ -1,1 +1,63 @@
-int main() { return 0; }
+// cablenet command line: run, steady, validate, bench. Errors are caught here once
+// and printed as one clear message; exit codes: 0 ok, 1 usage, 2 bad input,
+// 3 solver failure, 128+signal when interrupted.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "core/diagnostics.hpp"
+
+namespace {
+
+const char* kUsage =
+    "cablenet — simulation of underwater towed cable networks\n"
+    "\n"
+    "usage: cablenet <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run FILE.json       solve the steady state, step it in time, write results\n"
+    "  steady FILE.json    solve only the steady state and write it\n"
+    "  validate FILE.json  check a topology file and report every problem in it\n"
+    "  bench               time Newton iterations and steps of the single tow (Release build)\n"
+    "\n"
+    "Run 'cablenet <command> --help' for a command's options. Topology format:\n"
+    "docs/topology-format.md. Results: docs/outputs.md.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 1 : 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("cablenet %s (%s)\n", CABLENET_VERSION, CABLENET_COMMIT);
+    return 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return cablenet::command_run(args, false);
+    if (command == "steady") return cablenet::command_run(args, true);
+    if (command == "validate") return cablenet::command_validate(args);
+    if (command == "bench") return cablenet::command_bench(args);
+    std::fprintf(stderr, "cablenet: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+    return 1;
+  } catch (const cablenet::UsageError& e) {
+    std::fprintf(stderr, "cablenet %s: %s\n(see 'cablenet %s --help')\n", command.c_str(), e.what(), command.c_str());
+    return 1;
+  } catch (const cablenet::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const cablenet::SolverError& e) {
+    std::fprintf(stderr, "cablenet: solver failure: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cablenet: error: %s\n", e.what());
+    return 1;
+  }
+}

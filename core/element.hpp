@@ -78,6 +78,8 @@ class CableBase : public Element {
   virtual CablePort port(CableEnd end) const = 0;
   virtual const std::vector<UnknownBlock>& node_blocks() const = 0;
   virtual double length() const = 0;  ///< unstretched [m]
+  /// Unstretched length of every segment [m], start to end.
+  virtual const std::vector<double>& segment_lengths() const = 0;
   /// Adds sign * (R_end - R_start) (trapezoidal shape, model.md 2.4) to rows 0..2 of eq.
   virtual void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
                          double sign) const = 0;

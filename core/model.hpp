@@ -11,12 +11,22 @@
 
 namespace cablenet {
 
+/// A cable and what its two ends are bound to (port index within each node).
+struct CableLink {
+  CableBase* cable = nullptr;
+  NodeElement* start = nullptr;
+  int start_port = -1;
+  NodeElement* end = nullptr;
+  int end_port = -1;
+};
+
 class Model {
  public:
   Environment env;
   std::vector<std::unique_ptr<CableBase>> cables;
   std::vector<std::unique_ptr<NodeElement>> nodes;
   std::vector<std::unique_ptr<ClosurePath>> closures;  ///< steady closure conditions (owned)
+  std::vector<CableLink> links;  ///< one per cable, same order as `cables`
   BlockRegistry blocks;
 
   /// Every element, in evaluation order (cables, then nodes).

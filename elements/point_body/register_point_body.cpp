@@ -1,8 +1,82 @@
+// Factories of the point bodies "ball_depressor", "junction" and "drogue" (keys: README.md here).
+#include <cmath>
+#include <memory>
+
 #include "core/registry.hpp"
+#include "elements/point_body/point_body.hpp"
 
 namespace cablenet {
 
-// Placeholder until the element family lands.
-void register_point_body_elements(ElementRegistry& /*registry*/) {}
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Environment env_of(const BuildContext& ctx) { return ctx.env ? *ctx.env : Environment{}; }
+
+/// model.md 4.3: sphere of diameter D; drag on pi D^2/4, added mass C1 rho pi D^3/6.
+std::unique_ptr<NodeElement> make_ball_depressor(const std::string& id, Params& p, const BuildContext& ctx) {
+  const Environment env = env_of(ctx);
+  const double diameter = p.positive("diameter");
+  const double w0 = p.number("weight_in_water");
+  const double cdd = p.non_negative("drag_coefficient", 0.5);
+  const double c1 = p.non_negative("added_mass_coefficient", 0.5);
+  const double volume = kPi * diameter * diameter * diameter / 6.0;
+  const double default_mass = w0 / env.gravity + env.water_density * volume;
+  PointBodyParams b;
+  b.water_density = env.water_density;
+  b.weight_in_water = w0;
+  b.drag_area = cdd * kPi * diameter * diameter / 4.0;
+  b.added_mass = c1 * env.water_density * volume;
+  if (p.has("mass")) {
+    b.mass = p.non_negative("mass");
+  } else if (default_mass < 0.0) {
+    p.diagnostics().add(p.pointer("weight_in_water"),
+                        "implies a negative dry mass w0/g + rho pi D^3/6; give \"mass\" explicitly");
+  } else {
+    b.mass = default_mass;
+  }
+  p.accept("mass");
+  p.finish();
+  return std::make_unique<PointBody>(id, p.pointer(), "ball_depressor", b, 1, 1);
+}
+
+/// model.md 4.2: optional lumped body at a junction of 2..64 cable ends.
+std::unique_ptr<NodeElement> make_junction(const std::string& id, Params& p, const BuildContext& ctx) {
+  PointBodyParams b;
+  b.water_density = env_of(ctx).water_density;
+  b.mass = p.non_negative("mass", 0.0);
+  b.added_mass = p.non_negative("added_mass", 0.0);
+  b.weight_in_water = p.number("weight_in_water", 0.0);
+  b.drag_area = p.non_negative("drag_area", 0.0);
+  p.finish();
+  return std::make_unique<PointBody>(id, p.pointer(), "junction", b, 2, PointBody::kMaxPorts);
+}
+
+/// model.md 4.5: the tail of a cable ends on a drag body with little or no mass.
+std::unique_ptr<NodeElement> make_drogue(const std::string& id, Params& p, const BuildContext& ctx) {
+  PointBodyParams b;
+  b.water_density = env_of(ctx).water_density;
+  const double cd = p.non_negative("drag_coefficient");
+  const double area = p.positive("area");
+  b.drag_area = cd * area;
+  b.mass = p.non_negative("mass", 0.0);
+  b.added_mass = p.non_negative("added_mass", 0.0);
+  b.weight_in_water = p.number("weight_in_water", 0.0);
+  p.finish();
+  return std::make_unique<PointBody>(id, p.pointer(), "drogue", b, 1, 1);
+}
+
+}  // namespace
+
+void register_point_body_elements(ElementRegistry& registry) {
+  registry.add_node("ball_depressor",
+                    "weighted sphere on one cable end: drag, weight in water, mass and added mass",
+                    make_ball_depressor);
+  registry.add_node("junction",
+                    "meeting point of 2 to 64 cable ends: velocity continuity and force balance, "
+                    "optionally with a lumped mass, weight and drag (clump weight, float)",
+                    make_junction);
+  registry.add_node("drogue", "drag body ending a cable's free tail (little or no mass)", make_drogue);
+}
 
 }  // namespace cablenet

@@ -1,8 +1,20 @@
+#include <memory>
+
 #include "core/registry.hpp"
+#include "elements/vehicle6dof/vehicle6dof.hpp"
 
 namespace cablenet {
 
-// Placeholder until the element family lands.
-void register_vehicle_elements(ElementRegistry& /*registry*/) {}
+void register_vehicle_elements(ElementRegistry& registry) {
+  registry.add_node(
+      "vehicle6dof",
+      "towed rigid vehicle, 6 DOF (Gertler & Hagen, cross-flow drag, hydrostatics; model.md 5)",
+      [](const std::string& id, Params& p, const BuildContext& ctx) -> std::unique_ptr<NodeElement> {
+        const Environment env = ctx.env ? *ctx.env : Environment{};
+        const VehicleParams vp = parse_vehicle_params(p, env);
+        p.finish();
+        return std::make_unique<Vehicle6Dof>(id, p.pointer(), vp);
+      });
+}
 
 }  // namespace cablenet

@@ -1,0 +1,287 @@
+#include "elements/cable/cable.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+
+#include "core/autodiff.hpp"
+#include "core/frames.hpp"
+
+namespace cablenet {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Per-cable constants of the residual kernels (plain doubles, model.md 2.1-2.3).
+struct Coefficients {
+  double m = 0.0;        ///< mass per length [kg/m]
+  double m1 = 0.0;       ///< m + rho A [kg/m]
+  double e = 0.0;        ///< 1/EA [1/N]
+  double w = 0.0;        ///< submerged weight per length [N/m]
+  double ct = 0.0;       ///< 1/2 rho pi d Ct [kg/m^2]
+  double cn = 0.0;       ///< 1/2 rho d Cn [kg/m^2]
+  V3<double> k_c;        ///< inertial down (+k) in the angle frame: [C]^T (0,0,1)
+  bool paper_tdot = false;
+  bool normal_acc = false;
+};
+
+/// What the segment rows need from one node's unknowns y (model.md 2.3).
+template <class S>
+struct NodeTerms {
+  CableFrame<S> f;  ///< t, n, b in the angle frame
+  V3<S> v;          ///< velocity [D](vt, vn, vb), angle frame [m/s]
+  V3<S> g;          ///< (1 + eT) t, angle frame (geometry, model.md 2.2)
+  S q[3];           ///< rows 1, 5, 6 of Q (tangential, binormal, normal) [N/m]
+};
+
+template <class S>
+NodeTerms<S> node_terms(const Coefficients& c, const S* y) {
+  using std::sqrt;
+  NodeTerms<S> out;
+  out.f = cable_frame(y[kTheta], y[kPhi]);
+  out.v = from_local(out.f, y[kVt], y[kVn], y[kVb]);
+  const S stretch = 1.0 + c.e * y[kTension];
+  out.g = stretch * out.f.t;
+  // Drag of model.md 2.2 with the zero-safe functions of model.md 3.2; the weight's
+  // local components use k_c so that a rotated angle frame is handled (model.md 1.2).
+  const S sq = sqrt(stretch);
+  const S un = hypot_safe(y[kVn], y[kVb]);
+  out.q[0] = -c.w * dot(out.f.t, c.k_c) + c.ct * signed_square(y[kVt]) * sq;
+  out.q[1] = -c.w * dot(out.f.b, c.k_c) + c.cn * y[kVb] * un * sq;
+  out.q[2] = -c.w * dot(out.f.n, c.k_c) + c.cn * y[kVn] * un * sq;
+  return out;
+}
+
+/// Rows 1, 5, 6 of N(y) applied to dy (model.md 2.3, with the two flags).
+template <class A, class S>
+void n_apply(const Coefficients& c, const A* y, const S* dy, S* out) {
+  using std::cos;
+  using std::sin;
+  const A cp = cos(y[kPhi]), sp = sin(y[kPhi]);
+  const A vt = y[kVt], vn = y[kVn], vb = y[kVb];
+  // Momentum form (default): d/dt(m V + rho A V_N); the normal-acceleration form puts
+  // the added mass on the normal acceleration only (model.md 2.3), changing 4 entries.
+  const double a_tan = c.normal_acc ? c.m : c.m1;
+  const A n15 = a_tan * vb * cp;
+  const A n16 = -(a_tan * vn);
+  const A n55 = c.normal_acc ? c.m1 * (vn * sp - vt * cp) : c.m1 * vn * sp - c.m * vt * cp;
+  const A n66 = (c.normal_acc ? c.m1 : c.m) * vt;
+  out[0] = c.m * dy[kVt] + n15 * dy[kTheta] + n16 * dy[kPhi];
+  out[1] = c.m1 * dy[kVb] + n55 * dy[kTheta];
+  out[2] = c.m1 * dy[kVn] - c.m1 * vb * sp * dy[kTheta] + n66 * dy[kPhi];
+  if (c.paper_tdot) {
+    // Paper's T-dot column (model.md 2.3 / 11.1): -e (m vt, m1 vb, m1 vn) / (1 + eT).
+    const A k = -c.e / (1.0 + c.e * y[kTension]);
+    out[0] += k * c.m * vt * dy[kTension];
+    out[1] += k * c.m1 * vb * dy[kTension];
+    out[2] += k * c.m1 * vn * dy[kTension];
+  }
+}
+
+/// Steady-state part of one time level of the momentum rows: Mbar dY - dS Qbar
+/// (rows 1, 5, 6 of model.md 2.3; Mbar, Qbar averaged over the two nodes).
+template <class A, class B, class S>
+void momentum_level(const A* y0, const A* y1, const NodeTerms<B>& a, const NodeTerms<B>& b, double ds, S* out) {
+  out[0] = (y1[kTension] - y0[kTension]) - (0.5 * ds) * (a.q[0] + b.q[0]);
+  out[1] = -0.5 * (y0[kTension] * a.f.n.z + y1[kTension] * b.f.n.z) * (y1[kTheta] - y0[kTheta]) -
+           (0.5 * ds) * (a.q[1] + b.q[1]);
+  out[2] = 0.5 * (y0[kTension] + y1[kTension]) * (y1[kPhi] - y0[kPhi]) - (0.5 * ds) * (a.q[2] + b.q[2]);
+}
+
+/// Residual of one segment (model.md 3 and 3.1), rows in the order declared:
+/// tangential momentum, compatibility x, y, z (angle frame), binormal, normal momentum.
+template <class S>
+void segment_residual(const Coefficients& c, const TimeLevels& tl, double ds, const S* y0, const S* y1,
+                      const double* o0, const double* o1, S* r) {
+  const bool use_old = tl.w_old != 0.0;
+  const bool use_rate = tl.inv_dt != 0.0;
+  const NodeTerms<S> a = node_terms(c, y0), b = node_terms(c, y1);
+  S mom[3];
+  momentum_level(y0, y1, a, b, ds, mom);
+  for (S& x : mom) x = tl.w_new * x;
+  V3<S> comp = tl.w_new * (b.v - a.v);
+  if (use_old || use_rate) {
+    const NodeTerms<double> ao = node_terms(c, o0), bo = node_terms(c, o1);
+    if (use_old) {
+      double mom_old[3];
+      momentum_level(o0, o1, ao, bo, ds, mom_old);
+      for (int i = 0; i < 3; ++i) mom[i] += tl.w_old * mom_old[i];
+      comp = comp + tl.w_old * (bo.v - ao.v);
+    }
+    if (use_rate) {
+      // - dS/(2 dt) [Nbar_{j+1} (Y_{j+1}^new - Y_{j+1}^old) + Nbar_j (Y_j^new - Y_j^old)],
+      // Nbar_k = w_new N(Y_k^new) + w_old N(Y_k^old).
+      S d0[kCableUnknowns], d1[kCableUnknowns];
+      for (int i = 0; i < kCableUnknowns; ++i) {
+        d0[i] = y0[i] - o0[i];
+        d1[i] = y1[i] - o1[i];
+      }
+      S n[3], sum[3] = {S(0.0), S(0.0), S(0.0)};
+      n_apply(c, y0, d0, n);
+      for (int i = 0; i < 3; ++i) sum[i] += tl.w_new * n[i];
+      n_apply(c, y1, d1, n);
+      for (int i = 0; i < 3; ++i) sum[i] += tl.w_new * n[i];
+      if (use_old) {
+        n_apply(c, o0, d0, n);
+        for (int i = 0; i < 3; ++i) sum[i] += tl.w_old * n[i];
+        n_apply(c, o1, d1, n);
+        for (int i = 0; i < 3; ++i) sum[i] += tl.w_old * n[i];
+      }
+      const double k = 0.5 * ds * tl.inv_dt;
+      for (int i = 0; i < 3; ++i) mom[i] -= k * sum[i];
+      // Inertial-form compatibility (model.md 3.1): the time difference of (1+eT) t.
+      comp = comp - k * ((b.g - bo.g) + (a.g - ao.g));
+    }
+  }
+  r[0] = mom[0];
+  r[1] = comp.x;
+  r[2] = comp.y;
+  r[3] = comp.z;
+  r[4] = mom[1];
+  r[5] = mom[2];
+}
+
+Coefficients make_coefficients(const CableProperties& p, const CableOptions& o, double rho, double w) {
+  Coefficients c;
+  const double area = 0.25 * kPi * p.diameter * p.diameter;
+  c.m = p.mass_per_length;
+  c.m1 = p.mass_per_length + rho * area;
+  c.e = 1.0 / p.axial_stiffness;
+  c.w = w;
+  c.ct = 0.5 * rho * kPi * p.diameter * p.tangential_drag;
+  c.cn = 0.5 * rho * p.diameter * p.normal_drag;
+  const Eigen::Matrix3d& C = o.angle_frame;
+  c.k_c = {C(2, 0), C(2, 1), C(2, 2)};
+  c.paper_tdot = o.paper_tdot_terms;
+  c.normal_acc = o.normal_acceleration_added_mass;
+  return c;
+}
+
+}  // namespace
+
+Eigen::Matrix3d angle_frame_from_pole(const Eigen::Vector3d& pole) {
+  const double len = pole.norm();
+  if (!(len > 0.0) || !std::isfinite(len)) throw std::invalid_argument("angle frame pole must be nonzero");
+  const Eigen::Vector3d p = pole / len;
+  // Helper axis far from the pole; i for poles near k, so that pole = k gives [C] = I.
+  const Eigen::Vector3d a = std::abs(p.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e1 = (a - a.dot(p) * p).normalized();
+  const Eigen::Vector3d e2 = p.cross(e1);
+  Eigen::Matrix3d C;
+  C.col(0) = e1;
+  C.col(1) = e2;
+  C.col(2) = p;
+  return C;
+}
+
+Cable::Cable(std::string id, std::string where, CableProperties props, std::vector<double> segment_lengths,
+             const Environment& env, CableOptions opts)
+    : CableBase(std::move(id), std::move(where)),
+      props_(props),
+      opts_(opts),
+      segment_lengths_(std::move(segment_lengths)),
+      rho_(env.water_density),
+      g_(env.gravity) {
+  const std::string who = "cable '" + this->id() + "': ";
+  if (!(props_.mass_per_length > 0.0) || !(props_.diameter > 0.0) || !(props_.axial_stiffness > 0.0) ||
+      !(props_.tangential_drag >= 0.0) || !(props_.normal_drag >= 0.0))
+    throw std::invalid_argument(who + "needs m, d, EA > 0 and Ct, Cn >= 0");
+  if (segment_lengths_.empty()) throw std::invalid_argument(who + "needs at least one segment");
+  for (double ds : segment_lengths_) {
+    if (!(ds > 0.0) || !std::isfinite(ds)) throw std::invalid_argument(who + "segment lengths must be > 0");
+    length_ += ds;
+  }
+  const double area = 0.25 * kPi * props_.diameter * props_.diameter;
+  w_ = (props_.mass_per_length - rho_ * area) * g_;
+}
+
+double Cable::tension_scale() const { return std::max(1000.0, std::abs(w_) * length_); }
+
+void Cable::declare(BlockRegistry& blocks) {
+  nodes_.clear();
+  segment_eqs_.clear();
+  const double t_ref = tension_scale();
+  for (int j = 0; j <= segments(); ++j)
+    nodes_.push_back(blocks.add_unknowns(*this, "node " + std::to_string(j),
+                                         {"T [N]", "vt [m/s]", "vn [m/s]", "vb [m/s]", "theta [rad]", "phi [rad]"},
+                                         {t_ref, 1.0, 1.0, 1.0, 1.0, 1.0}));
+  for (int j = 0; j < segments(); ++j)
+    segment_eqs_.push_back(blocks.add_equations(
+        *this, "segment " + std::to_string(j),
+        {"tangential momentum", "compatibility x", "compatibility y", "compatibility z", "binormal momentum",
+         "normal momentum"},
+        {t_ref, 1.0, 1.0, 1.0, t_ref, t_ref}, {nodes_[j], nodes_[j + 1]}));
+}
+
+void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
+  const Coefficients c = make_coefficients(props_, opts_, rho_, w_);
+  const TimeLevels& tl = ctx.time;
+  for (int j = 0; j < segments(); ++j) {
+    const double ds = segment_lengths_[j];
+    const UnknownBlock n0 = nodes_[j], n1 = nodes_[j + 1];
+    const bool need_old = tl.w_old != 0.0 || tl.inv_dt != 0.0;
+    const double* o0 = need_old ? ctx.state.old(n0) : nullptr;
+    const double* o1 = need_old ? ctx.state.old(n1) : nullptr;
+    add_autodiff<2 * kCableUnknowns>(ctx, sink, segment_eqs_[j], {n0, n1}, [&](const auto* x, auto* r) {
+      using S = std::decay_t<decltype(x[0])>;
+      segment_residual<S>(c, tl, ds, x, x + kCableUnknowns, o0, o1, r);
+    });
+  }
+}
+
+CablePort Cable::port(CableEnd end) const {
+  CablePort p;
+  p.cable = this;
+  p.end = end;
+  if (!nodes_.empty()) p.node = end == CableEnd::kStart ? nodes_.front() : nodes_.back();
+  p.frame = opts_.angle_frame;
+  p.closure = nullptr;
+  return p;
+}
+
+void Cable::add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double sign) const {
+  // sum_j dS_j/2 (G_j + G_{j+1}) = sum_k W_k G_k with trapezoid weights
+  // W_k = (dS_{k-1} + dS_k)/2, G = [C] (1 + eT) t inertial (model.md 2.4).
+  const double e = 1.0 / props_.axial_stiffness;
+  const Eigen::Matrix3d& C = opts_.angle_frame;
+  const int n = segments();
+  for (int k = 0; k <= n; ++k) {
+    const double wk = 0.5 * ((k > 0 ? segment_lengths_[k - 1] : 0.0) + (k < n ? segment_lengths_[k] : 0.0));
+    const double coef = sign * wk;
+    add_autodiff<kCableUnknowns>(ctx, sink, eq, {nodes_[k]}, [&](const auto* y, auto* r) {
+      using S = std::decay_t<decltype(y[0])>;
+      const CableFrame<S> f = cable_frame(y[kTheta], y[kPhi]);
+      const V3<S> g = apply(C, (coef * (1.0 + e * y[kTension])) * f.t);
+      r[0] = g.x;
+      r[1] = g.y;
+      r[2] = g.z;
+    });
+  }
+}
+
+void Cable::shape(const StateView& state, const Eigen::Vector3d& start, std::vector<Eigen::Vector3d>& positions,
+                  std::vector<double>& tensions) const {
+  const double e = 1.0 / props_.axial_stiffness;
+  const int n = segments();
+  positions.resize(n + 1);
+  tensions.resize(n + 1);
+  auto stretched_tangent = [&](int k) {
+    const double* y = state.cur(nodes_[k]);
+    const CableFrame<double> f = cable_frame(y[kTheta], y[kPhi]);
+    return Eigen::Vector3d(opts_.angle_frame * to_eigen((1.0 + e * y[kTension]) * f.t));
+  };
+  Eigen::Vector3d g_prev = stretched_tangent(0);
+  positions[0] = start;
+  tensions[0] = state.cur(nodes_[0])[kTension];
+  for (int k = 1; k <= n; ++k) {
+    const Eigen::Vector3d g = stretched_tangent(k);
+    positions[k] = positions[k - 1] + 0.5 * segment_lengths_[k - 1] * (g_prev + g);
+    tensions[k] = state.cur(nodes_[k])[kTension];
+    g_prev = g;
+  }
+}
+
+}  // namespace cablenet

@@ -1,0 +1,102 @@
+#pragma once
+// The Ablow & Schechter cable (model.md sections 2, 3, 3.1, 3.2): N segments, N+1 mesh
+// nodes of 6 unknowns (T, vt, vn, vb, theta, phi), one 6-row box-scheme equation block
+// per segment. Momentum rows keep the box form of model.md 3 (with the off-centring
+// weights of core/eval.hpp); the compatibility rows use the inertial (vector) form of
+// model.md 3.1, so rigid translation is an exact discrete steady state.
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/element.hpp"
+#include "core/environment.hpp"
+
+namespace cablenet {
+
+class ElementRegistry;
+
+/// Physical properties of a cable (model.md 2.1), per unit UNSTRETCHED length.
+struct CableProperties {
+  double mass_per_length = 0.0;  ///< m [kg/m]
+  double diameter = 0.0;         ///< d [m]; A = pi d^2 / 4
+  double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md 2.2) [-]
+  double normal_drag = 0.0;      ///< Cn [-]
+  double axial_stiffness = 0.0;  ///< EA [N]; e = 1/EA
+};
+
+/// Model variants of model.md 2.3 and the angle reference frame of model.md 1.2.
+struct CableOptions {
+  /// Paper's T-dot column of N (Ntt, Nbt, Nnt != 0), model.md 2.3 / 11.1.
+  bool paper_tdot_terms = false;
+  /// Added mass on the normal acceleration instead of d/dt(rho A V_N), model.md 2.3.
+  bool normal_acceleration_added_mass = false;
+  /// [C]: columns are the angle frame's axes in inertial components (proper rotation).
+  Eigen::Matrix3d angle_frame = Eigen::Matrix3d::Identity();
+};
+
+/// Proper rotation [C] (orthonormal, det +1) whose third column is pole/|pole| and which
+/// is the identity for pole = +k. `pole` must be nonzero.
+Eigen::Matrix3d angle_frame_from_pole(const Eigen::Vector3d& pole);
+
+class Cable final : public CableBase {
+ public:
+  /// Throws std::invalid_argument for non-physical properties (m, d, EA <= 0, Ct or
+  /// Cn < 0), no segments, or a non-positive segment length (the JSON factory checks
+  /// its own keys first and never reaches this with bad input).
+  Cable(std::string id, std::string where, CableProperties props, std::vector<double> segment_lengths,
+        const Environment& env, CableOptions opts = {});
+
+  std::string_view type() const override { return "cable"; }
+  void declare(BlockRegistry& blocks) override;
+  void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
+
+  CablePort port(CableEnd end) const override;
+  const std::vector<UnknownBlock>& node_blocks() const override { return nodes_; }
+  double length() const override { return length_; }
+  void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double sign) const override;
+  void shape(const StateView& state, const Eigen::Vector3d& start, std::vector<Eigen::Vector3d>& positions,
+             std::vector<double>& tensions) const override;
+  Eigen::Vector3d guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U, double* x,
+                             const std::vector<int>& offsets) const override;
+  void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
+                     const std::vector<int>& offsets) const override;
+
+  /// Unstretched segment lengths dS_j [m], j = 0..N-1.
+  const std::vector<double>& segment_lengths() const override { return segment_lengths_; }
+  int segments() const { return static_cast<int>(segment_lengths_.size()); }
+  const CableProperties& properties() const { return props_; }
+  const CableOptions& options() const { return opts_; }
+  /// Equation blocks "segment j" (valid after declare()).
+  const std::vector<EquationBlock>& segment_blocks() const { return segment_eqs_; }
+  /// Submerged weight per unit unstretched length w = (m - rho A) g [N/m] (> 0 sinks).
+  double submerged_weight() const { return w_; }
+  /// Reference tension T_ref = max(1000 N, |w| L) [N]: scale of T and of the momentum rows.
+  double tension_scale() const;
+
+ private:
+  /// Right side of the steady force ODE dF/ds = -(w k + F_D(U; t, T)), F = T t inertial.
+  Eigen::Vector3d steady_rhs(const Eigen::Vector3d& F, const Eigen::Vector3d& U,
+                             const Eigen::Vector3d& t_fallback) const;
+  /// Writes node j's 6 unknowns for tension T, inertial tangent t, inertial velocity U;
+  /// theta is unwrapped next to `theta_prev` (when given). Returns the theta written.
+  double write_node(int j, double T, const Eigen::Vector3d& t, const Eigen::Vector3d& U, const double* theta_prev,
+                    double* x, const std::vector<int>& offsets) const;
+  void guess_straight(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
+                      const std::vector<int>& offsets) const;
+
+  CableProperties props_;
+  CableOptions opts_;
+  std::vector<double> segment_lengths_;
+  double length_ = 0.0;
+  double rho_ = 0.0;  ///< water density [kg/m^3]
+  double g_ = 0.0;    ///< gravity [m/s^2]
+  double w_ = 0.0;    ///< submerged weight per length [N/m]
+  std::vector<UnknownBlock> nodes_;
+  std::vector<EquationBlock> segment_eqs_;
+};
+
+/// Registers the "cable" type (elements/cable/README.md lists its JSON keys).
+void register_cable_elements(ElementRegistry& registry);
+
+}  // namespace cablenet

@@ -1,0 +1,106 @@
+#include "elements/point_body/point_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "core/autodiff.hpp"
+
+namespace cablenet {
+
+namespace {
+
+/// `first` plus the blocks of `closure` (if any), each once.
+std::vector<UnknownBlock> with_closure(std::vector<UnknownBlock> first, const ClosurePath* closure) {
+  if (closure) {
+    for (UnknownBlock b : closure->reads())
+      if (std::find(first.begin(), first.end(), b) == first.end()) first.push_back(b);
+  }
+  return first;
+}
+
+}  // namespace
+
+PointBody::PointBody(std::string id, std::string where, std::string type, const PointBodyParams& params,
+                     int min_ports, int max_ports)
+    : NodeElement(std::move(id), std::move(where)),
+      type_(std::move(type)),
+      params_(params),
+      min_ports_(min_ports),
+      max_ports_(max_ports),
+      drag_factor_(0.5 * params.water_density * params.drag_area) {}
+
+void PointBody::declare(BlockRegistry& blocks) {
+  const auto& ports = this->ports();
+  continuity_eqs_.clear();
+  std::vector<UnknownBlock> all;
+  for (const CablePort& p : ports)
+    if (std::find(all.begin(), all.end(), p.node) == all.end()) all.push_back(p.node);
+  for (std::size_t a = 1; a < ports.size(); ++a) {
+    continuity_eqs_.push_back(blocks.add_equations(
+        *this, "port " + std::to_string(a) + " continuity",
+        {"velocity continuity x", "velocity continuity y", "velocity continuity z"}, {1.0, 1.0, 1.0},
+        with_closure({ports[a].node, ports[0].node}, ports[a].closure)));
+  }
+  const double f_ref = std::max(1000.0, std::abs(params_.weight_in_water));
+  force_eq_ = blocks.add_equations(*this, "force balance", {"force x", "force y", "force z"},
+                                   {f_ref, f_ref, f_ref}, all);
+}
+
+void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
+  const auto& ports = this->ports();
+  if (ports.empty()) return;
+  const TimeLevels& tl = ctx.time;
+
+  // Velocity continuity against port 0, at the new level only (model.md 4.2, 3.3).
+  for (std::size_t a = 1; a < ports.size(); ++a) {
+    const CablePort& pa = ports[a];
+    const CablePort& p0 = ports[0];
+    const EquationBlock eq = continuity_eqs_[a - 1];
+    if (tl.steady() && pa.closure) {
+      pa.closure->evaluate(ctx, sink, eq);
+      continue;
+    }
+    add_autodiff<2 * kCableUnknowns>(ctx, sink, eq, {pa.node, p0.node}, [&](const auto* y, auto* r) {
+      const auto va = port_velocity(pa, y);
+      const auto v0 = port_velocity(p0, y + kCableUnknowns);
+      for (int i = 0; i < 3; ++i) r[i] = va[i] - v0[i];
+    });
+  }
+
+  // Force balance. A massless body is algebraic (new level only); a body with mass is
+  // integrated trapezoidally with the scheme's weights (model.md 3.3). In a steady
+  // evaluation w_new = 1, w_old = 0 and inv_dt is the pseudo-time term (0: none).
+  const double inertia = params_.mass + params_.added_mass;
+  const bool dynamic = inertia > 0.0;
+  const double wn = dynamic ? tl.w_new : 1.0;
+  const double wo = dynamic ? tl.w_old : 0.0;
+  const double m_rate = dynamic ? inertia * tl.inv_dt : 0.0;  // (m + ma)/dt [kg/s]
+
+  // Each port's pull is its own 6-wide kernel; the body terms ride on port 0's.
+  for (std::size_t a = 0; a < ports.size(); ++a) {
+    const CablePort& p = ports[a];
+    const bool body = (a == 0);
+    // Everything that does not depend on the new level, as doubles.
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    if (wo != 0.0 || (body && m_rate != 0.0)) {
+      const double* y_old = ctx.state.old(p.node);
+      c = -wo * to_eigen(port_pull(p, y_old));
+      if (body) {
+        const V3<double> v_old = port_velocity(p, y_old);
+        c -= m_rate * to_eigen(v_old) + wo * to_eigen(body_force(v_old));
+      }
+    }
+    add_autodiff<kCableUnknowns>(ctx, sink, force_eq_, {p.node}, [&](const auto* y, auto* r) {
+      using S = std::decay_t<decltype(y[0])>;
+      V3<S> res = (-wn) * port_pull(p, y);
+      if (body) {
+        const V3<S> v = port_velocity(p, y);
+        res = res + m_rate * v - wn * body_force(v);
+      }
+      for (int i = 0; i < 3; ++i) r[i] = res[i] + c[i];
+    });
+  }
+}
+
+}  // namespace cablenet

@@ -1,0 +1,80 @@
+#pragma once
+// Point bodies on cable ends: a ball depressor (model.md 4.3), a junction of k cables with an
+// optional lumped body (model.md 4.2; a clump weight or a float is the same element) and a
+// drogue that ends a cable's free tail (model.md 4.5). One class, three registered types.
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/dual.hpp"
+#include "core/element.hpp"
+#include "core/vec3.hpp"
+
+namespace cablenet {
+
+class ElementRegistry;
+
+/// Physical parameters of a point body.
+struct PointBodyParams {
+  double mass = 0.0;             ///< m, dry mass [kg]
+  double added_mass = 0.0;       ///< ma [kg]
+  double weight_in_water = 0.0;  ///< W, net downward force (+k) [N]; negative = buoyant
+  double drag_area = 0.0;        ///< CdA [m^2]: drag = -1/2 rho CdA |V| V
+  double water_density = 1025.0; ///< rho [kg/m^3]
+};
+
+class PointBody : public NodeElement {
+ public:
+  static constexpr int kMaxPorts = 64;
+
+  /// `type`: the registered type name; the body accepts min_ports..max_ports cable ends.
+  PointBody(std::string id, std::string where, std::string type, const PointBodyParams& params,
+            int min_ports, int max_ports);
+
+  std::string_view type() const override { return type_; }
+  int min_ports() const override { return min_ports_; }
+  int max_ports() const override { return max_ports_; }
+  const PointBodyParams& params() const { return params_; }
+
+  /// W k - 1/2 rho CdA |U| U [N, inertial] (weight, buoyancy and drag in a rigid tow at U).
+  Eigen::Vector3d steady_external_force(const Eigen::Vector3d& U) const override {
+    return to_eigen(body_force(V3<double>{U.x(), U.y(), U.z()}));
+  }
+
+  /// "port a continuity" for each port a >= 1 (reads ports a and 0, plus a's closure path)
+  /// and "force balance" (reads every port), scale max(1000 N, |W|).
+  void declare(BlockRegistry& blocks) override;
+  /// Velocity continuity V_a(new) - V_0(new) = 0 (model.md 4.2; steady closure instead when
+  /// the port has one) and the force balance (model.md 4.2, 4.3, 3.3):
+  ///   (m + ma) (V_0(new) - V_0(old)) / dt - [w_new f(new) + w_old f(old)] = 0,
+  ///   f = sum_a port_pull(a) + W k - 1/2 rho CdA |V_0| V_0,
+  /// or -f(new) = 0 when m + ma = 0 (algebraic, model.md 3.3).
+  void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
+
+  EquationBlock force_equation() const { return force_eq_; }
+  /// Continuity block of port a >= 1 (valid after declare()).
+  EquationBlock continuity_equation(int a) const { return continuity_eqs_.at(a - 1); }
+
+  /// W k - 1/2 rho CdA |V| V for any scalar (model.md 3.2: finite derivative at V = 0).
+  template <class S>
+  V3<S> body_force(const V3<S>& v) const {
+    const S speed = norm3_safe(v.x, v.y, v.z);
+    V3<S> f = (-drag_factor_ * speed) * v;
+    f.z += params_.weight_in_water;
+    return f;
+  }
+
+ private:
+  std::string type_;
+  PointBodyParams params_;
+  int min_ports_, max_ports_;
+  double drag_factor_;  ///< 1/2 rho CdA [kg/m]
+  EquationBlock force_eq_;
+  std::vector<EquationBlock> continuity_eqs_;  ///< ports 1..k-1
+};
+
+/// Registers "ball_depressor", "junction" and "drogue" (called from elements/register_builtin.cpp).
+void register_point_body_elements(ElementRegistry& registry);
+
+}  // namespace cablenet

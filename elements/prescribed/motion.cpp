@@ -1,0 +1,249 @@
+#include "elements/prescribed/motion.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace cablenet {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+double encounter_frequency(double speed, double wave_period, Sea sea, double gravity) {
+  const double omega = 2.0 * kPi / wave_period;  // wave frequency [rad/s]
+  const double k = omega * omega / gravity;      // deep-water dispersion [1/m]
+  return sea == Sea::kHead ? k * speed + omega : std::abs(omega - k * speed);
+}
+
+// ---------------------------------------------------------------- wave path (eq. 37)
+
+double WavePathMotion::ramp(double t) const {
+  if (p_.ramp_time <= 0.0 || t >= p_.ramp_time) return 1.0;
+  if (t <= 0.0) return 0.0;
+  return 0.5 * (1.0 - std::cos(kPi * t / p_.ramp_time));
+}
+
+double WavePathMotion::ramp_rate(double t) const {
+  if (p_.ramp_time <= 0.0 || t >= p_.ramp_time || t <= 0.0) return 0.0;
+  return 0.5 * kPi / p_.ramp_time * std::sin(kPi * t / p_.ramp_time);
+}
+
+Eigen::Vector3d WavePathMotion::position(double t) const {
+  const double a = ramp(t) * p_.wave_amplitude;
+  const double we = p_.encounter_frequency;
+  return {-p_.speed * t + a * p_.surge_ratio * std::cos(we * t + p_.surge_phase),
+          p_.sway_amplitude * std::cos(2.0 * kPi * t / p_.sway_period),
+          a * p_.heave_ratio * std::cos(we * t + p_.heave_phase)};
+}
+
+Eigen::Vector3d WavePathMotion::velocity(double t) const {
+  const double a = ramp(t) * p_.wave_amplitude;
+  const double da = ramp_rate(t) * p_.wave_amplitude;
+  const double we = p_.encounter_frequency;
+  const double cs = std::cos(we * t + p_.surge_phase), ss = std::sin(we * t + p_.surge_phase);
+  const double ch = std::cos(we * t + p_.heave_phase), sh = std::sin(we * t + p_.heave_phase);
+  const double wy = 2.0 * kPi / p_.sway_period;
+  return {-p_.speed + p_.surge_ratio * (da * cs - a * we * ss),
+          -p_.sway_amplitude * wy * std::sin(wy * t),
+          p_.heave_ratio * (da * ch - a * we * sh)};
+}
+
+// ---------------------------------------------------------------- time series
+
+TimeSeriesMotion::TimeSeriesMotion(SeriesQuantity quantity, std::vector<double> times,
+                                   std::vector<Eigen::Vector3d> values)
+    : quantity_(quantity), t_(std::move(times)), v_(std::move(values)) {
+  assert(!t_.empty() && t_.size() == v_.size());
+  if (quantity_ == SeriesQuantity::kVelocity) {
+    // Exact integral of the piecewise-linear velocity at the knots (trapezoid per segment).
+    integral_.assign(t_.size(), Eigen::Vector3d::Zero());
+    for (std::size_t k = 1; k < t_.size(); ++k)
+      integral_[k] = integral_[k - 1] + 0.5 * (t_[k] - t_[k - 1]) * (v_[k - 1] + v_[k]);
+  }
+}
+
+std::size_t TimeSeriesMotion::segment(double t) const {
+  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
+  return static_cast<std::size_t>(it - t_.begin()) - 1;
+}
+
+Eigen::Vector3d TimeSeriesMotion::position(double t) const {
+  const std::size_t n = t_.size() - 1;
+  if (quantity_ == SeriesQuantity::kPosition) {
+    if (t <= t_[0]) return v_[0];
+    if (t >= t_[n]) return v_[n];
+    const std::size_t k = segment(t);
+    const double s = (t - t_[k]) / (t_[k + 1] - t_[k]);
+    return (1.0 - s) * v_[k] + s * v_[k + 1];
+  }
+  if (t <= t_[0]) return (t - t_[0]) * v_[0];
+  if (t >= t_[n]) return integral_[n] + (t - t_[n]) * v_[n];
+  const std::size_t k = segment(t);
+  const double h = t - t_[k];
+  const Eigen::Vector3d slope = (v_[k + 1] - v_[k]) / (t_[k + 1] - t_[k]);
+  return integral_[k] + h * v_[k] + 0.5 * h * h * slope;
+}
+
+Eigen::Vector3d TimeSeriesMotion::velocity(double t) const {
+  const std::size_t n = t_.size() - 1;
+  if (quantity_ == SeriesQuantity::kPosition) {
+    if (t < t_[0] || t >= t_[n]) return Eigen::Vector3d::Zero();
+    const std::size_t k = segment(t);
+    return (v_[k + 1] - v_[k]) / (t_[k + 1] - t_[k]);
+  }
+  if (t <= t_[0]) return v_[0];
+  if (t >= t_[n]) return v_[n];
+  const std::size_t k = segment(t);
+  const double s = (t - t_[k]) / (t_[k + 1] - t_[k]);
+  return (1.0 - s) * v_[k] + s * v_[k + 1];
+}
+
+namespace {
+
+/// Splits a CSV line into finite numbers; false when a field is not a number.
+bool parse_row(const std::string& line, std::vector<double>& out, std::string& bad) {
+  out.clear();
+  std::stringstream ss(line);
+  std::string field;
+  while (std::getline(ss, field, ',')) {
+    const auto b = field.find_first_not_of(" \t\r");
+    const auto e = field.find_last_not_of(" \t\r");
+    const std::string f = b == std::string::npos ? "" : field.substr(b, e - b + 1);
+    char* end = nullptr;
+    const double v = std::strtod(f.c_str(), &end);
+    if (f.empty() || *end != '\0' || !std::isfinite(v)) {
+      bad = f;
+      return false;
+    }
+    out.push_back(v);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::unique_ptr<TimeSeriesMotion> TimeSeriesMotion::parse(std::istream& in, const std::string& name,
+                                                          SeriesQuantity quantity,
+                                                          const std::string& pointer,
+                                                          Diagnostics& diag) {
+  std::vector<double> times;
+  std::vector<Eigen::Vector3d> values;
+  std::vector<double> row;
+  std::string line, bad;
+  bool header_seen = false, ok = true;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::string where = name + ":" + std::to_string(number) + ": ";
+    const bool numeric = parse_row(line, row, bad);
+    if (!header_seen) {
+      header_seen = true;
+      if (!numeric) continue;  // the header row
+    }
+    if (!numeric) {
+      diag.add(pointer, where + "expected a number, got \"" + bad + "\"");
+      ok = false;
+      continue;
+    }
+    if (row.size() != 4) {
+      diag.add(pointer, where + "expected 4 columns (t, x, y, z), got " + std::to_string(row.size()));
+      ok = false;
+      continue;
+    }
+    if (!times.empty() && !(row[0] > times.back())) {
+      std::ostringstream m;
+      m << where << "time " << row[0] << " s does not increase (previous row: " << times.back()
+        << " s); times must be strictly increasing";
+      diag.add(pointer, m.str());
+      ok = false;
+      continue;
+    }
+    times.push_back(row[0]);
+    values.emplace_back(row[1], row[2], row[3]);
+  }
+  if (ok && times.empty()) {
+    diag.add(pointer, name + ": no data rows (expected a header, then rows t,x,y,z)");
+    ok = false;
+  }
+  if (!ok) return nullptr;
+  return std::make_unique<TimeSeriesMotion>(quantity, std::move(times), std::move(values));
+}
+
+std::unique_ptr<TimeSeriesMotion> TimeSeriesMotion::load(const std::string& path,
+                                                         SeriesQuantity quantity,
+                                                         const std::string& pointer,
+                                                         Diagnostics& diag) {
+  std::ifstream in(path);
+  if (!in) {
+    diag.add(pointer, path + ": cannot open the time series file");
+    return nullptr;
+  }
+  return parse(in, path, quantity, pointer, diag);
+}
+
+// ---------------------------------------------------------------- JSON
+
+namespace {
+
+constexpr double kDegree = kPi / 180.0;
+
+std::unique_ptr<MotionLaw> parse_wave_path(Params& p, const BuildContext& ctx) {
+  const double gravity = ctx.env ? ctx.env->gravity : Environment{}.gravity;
+  WavePathParams w;
+  w.speed = p.non_negative("speed");
+  w.wave_amplitude = p.non_negative("wave_amplitude", 0.0);
+  const double period = p.positive("wave_period", 6.0);
+  const Sea sea = p.choice("sea", {"head", "following"}, "head") == "head" ? Sea::kHead : Sea::kFollowing;
+  w.encounter_frequency = p.has("encounter_frequency")
+                              ? p.non_negative("encounter_frequency")
+                              : encounter_frequency(w.speed, period, sea, gravity);
+  p.accept("encounter_frequency");
+  w.sway_amplitude = p.non_negative("sway_amplitude", 0.0);
+  w.sway_period = p.positive("sway_period", 150.0);
+  w.surge_ratio = p.number("surge_ratio", 0.1);
+  w.heave_ratio = p.number("heave_ratio", 0.9);
+  w.surge_phase = p.number("surge_phase", 0.0) * kDegree;
+  w.heave_phase = p.number("heave_phase", 0.0) * kDegree;
+  w.ramp_time = p.non_negative("ramp_time", 0.0);
+  return std::make_unique<WavePathMotion>(w);
+}
+
+std::unique_ptr<MotionLaw> parse_time_series(Params& p, const BuildContext& ctx) {
+  const bool has_file = p.has("file");
+  const std::string file = p.string("file");
+  const SeriesQuantity quantity = p.choice("quantity", {"velocity", "position"}) == "position"
+                                      ? SeriesQuantity::kPosition
+                                      : SeriesQuantity::kVelocity;
+  if (!has_file || file.empty()) {
+    if (has_file) p.diagnostics().add(p.pointer("file"), "expected a file name, got an empty string");
+    return nullptr;
+  }
+  std::filesystem::path path(file);
+  if (path.is_relative() && !ctx.base_dir.empty()) path = std::filesystem::path(ctx.base_dir) / path;
+  return TimeSeriesMotion::load(path.string(), quantity, p.pointer("file"), p.diagnostics());
+}
+
+}  // namespace
+
+std::unique_ptr<MotionLaw> parse_motion(Params& p, const BuildContext& ctx) {
+  const std::size_t before = p.diagnostics().problems().size();
+  const std::string type = p.choice("type", {"constant_velocity", "wave_path", "time_series"});
+  // With a missing or unknown type, the other keys are not reported: the type problem says enough.
+  const bool type_ok = p.diagnostics().problems().size() == before;
+  std::unique_ptr<MotionLaw> law;
+  if (type_ok) {
+    if (type == "constant_velocity") law = std::make_unique<ConstantVelocityMotion>(p.vec3("velocity"));
+    else if (type == "wave_path") law = parse_wave_path(p, ctx);
+    else law = parse_time_series(p, ctx);
+    p.finish();
+  }
+  if (!law) law = std::make_unique<FixedMotion>();
+  return law;
+}
+
+}  // namespace cablenet

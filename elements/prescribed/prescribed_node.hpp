@@ -1,0 +1,62 @@
+#pragma once
+// Prescribed-motion topology nodes: a ship's tow point (types "ship") and a fixed point
+// ("anchor"). The node owns no unknowns; per attached cable end it imposes the end's
+// velocity (model.md 4.1), or in a steady solve between fixed points the geometric
+// closure that replaces it (model.md 6).
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/element.hpp"
+#include "elements/prescribed/motion.hpp"
+
+namespace cablenet {
+
+class ElementRegistry;
+
+class PrescribedNode : public NodeElement {
+ public:
+  static constexpr int kMaxPorts = 64;
+
+  /// `type`: "ship" or "anchor"; `base` [m, inertial]: position(t) = base + motion.position(t).
+  PrescribedNode(std::string id, std::string where, std::string type, const Eigen::Vector3d& base,
+                 std::unique_ptr<MotionLaw> motion);
+
+  std::string_view type() const override { return type_; }
+  int min_ports() const override { return 1; }
+  int max_ports() const override { return kMaxPorts; }
+  bool prescribed() const override { return true; }
+  /// base + r(t) [m, inertial].
+  Eigen::Vector3d prescribed_position(double t) const override;
+  /// Tow velocity of the steady start: dr/dt at t = 0 [m/s, inertial].
+  Eigen::Vector3d steady_velocity() const override;
+
+  const MotionLaw& motion() const { return *motion_; }
+  const Eigen::Vector3d& base() const { return base_; }
+  /// Equation block "port a velocity" (valid after declare()).
+  EquationBlock port_equation(int a) const { return eqs_.at(a); }
+
+  /// One 3-row block per port, reading the port's end node (and its closure path, if any).
+  void declare(BlockRegistry& blocks) override;
+  /// Transient (model.md 4.1, path-consistent):
+  ///   w_new V(new) + w_old V(old) - (r(t_new) - r(t_old)) / dt = 0,  V = [C][D](vt, vn, vb);
+  /// steady: V(new) - steady_velocity() = 0, or the port's closure residual when it has one.
+  void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
+
+ private:
+  std::string type_;
+  Eigen::Vector3d base_;
+  std::unique_ptr<MotionLaw> motion_;
+  std::vector<EquationBlock> eqs_;  ///< one per port
+};
+
+/// Unknown blocks `first` plus those of `closure` (if any), each once: the reads of an
+/// end-condition equation that a steady closure may replace.
+std::vector<UnknownBlock> reads_with_closure(std::vector<UnknownBlock> first, const ClosurePath* closure);
+
+/// Registers "ship" and "anchor" (called from elements/register_builtin.cpp).
+void register_prescribed_elements(ElementRegistry& registry);
+
+}  // namespace cablenet

@@ -1,0 +1,295 @@
+#pragma once
+// The towed 6-DOF vehicle "vehicle6dof" (model.md section 5, tow-point coupling 4.4,
+// body frame 1.3): Gertler & Hagen rigid-body equations with diagonal added mass,
+// cross-flow drag by Gauss-Legendre quadrature, hydrostatics, the tow force of every
+// attached cable end, an optional Munk term and a control-surface hook.
+//
+// Unknowns (block "state", 9): nu = (u, v, w, p, q, r) [m/s, rad/s, body frame] and the
+// Euler angles Theta = (roll, pitch, yaw) [rad]. Equations: per tow point 3 ("tow point
+// coupling", algebraic, model.md 4.4 eq. 7), 6 "dynamics" rows (trapezoidal, 3.3; in
+// steady mode the roll-moment row pins the roll, section 6) and 3 "kinematics" rows (5.4).
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/dual.hpp"
+#include "core/element.hpp"
+#include "core/environment.hpp"
+#include "core/params.hpp"
+
+namespace cablenet {
+
+/// Layout of the vehicle's "state" block.
+enum VehicleUnknown : int { kU = 0, kV, kW, kP, kQ, kR, kRoll, kPitch, kYaw, kVehicleUnknowns };
+
+/// Everything that defines a vehicle, in SI units and body axes (model.md 1.3, 5).
+/// `defaults()` fills it from the geometry as model.md 5.5 does.
+struct VehicleParams {
+  double length = 2.0;          ///< L [m]; the quadrature runs over x in [-L/2, L/2]
+  double diameter = 0.3;        ///< Dv [m]
+  double water_density = 1025;  ///< rho [kg/m^3] used by the cross-flow drag
+  double mass = 0.0;            ///< m [kg] (rigid body, without added mass)
+  double weight = 0.0;          ///< W [N], acts at the centre of gravity
+  double buoyancy = 0.0;        ///< B [N], acts at the centre of buoyancy
+  Eigen::Vector3d centre_of_gravity = Eigen::Vector3d::Zero();   ///< (xG, yG, zG) [m]
+  Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();  ///< (xB, yB, zB) [m]
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();    ///< (Ix, Iy, Iz) [kg m^2] about the origin
+  Eigen::Vector3d products = Eigen::Vector3d::Zero();   ///< (Ixy, Iyz, Ixz) [kg m^2]
+  /// (X_udot, Y_vdot, Z_wdot) [kg], (K_pdot, M_qdot, N_rdot) [kg m^2]; <= 0 (model.md 5.2).
+  std::array<double, 6> added_mass{};
+  double x_uu = 0.0;            ///< axial drag X_uu [kg/m] (> 0, magnitude; X_H = -X_uu u|u|)
+  double crossflow_cd = 1.2;    ///< CDv, on the projected area Dv dx
+  Eigen::Vector3d tow_point = Eigen::Vector3d(-1.0, 0.0, 0.0);  ///< r_T [m, body frame]
+  int quadrature_points = 16;   ///< Gauss-Legendre points of the cross-flow integrals
+  bool munk_terms = false;      ///< add -C_A(nu) nu (model.md 5.2)
+  std::array<double, 6> control_forces{};  ///< constant (X_C, Y_C, Z_C) [N], (K_C, M_C, N_C) [N m]
+  double steady_roll = 0.0;     ///< roll pinned by the steady solve [rad]
+
+  /// The model.md 5.5 defaults for a neutrally buoyant solid cylinder of this size.
+  static VehicleParams defaults(double length, double diameter, const Environment& env);
+};
+
+/// Constant mass matrix M_tot (model.md 5.1, 5.2): the acceleration terms of the rigid
+/// body (with the xG, yG, zG couplings and the products of inertia) plus the diagonal
+/// added mass moved left. Rows surge..yaw, columns (u, v, w, p, q, r) rates; symmetric.
+Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p);
+
+/// Reads the JSON keys of elements/vehicle6dof/README.md (angles in degrees), validates
+/// them and records every problem in p's diagnostics. Does not call p.finish().
+VehicleParams parse_vehicle_params(Params& p, const Environment& env);
+
+/// Control-surface forces and moments X_C..N_C [N, N m, body frame] (model.md 5.1): the
+/// hook for a fin model. Both overloads must give the same function: the double one serves
+/// residual-only evaluations and the old time level, the dual one the Jacobian. A state-
+/// dependent model typically forwards both to one template. `state` is the vehicle's 9
+/// unknowns (layout VehicleUnknown); `t` the time of that level [s]; `out` is ADDED to.
+class ControlSurfaces {
+ public:
+  using Dual9 = Dual<kVehicleUnknowns>;
+  virtual ~ControlSurfaces() = default;
+  virtual void add(const double* state, double t, double* out) const = 0;
+  virtual void add(const Dual9* state, double t, Dual9* out) const = 0;
+};
+
+/// The default: a constant 6-vector (JSON `control_forces`).
+class ConstantControl final : public ControlSurfaces {
+ public:
+  explicit ConstantControl(const std::array<double, 6>& f) : f_(f) {}
+  void add(const double*, double, double* out) const override { apply(out); }
+  void add(const Dual9*, double, Dual9* out) const override { apply(out); }
+
+ private:
+  template <class S>
+  void apply(S* out) const {
+    for (int i = 0; i < 6; ++i) out[i] += f_[i];
+  }
+  std::array<double, 6> f_;
+};
+
+class Vehicle6Dof final : public NodeElement {
+ public:
+  Vehicle6Dof(std::string id, std::string where, const VehicleParams& params);
+
+  std::string_view type() const override { return "vehicle6dof"; }
+  // One tow point for now; every per-port quantity is already a vector indexed by port.
+  int min_ports() const override { return 1; }
+  int max_ports() const override { return 1; }
+
+  void declare(BlockRegistry& blocks) override;
+  void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
+  /// Caches the Euler angles; in transient mode integrates the centre position
+  /// trapezoidally, dR/dt = [E]^T (u, v, w) (model.md 2.4, 5.4).
+  void accept(const EvalContext& ctx) override;
+
+  /// Inertial velocity of the centre, [E]^T (u, v, w) [m/s].
+  Eigen::Vector3d velocity(const StateView& state) const override;
+  /// Force [N, inertial] on the vehicle moving rigidly at inertial velocity U at the guess
+  /// attitude (roll = steady_roll, pitch = yaw = 0), zero rates: hydrodynamics,
+  /// hydrostatics and the (constant) control force.
+  Eigen::Vector3d steady_external_force(const Eigen::Vector3d& U) const override;
+  /// (u, v, w) = [E] U at the guess attitude, rates 0, roll = steady_roll, pitch = yaw = 0.
+  void guess(const Eigen::Vector3d& U, double* x, const std::vector<int>& offsets) const override;
+  /// R + [E]^T r_T with the cached attitude [m].
+  Eigen::Vector3d port_position(int i) const override;
+  /// Sets R = p - [E]^T r_T with the cached attitude.
+  void place(int i, const Eigen::Vector3d& p) override;
+
+  std::vector<std::string> extra_columns() const override;
+  /// Appends u, v, w [m/s], p, q, r [deg/s], roll, pitch, yaw [deg].
+  void extra_values(const StateView& state, std::vector<double>& out) const override;
+
+  /// Replaces the control-surface model (default: the constant `control_forces`).
+  void set_control(std::unique_ptr<ControlSurfaces> control) { control_ = std::move(control); }
+
+  const VehicleParams& params() const { return params_; }
+  UnknownBlock state_block() const { return state_; }
+  EquationBlock dynamics_block() const { return dynamics_; }
+  EquationBlock kinematics_block() const { return kinematics_; }
+  EquationBlock coupling_block(int port) const { return coupling_[port]; }
+  /// Constant mass matrix M_tot (rigid body incl. xG, yG, zG couplings and products of
+  /// inertia, plus the diagonal added mass), rows surge..yaw, columns u..r (model.md 5.1).
+  const Eigen::Matrix<double, 6, 6>& mass_matrix() const { return mass_; }
+  const Eigen::Vector3d& attitude() const { return angles_; }  ///< cached (roll, pitch, yaw) [rad]
+
+  /// Phi without the tow force (model.md 5.1-5.3): hydrodynamics, hydrostatics, control,
+  /// optional Munk terms, minus the non-acceleration rigid-body terms. x: the 9 state
+  /// unknowns; f: 6 generalized forces [N, N m, body frame] (written, not added).
+  template <class S>
+  void body_forces(const S* x, double t, S* f) const;
+  /// Cross-flow drag (Y_H, Z_H, M_H, N_H) of model.md 5.2 by Gauss-Legendre quadrature.
+  template <class S>
+  void crossflow(const S& v, const S& w, const S& q, const S& r, S* yzmn) const;
+  /// Tow force [E] port_pull and moment r_T x F_T of port i (model.md 4.4) [body frame].
+  template <class S>
+  void tow_wrench(int i, const S* x, const S* y, S* f) const;
+  /// Euler-angle rates K(nu, Theta) of model.md 5.4 eqs. 29-31 [rad/s].
+  template <class S>
+  static void euler_rates(const S* x, S* k);
+
+ private:
+  template <class S>
+  void rigid_body_terms(const S* x, S* c) const;
+  void evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) const;
+  void evaluate_port(const EvalContext& ctx, ResidualSink& sink, int i) const;
+  void evaluate_kinematics(const EvalContext& ctx, ResidualSink& sink) const;
+
+  VehicleParams params_;
+  Eigen::Matrix<double, 6, 6> mass_;
+  std::vector<double> quad_x_, quad_w_;   ///< nodes [m] and weights [m] on [-L/2, L/2]
+  double crossflow_coef_ = 0.0;           ///< 1/2 rho CDv Dv [kg/m^3 * m]
+  std::vector<Eigen::Vector3d> tow_points_;  ///< r_T per port [m, body frame]
+  std::unique_ptr<ControlSurfaces> control_;
+  Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
+
+  UnknownBlock state_;
+  std::vector<EquationBlock> coupling_;
+  EquationBlock dynamics_, kinematics_;
+};
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (n >= 1).
+void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
+
+// ---------------------------------------------------------------------------------------
+// Templates: the residual physics, written once for double and Dual<W>.
+
+template <class S>
+void Vehicle6Dof::crossflow(const S& v, const S& w, const S& q, const S& r, S* yzmn) const {
+  // Local cross-flow of the body point (x, 0, 0) is (v + x r, w - x q) (model.md 5.2).
+  // hypot_safe: Ucf is exactly zero in a steady tow (model.md 3.2).
+  S fy(0.0), fz(0.0), mz(0.0), ny(0.0);
+  for (std::size_t k = 0; k < quad_x_.size(); ++k) {
+    const double xk = quad_x_[k], wk = quad_w_[k];
+    const S cy = v + xk * r;
+    const S cz = w - xk * q;
+    const S ucf = hypot_safe(cy, cz);
+    const S ay = (wk * ucf) * cy;
+    const S az = (wk * ucf) * cz;
+    fy += ay;
+    fz += az;
+    mz += xk * az;
+    ny += xk * ay;
+  }
+  const double c = crossflow_coef_;
+  yzmn[0] = -c * fy;  // Y_H
+  yzmn[1] = -c * fz;  // Z_H
+  yzmn[2] = c * mz;   // M_H = -Int x f_z
+  yzmn[3] = -c * ny;  // N_H = Int x f_y
+}
+
+template <class S>
+void Vehicle6Dof::rigid_body_terms(const S* x, S* c) const {
+  // The non-acceleration terms of the left sides of model.md 5.1 (Gertler & Hagen).
+  const S &u = x[kU], &v = x[kV], &w = x[kW], &p = x[kP], &q = x[kQ], &r = x[kR];
+  const double m = params_.mass;
+  const double xg = params_.centre_of_gravity.x(), yg = params_.centre_of_gravity.y(),
+               zg = params_.centre_of_gravity.z();
+  const double ix = params_.inertia.x(), iy = params_.inertia.y(), iz = params_.inertia.z();
+  const double ixy = params_.products.x(), iyz = params_.products.y(), ixz = params_.products.z();
+  // Velocity-dependent parts of the three "acceleration of G" brackets reused by K, M, N.
+  const S ax = w * q - v * r;  // from u_dot - v r + w q
+  const S ay = u * r - w * p;  // from v_dot + u r - w p
+  const S az = v * p - u * q;  // from w_dot - u q + v p
+  c[0] = m * (ax - xg * (q * q + r * r) + yg * (p * q) + zg * (p * r));
+  c[1] = m * (ay + xg * (p * q) - yg * (p * p + r * r) + zg * (q * r));
+  c[2] = m * (az + xg * (p * r) + yg * (q * r) - zg * (p * p + q * q));
+  c[3] = (iz - iy) * (q * r) + ixy * (p * r) - iyz * (q * q - r * r) - ixz * (p * q) +
+         m * (yg * az - zg * ay);
+  c[4] = (ix - iz) * (p * r) - ixy * (q * r) + iyz * (p * q) + ixz * (p * p - r * r) -
+         m * (xg * az - zg * ax);
+  c[5] = (iy - ix) * (p * q) - ixy * (p * p - q * q) - iyz * (p * r) + ixz * (q * r) +
+         m * (xg * ay - yg * ax);
+}
+
+template <class S>
+void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
+  using std::cos;
+  using std::sin;
+  const S &u = x[kU], &v = x[kV], &w = x[kW], &p = x[kP], &q = x[kQ], &r = x[kR];
+  // Hydrodynamics (model.md 5.2); the added-mass terms are in M_tot.
+  S cf[4];
+  crossflow(v, w, q, r, cf);
+  f[0] = -params_.x_uu * signed_square(u);
+  f[1] = cf[0];
+  f[2] = cf[1];
+  f[3] = S(0.0);
+  f[4] = cf[2];
+  f[5] = cf[3];
+  // Hydrostatics (model.md 5.3); theta = pitch, phi = roll.
+  const S sph = sin(x[kRoll]), cph = cos(x[kRoll]), sth = sin(x[kPitch]), cth = cos(x[kPitch]);
+  const double wb = params_.weight - params_.buoyancy;
+  const Eigen::Vector3d gw = params_.weight * params_.centre_of_gravity -
+                             params_.buoyancy * params_.centre_of_buoyancy;
+  f[0] += -wb * sth;
+  f[1] += wb * (cth * sph);
+  f[2] += wb * (cth * cph);
+  f[3] += gw.y() * (cth * cph) - gw.z() * (cth * sph);
+  f[4] += -gw.x() * (cth * cph) - gw.z() * sth;
+  f[5] += gw.x() * (cth * sph) + gw.y() * sth;
+  // Added-mass Coriolis / Munk terms, optional (model.md 5.2): -C_A(nu) nu.
+  if (params_.munk_terms) {
+    const auto& am = params_.added_mass;
+    const V3<S> vel{u, v, w}, om{p, q, r};
+    const V3<S> p1{-am[0] * u, -am[1] * v, -am[2] * w};
+    const V3<S> p2{-am[3] * p, -am[4] * q, -am[5] * r};
+    const V3<S> force = cross(om, p1);
+    const V3<S> moment = cross(vel, p1) + cross(om, p2);
+    for (int i = 0; i < 3; ++i) {
+      f[i] -= force[i];
+      f[3 + i] -= moment[i];
+    }
+  }
+  // Rigid-body non-acceleration terms move to the right (model.md 5.1).
+  S c[6];
+  rigid_body_terms(x, c);
+  for (int i = 0; i < 6; ++i) f[i] -= c[i];
+  control_->add(x, t, f);
+}
+
+template <class S>
+void Vehicle6Dof::tow_wrench(int i, const S* x, const S* y, S* f) const {
+  // F_T = [E] port_pull (= -[E][D](T,0,0) at a cable end), M_T = r_T x F_T (model.md 4.4).
+  const V3<S> pull = port_pull(ports()[i], y);
+  const V3<S> fb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], pull);
+  const Eigen::Vector3d& rt = tow_points_[i];
+  const V3<double> rtv{rt.x(), rt.y(), rt.z()};
+  const V3<S> mb = cross(rtv, fb);
+  for (int k = 0; k < 3; ++k) {
+    f[k] = fb[k];
+    f[3 + k] = mb[k];
+  }
+}
+
+template <class S>
+void Vehicle6Dof::euler_rates(const S* x, S* k) {
+  using std::cos;
+  using std::sin;
+  const S sph = sin(x[kRoll]), cph = cos(x[kRoll]), sth = sin(x[kPitch]), cth = cos(x[kPitch]);
+  const S qr = x[kQ] * sph + x[kR] * cph;  // singular at pitch = +-90 deg (model.md 5.4)
+  k[0] = x[kP] + qr * sth / cth;
+  k[1] = x[kQ] * cph - x[kR] * sph;
+  k[2] = qr / cth;
+}
+
+}  // namespace cablenet

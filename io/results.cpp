@@ -1,0 +1,320 @@
+#include "io/results.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "core/diagnostics.hpp"
+#include "io/run_metadata.hpp"
+#include "solver/steady_start.hpp"
+
+namespace cablenet {
+
+namespace fs = std::filesystem;
+
+double detrended_half_range(const std::vector<double>& t, const std::vector<double>& v) {
+  const std::size_t n = t.size();
+  if (n < 2) return 0.0;
+  double st = 0, sv = 0, stt = 0, stv = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    st += t[i];
+    sv += v[i];
+    stt += t[i] * t[i];
+    stv += t[i] * v[i];
+  }
+  const double den = n * stt - st * st;
+  const double slope = den != 0.0 ? (n * stv - st * sv) / den : 0.0;
+  const double icpt = (sv - slope * st) / n;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = v[i] - (icpt + slope * t[i]);
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  return 0.5 * (hi - lo);
+}
+
+namespace {
+
+std::string safe_name(const std::string& id) {
+  std::string s;
+  for (char c : id) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return s;
+}
+
+void put(std::ostream& out, double v, const char* what) {
+  if (!std::isfinite(v)) throw SolverError(std::string("a non-finite value reached the output (") + what + ")");
+  out << ',' << v;
+}
+
+std::ofstream open_csv(const fs::path& p) {
+  std::ofstream f(p);
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+  f << std::setprecision(10);
+  return f;
+}
+
+Json stats(const std::vector<double>& v) {
+  if (v.empty()) return Json::object();
+  double lo = v.front(), hi = v.front(), sum = 0;
+  for (double x : v) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+    sum += x;
+  }
+  return Json{{"min", lo}, {"mean", sum / v.size()}, {"max", hi}};
+}
+
+Json vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+ResultsWriter::ResultsWriter(const Topology& topology, Simulation& sim, std::string directory)
+    : topology_(&topology), sim_(&sim), dir_(std::move(directory)), forest_(build_forest(*topology.model)) {
+  shape_times_ = topology.settings.output.shape_times;
+  std::sort(shape_times_.begin(), shape_times_.end());
+}
+
+ResultsWriter::~ResultsWriter() = default;
+
+std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
+  // Position of each node's parent-link attachment reconstructed from its root along
+  // the cables (model.md 2.4), to compare with the node's time-integrated position.
+  const Model& m = *topology_->model;
+  std::vector<Eigen::Vector3d> rec(m.nodes.size());
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> tensions;
+  const StateView state = sim_->view();
+  auto offset_of_port = [&](int node, int port) {
+    const NodeElement* n = m.nodes[node].get();
+    const int l = forest_.parent_link[node];
+    const int own = l < 0 ? 0 : (m.links[l].end == n ? m.links[l].end_port : m.links[l].start_port);
+    return Eigen::Vector3d(n->port_position(port) - n->port_position(own));
+  };
+  for (int i : forest_.order) {
+    const int l = forest_.parent_link[i];
+    if (l < 0) {
+      rec[i] = m.nodes[i]->port_position(0);
+      continue;
+    }
+    const CableLink& link = m.links[l];
+    const bool node_at_end = link.end == m.nodes[i].get();
+    const int parent = node_index(m, node_at_end ? link.start : link.end);
+    const Eigen::Vector3d parent_port =
+        rec[parent] + offset_of_port(parent, node_at_end ? link.start_port : link.end_port);
+    link.cable->shape(state, Eigen::Vector3d::Zero(), positions, tensions);
+    rec[i] = node_at_end ? Eigen::Vector3d(parent_port + positions.back()) : Eigen::Vector3d(parent_port - positions.back());
+  }
+  return rec;
+}
+
+void ResultsWriter::begin(const SteadyReport& steady) {
+  steady_ = steady;
+  steady_state_ = sim_->state();
+  fs::create_directories(fs::path(dir_) / "nodes");
+  fs::create_directories(fs::path(dir_) / "cables");
+  const Model& m = *topology_->model;
+  for (const auto& n : m.nodes) {
+    NodeTrack tr;
+    tr.csv = std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "nodes" / (safe_name(n->id()) + ".csv")));
+    *tr.csv << "t [s],x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s]";
+    for (const auto& c : n->extra_columns()) *tr.csv << ',' << c;
+    *tr.csv << ",position_gap [m]\n";
+    nodes_.push_back(std::move(tr));
+  }
+  for (const auto& c : m.cables) {
+    CableTrack tr;
+    tr.csv = std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "cables" / (safe_name(c->id()) + ".csv")));
+    *tr.csv << "t [s],tension_start [N],tension_end [N]\n";
+    cables_.push_back(std::move(tr));
+  }
+  shapes_ = open_csv(fs::path(dir_) / "shapes.csv");
+  shapes_ << "t [s],cable,mesh_node,s [m],x [m],y [m],z [m],tension [N]\n";
+  solver_ = open_csv(fs::path(dir_) / "solver.csv");
+  solver_ << "t [s],dt [s],newton_iterations,scaled_residual\n";
+  steady_positions_.clear();
+  for (const auto& n : m.nodes) steady_positions_.push_back(n->position());
+  write_histories(true);
+  write_shapes(sim_->time());
+  next_shape_ = sim_->time() + topology_->settings.output.shape_interval;
+}
+
+bool ResultsWriter::shape_due(double t) const {
+  const double eps = 1e-9 * std::max(1.0, std::abs(t));
+  const double interval = topology_->settings.output.shape_interval;
+  if (interval > 0 && t >= next_shape_ - eps) return true;
+  return next_shape_time_ < shape_times_.size() && t >= shape_times_[next_shape_time_] - eps;
+}
+
+void ResultsWriter::record_step(double dt) {
+  ++steps_;
+  last_dt_ = dt;
+  const double t = sim_->time();
+  solver_ << t;
+  put(solver_, dt, "dt");
+  solver_ << ',' << sim_->last_iterations();
+  put(solver_, sim_->last_residual(), "residual");
+  solver_ << '\n';
+  write_histories(false);
+  if (shape_due(t)) {
+    write_shapes(t);
+    const double interval = topology_->settings.output.shape_interval;
+    while (interval > 0 && next_shape_ <= t + 1e-9 * std::max(1.0, t)) next_shape_ += interval;
+    while (next_shape_time_ < shape_times_.size() && shape_times_[next_shape_time_] <= t + 1e-9 * std::max(1.0, t))
+      ++next_shape_time_;
+  }
+}
+
+void ResultsWriter::write_histories(bool force) {
+  const Model& m = *topology_->model;
+  const double t = sim_->time();
+  const StateView state = sim_->view();
+  const bool write = force || steps_ % topology_->settings.output.history_every == 0;
+  const std::vector<Eigen::Vector3d> rec = reconstructed_positions();
+  std::vector<double> extra;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    const NodeElement& n = *m.nodes[i];
+    NodeTrack& tr = nodes_[i];
+    const Eigen::Vector3d p = n.position();
+    const int l = forest_.parent_link[i];
+    const int own_port = l < 0 ? 0 : (m.links[l].end == &n ? m.links[l].end_port : m.links[l].start_port);
+    const double gap = (n.port_position(own_port) - rec[i]).norm();
+    tr.max_gap = std::max(tr.max_gap, gap);
+    tr.t.push_back(t);
+    tr.x.push_back(p.x());
+    tr.y.push_back(p.y());
+    tr.z.push_back(p.z());
+    if (!write) continue;
+    const Eigen::Vector3d v = n.velocity(state);
+    std::ostream& o = *tr.csv;
+    o << t;
+    for (int k = 0; k < 3; ++k) put(o, p[k], "position");
+    for (int k = 0; k < 3; ++k) put(o, v[k], "velocity");
+    extra.clear();
+    n.extra_values(state, extra);
+    for (double e : extra) put(o, e, "body state");
+    put(o, gap, "position gap");
+    o << '\n';
+    o.flush();
+  }
+  for (std::size_t c = 0; c < m.cables.size(); ++c) {
+    const CableBase& cable = *m.cables[c];
+    const double t0 = state.cur(cable.port(CableEnd::kStart).node)[kTension];
+    const double t1 = state.cur(cable.port(CableEnd::kEnd).node)[kTension];
+    CableTrack& tr = cables_[c];
+    tr.t.push_back(t);
+    tr.t_start.push_back(t0);
+    tr.t_end.push_back(t1);
+    if (!write) continue;
+    *tr.csv << t;
+    put(*tr.csv, t0, "tension");
+    put(*tr.csv, t1, "tension");
+    *tr.csv << '\n';
+    tr.csv->flush();
+  }
+  solver_.flush();
+}
+
+void ResultsWriter::write_shapes(double t) {
+  const Model& m = *topology_->model;
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> tensions;
+  for (const CableLink& link : m.links) {
+    link.cable->shape(sim_->view(), link.start->port_position(link.start_port), positions, tensions);
+    const std::vector<double>& seg = link.cable->segment_lengths();
+    double s = 0.0;
+    for (std::size_t j = 0; j < positions.size(); ++j) {
+      if (j > 0) s += seg[j - 1];
+      shapes_ << t << ',' << link.cable->id() << ',' << j;
+      put(shapes_, s, "arclength");
+      for (int k = 0; k < 3; ++k) put(shapes_, positions[j][k], "shape");
+      put(shapes_, tensions[j], "tension");
+      shapes_ << '\n';
+    }
+  }
+  shapes_.flush();
+  ++shapes_written_;
+}
+
+void ResultsWriter::finish(bool completed, const std::string& stop_reason, double wall_seconds,
+                           const std::string& command_line) {
+  if (shapes_written_ > 0 && !shape_due(sim_->time())) write_shapes(sim_->time());
+  const Model& m = *topology_->model;
+  const RunSettings& rs = topology_->settings;
+  const SolverStats& st = sim_->stats();
+  Json summary;
+  summary["cablenet"] = {{"version", CABLENET_VERSION}, {"commit", CABLENET_COMMIT}};
+  summary["input"] = {{"file", topology_->file}, {"name", topology_->name},
+                      {"hash_fnv1a64", fnv1a64_hex(topology_->source_text)}};
+  summary["command"] = command_line;
+  summary["completed"] = completed;
+  if (!stop_reason.empty()) summary["stop_reason"] = stop_reason;
+  summary["time_reached"] = sim_->time();
+  summary["settings"] = settings_json(rs);
+  summary["model"] = {{"unknowns", sim_->assembler().dofs().unknowns()},
+                      {"nonzeros", sim_->assembler().pattern().nonzeros()},
+                      {"cables", m.cables.size()},
+                      {"nodes", m.nodes.size()}};
+
+  // Steady state.
+  Json steady;
+  steady["pseudo_steps"] = steady_.pseudo_steps;
+  steady["newton_iterations"] = steady_.newton_iterations;
+  steady["scaled_residual"] = steady_.residual;
+  const StateView s0(sim_->assembler().dofs().unknown_offsets(), steady_state_.data(), steady_state_.data());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i)
+    steady["nodes"][m.nodes[i]->id()] = {{"position [m]", vec(steady_positions_[i])},
+                                         {"depth [m]", steady_positions_[i].z()}};
+  for (const auto& c : m.cables)
+    steady["cables"][c->id()] = {{"tension_start [N]", s0.cur(c->port(CableEnd::kStart).node)[kTension]},
+                                 {"tension_end [N]", s0.cur(c->port(CableEnd::kEnd).node)[kTension]},
+                                 {"length [m]", c->length()}};
+  summary["steady_state"] = steady;
+
+  // Time-history statistics. Heave amplitude: half the peak-to-peak of the detrended
+  // vertical displacement over the second half of the run (docs/outputs.md).
+  Json nodes = Json::object();
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    const NodeTrack& tr = nodes_[i];
+    const double t_end = tr.t.empty() ? 0.0 : tr.t.back();
+    const double t_from = tr.t.empty() ? 0.0 : tr.t.front() + 0.5 * (t_end - tr.t.front());
+    std::vector<double> wt, wz, wx, wy;
+    for (std::size_t k = 0; k < tr.t.size(); ++k)
+      if (tr.t[k] >= t_from) {
+        wt.push_back(tr.t[k]);
+        wz.push_back(tr.z[k]);
+        wx.push_back(tr.x[k]);
+        wy.push_back(tr.y[k]);
+      }
+    Json depth = stats(tr.z);
+    nodes[m.nodes[i]->id()] = {{"type", std::string(m.nodes[i]->type())},
+                               {"depth [m]", depth},
+                               {"heave_amplitude [m]", detrended_half_range(wt, wz)},
+                               {"surge_amplitude [m]", detrended_half_range(wt, wx)},
+                               {"sway_amplitude [m]", detrended_half_range(wt, wy)},
+                               {"statistics_window [s]", Json::array({t_from, t_end})},
+                               {"max_position_gap [m]", tr.max_gap}};
+  }
+  summary["nodes"] = nodes;
+  Json cables = Json::object();
+  for (std::size_t c = 0; c < m.cables.size(); ++c)
+    cables[m.cables[c]->id()] = {{"tension_start [N]", stats(cables_[c].t_start)},
+                                 {"tension_end [N]", stats(cables_[c].t_end)}};
+  summary["cables"] = cables;
+  summary["solver"] = {
+      {"steps", st.steps},
+      {"newton_iterations_mean", st.steps ? double(st.newton_iterations) / st.steps : 0.0},
+      {"newton_iterations_max", st.max_iterations},
+      {"step_retries", st.retries},
+      {"worst_scaled_residual", st.worst_residual},
+      {"wall_time [s]", wall_seconds},
+      {"simulated_per_wall_second", wall_seconds > 0 ? (sim_->time()) / wall_seconds : 0.0},
+      {"klu_full_factorisations", sim_->klu_full_factorisations()},
+      {"klu_refactorisations", sim_->klu_refactorisations()}};
+  write_file_atomically(fs::path(dir_) / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace cablenet

@@ -1,0 +1,51 @@
+#include "io/run_metadata.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace cablenet {
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+Json settings_json(const RunSettings& s) {
+  return Json{{"duration [s]", s.duration},
+              {"dt [s]", s.dt},
+              {"alpha", s.solver.alpha},
+              {"max_step_halvings", s.solver.max_step_halvings},
+              {"extrapolate", s.solver.extrapolate},
+              {"newton", {{"tolerance", s.solver.newton.tolerance}, {"max_iterations", s.solver.newton.max_iterations}}},
+              {"steady",
+               {{"method", s.solver.steady.method},
+                {"initial_pseudo_step [s]", s.solver.steady.initial_pseudo_step},
+                {"max_pseudo_steps", s.solver.steady.max_pseudo_steps}}},
+              {"output",
+               {{"directory", s.output.directory},
+                {"shape_interval [s]", s.output.shape_interval},
+                {"shape_times [s]", s.output.shape_times},
+                {"history_every", s.output.history_every}}}};
+}
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace cablenet

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the Debian packages cablenet builds and tests with (skips what is present).
+set -euo pipefail
+packages=(cmake g++ make libeigen3-dev libsuitesparse-dev nlohmann-json3-dev catch2 python3-matplotlib python3-numpy python3-jsonschema)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+fi

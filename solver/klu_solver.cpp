@@ -1,0 +1,63 @@
+#include "solver/klu_solver.hpp"
+
+#include <stdexcept>
+
+namespace cablenet {
+
+namespace {
+// Below this reciprocal pivot growth the pivots chosen for an earlier matrix are no
+// longer trustworthy and KLU is asked to pivot afresh (SUNDIALS' KLU interface does the same).
+constexpr double kMinPivotGrowth = 1e-10;
+}  // namespace
+
+KluSolver::KluSolver() { klu_defaults(&common_); }
+
+KluSolver::~KluSolver() {
+  free_numeric();
+  if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
+}
+
+void KluSolver::free_numeric() {
+  if (numeric_) klu_free_numeric(&numeric_, &common_);
+  numeric_ = nullptr;
+}
+
+void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
+  free_numeric();
+  if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
+  n_ = n;
+  col_ptr_ = col_ptr;
+  row_index_ = row_index;
+  symbolic_ = klu_analyze(n, const_cast<int*>(col_ptr), const_cast<int*>(row_index), &common_);
+  if (!symbolic_) throw std::runtime_error("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")");
+}
+
+bool KluSolver::factor(const double* values) {
+  double* ax = const_cast<double*>(values);
+  int* ap = const_cast<int*>(col_ptr_);
+  int* ai = const_cast<int*>(row_index_);
+  if (numeric_) {
+    if (klu_refactor(ap, ai, ax, symbolic_, numeric_, &common_) && common_.status == KLU_OK &&
+        klu_rgrowth(ap, ai, ax, symbolic_, numeric_, &common_) && common_.rgrowth > kMinPivotGrowth) {
+      ++refactorisations_;
+      return true;
+    }
+    free_numeric();
+  }
+  numeric_ = klu_factor(ap, ai, ax, symbolic_, &common_);
+  ++full_factorisations_;
+  return numeric_ != nullptr && common_.status == KLU_OK;
+}
+
+bool KluSolver::solve(double* rhs) {
+  if (!numeric_) return false;
+  return klu_solve(symbolic_, numeric_, n_, 1, rhs, &common_) != 0;
+}
+
+double KluSolver::rcond() {
+  if (!numeric_) return 0.0;
+  klu_rcond(symbolic_, numeric_, &common_);
+  return common_.rcond;
+}
+
+}  // namespace cablenet

@@ -1,0 +1,41 @@
+#pragma once
+// A thin wrapper of SuiteSparse KLU used properly (DESIGN.md): symbolic analysis once
+// per pattern, a full factorisation first, klu_refactor after (same pivots), and a
+// fresh factorisation when the reciprocal pivot growth says the old pivots went bad.
+#include <klu.h>
+
+#include <vector>
+
+namespace cablenet {
+
+class KluSolver {
+ public:
+  KluSolver();
+  ~KluSolver();
+  KluSolver(const KluSolver&) = delete;
+  KluSolver& operator=(const KluSolver&) = delete;
+
+  /// Symbolic analysis of an n x n CSC pattern (arrays must outlive the solver).
+  void analyze(int n, const int* col_ptr, const int* row_index);
+  /// Numeric factorisation of values Ax; false when the matrix is singular.
+  bool factor(const double* values);
+  /// Solves A x = b in place.
+  bool solve(double* rhs);
+  /// Reciprocal condition estimate of the last factorisation (cheap).
+  double rcond();
+  int full_factorisations() const { return full_factorisations_; }
+  int refactorisations() const { return refactorisations_; }
+
+ private:
+  void free_numeric();
+  klu_common common_;
+  klu_symbolic* symbolic_ = nullptr;
+  klu_numeric* numeric_ = nullptr;
+  int n_ = 0;
+  const int* col_ptr_ = nullptr;
+  const int* row_index_ = nullptr;
+  int full_factorisations_ = 0;
+  int refactorisations_ = 0;
+};
+
+}  // namespace cablenet

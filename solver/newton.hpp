@@ -1,0 +1,56 @@
+#pragma once
+// Newton's method on the assembled system with KLU, and the scaled convergence test
+// of model.md 3.3: both the scaled update and the scaled residual below tolerance.
+#include <Eigen/Core>
+#include <string>
+
+#include "solver/assembler.hpp"
+#include "solver/klu_solver.hpp"
+
+namespace cablenet {
+
+struct NewtonSettings {
+  double tolerance = 1e-8;   ///< on max |dx_k|/scale_k and max |F_i|/scale_i
+  int max_iterations = 25;
+  int max_backtracks = 6;    ///< halvings of a step that increases the scaled residual
+};
+
+struct NewtonResult {
+  bool converged = false;
+  int iterations = 0;           ///< linear solves
+  double residual = 0.0;        ///< final scaled max residual
+  double update = 0.0;          ///< last scaled max update
+  int worst_row = -1;           ///< equation with the largest scaled residual
+  std::string failure;          ///< why it stopped, when it did not converge
+};
+
+/// Where Newton's time goes (for the benchmark), accumulated over all solves.
+struct NewtonTimers {
+  double assemble = 0.0;  ///< residual + Jacobian evaluation and scatter [s]
+  double factor = 0.0;    ///< KLU (re)factorisation [s]
+  double solve = 0.0;     ///< KLU triangular solves [s]
+};
+
+class NewtonSolver {
+ public:
+  NewtonSolver(Assembler& assembler, NewtonSettings settings);
+  /// Solves g(x) = 0 for the evaluation `time`, starting from x (updated in place).
+  NewtonResult solve(const TimeLevels& time, Eigen::VectorXd& x, const Eigen::VectorXd& x_old);
+  /// Scaled max residual at x (assembles without the Jacobian); worst row in *row.
+  double scaled_residual(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                         int* row = nullptr);
+  const NewtonSettings& settings() const { return settings_; }
+  NewtonSettings& settings() { return settings_; }
+  const KluSolver& klu() const { return klu_; }
+  const NewtonTimers& timers() const { return timers_; }
+
+ private:
+  double residual_norm(int* row) const;
+  Assembler* assembler_;
+  NewtonSettings settings_;
+  KluSolver klu_;
+  NewtonTimers timers_;
+  Eigen::VectorXd dx_, x_trial_, inv_eq_scale_, inv_unknown_scale_;
+};
+
+}  // namespace cablenet

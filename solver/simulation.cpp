@@ -1,0 +1,145 @@
+#include "solver/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/diagnostics.hpp"
+#include "core/network.hpp"
+#include "solver/steady_start.hpp"
+
+namespace cablenet {
+
+Simulation::Simulation(Model& model, SolverSettings settings)
+    : model_(&model), settings_(settings), assembler_(model), newton_(assembler_, settings.newton) {
+  const int n = assembler_.dofs().unknowns();
+  x_ = Eigen::VectorXd::Zero(n);
+  x_old_ = x_prev_ = x_guess_ = x_;
+}
+
+TimeLevels Simulation::transient(double t_old, double dt) const {
+  return TimeLevels{Mode::kTransient, t_old, t_old + dt, 1.0 / dt, settings_.alpha, 1.0 - settings_.alpha};
+}
+
+void Simulation::accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old) {
+  const EvalContext ctx = assembler_.context(time, x_, x_old);
+  for (auto& c : model_->cables) c->accept(ctx);
+  for (auto& n : model_->nodes) n->accept(ctx);
+}
+
+SteadyReport Simulation::solve_steady() {
+  SteadyReport report;
+  const double t0 = time_;
+  const SpanningForest forest = build_forest(*model_);
+  x_.setZero();
+  guess_steady_state(*model_, forest, assembler_.dofs(), t0, x_);
+  place_nodes(*model_, forest, view(), t0);
+  for (int l : forest.closing_links) {
+    const CableLink& link = model_->links[l];
+    link.cable->guess_between(link.start->port_position(link.start_port), link.end->port_position(link.end_port),
+                              x_.data(), assembler_.dofs().unknown_offsets());
+  }
+
+  const TimeLevels pure{Mode::kSteady, t0, t0, 0.0, 1.0, 0.0};
+  const double tol = settings_.newton.tolerance;
+  int row = -1;
+  if (settings_.steady.method == "newton") {
+    const NewtonResult r = newton_.solve(pure, x_, x_);
+    report.newton_iterations = r.iterations;
+    report.residual = r.residual;
+    if (!r.converged)
+      throw SolverError("steady state (plain Newton): " + r.failure + "; largest residual in " +
+                        describe_row(r.worst_row) +
+                        ". The steady Jacobian may be singular; try \"method\": \"pseudo_transient\".");
+  } else {
+    // Pseudo-transient continuation with switched evolution relaxation: the pseudo
+    // step grows as the steady residual falls (model.md 6).
+    double tau = settings_.steady.initial_pseudo_step;
+    double r_prev = newton_.scaled_residual(pure, x_, x_, &row);
+    report.residual = r_prev;
+    while (r_prev >= tol) {
+      if (report.pseudo_steps >= settings_.steady.max_pseudo_steps || tau < 1e-9) {
+        std::ostringstream m;
+        m << "steady state (pseudo-transient continuation) did not converge after " << report.pseudo_steps
+          << " pseudo-time steps (last pseudo step " << tau << " s); scaled residual " << r_prev
+          << ", largest in " << describe_row(row);
+        throw SolverError(m.str());
+      }
+      x_old_ = x_;
+      x_guess_ = x_;
+      const TimeLevels pseudo{Mode::kSteady, t0, t0, 1.0 / tau, 1.0, 0.0};
+      const NewtonResult r = newton_.solve(pseudo, x_guess_, x_old_);
+      ++report.pseudo_steps;
+      report.newton_iterations += r.iterations;
+      if (!r.converged) {
+        tau *= 0.25;
+        continue;
+      }
+      x_ = x_guess_;
+      const double res = newton_.scaled_residual(pure, x_, x_, &row);
+      tau = std::min(settings_.steady.max_pseudo_step, tau * std::clamp(r_prev / std::max(res, 1e-300), 0.5, 10.0));
+      r_prev = res;
+    }
+    report.residual = r_prev;
+  }
+  accept_all(pure, x_);
+  place_nodes(*model_, forest, view(), t0);
+  x_old_ = x_prev_ = x_;
+  have_prev_ = false;
+  return report;
+}
+
+bool Simulation::try_step(double dt, NewtonResult& result) {
+  const TimeLevels tl = transient(time_, dt);
+  if (settings_.extrapolate && have_prev_)
+    x_guess_ = x_ + (dt / last_dt_) * (x_ - x_prev_);
+  else
+    x_guess_ = x_;
+  result = newton_.solve(tl, x_guess_, x_);
+  if (!result.converged) return false;
+  x_prev_ = x_;
+  x_ = x_guess_;
+  accept_all(tl, x_prev_);
+  time_ = tl.t_new;
+  last_dt_ = dt;
+  have_prev_ = true;
+  ++stats_.steps;
+  stats_.newton_iterations += result.iterations;
+  stats_.max_iterations = std::max(stats_.max_iterations, result.iterations);
+  stats_.worst_residual = std::max(stats_.worst_residual, result.residual);
+  last_iterations_ = result.iterations;
+  last_residual_ = result.residual;
+  return true;
+}
+
+void Simulation::step(double dt) {
+  NewtonResult result;
+  if (try_step(dt, result)) return;
+  // Halve the step down to dt / 2^max_step_halvings, then resume at the requested dt.
+  std::vector<double> tried{dt};
+  const double t_start = time_;
+  const double t_target = time_ + dt;
+  double h = dt;
+  for (int k = 0; k < settings_.max_step_halvings; ++k) {
+    h *= 0.5;
+    tried.push_back(h);
+    ++stats_.retries;
+    bool ok = true;
+    while (time_ < t_target - 1e-9 * dt) {
+      if (!try_step(std::min(h, t_target - time_), result)) {
+        ok = false;
+        break;
+      }
+    }
+    if (ok) return;
+  }
+  std::ostringstream m;
+  m << "Newton did not converge at t = " << time_ << " s (step from " << t_start << " s to " << t_target
+    << " s): " << result.failure << "; largest residual in " << describe_row(result.worst_row)
+    << " (scaled " << result.residual << "). Tried dt =";
+  for (double d : tried) m << ' ' << d;
+  m << " s with up to " << settings_.newton.max_iterations << " Newton iterations each.";
+  throw SolverError(m.str());
+}
+
+}  // namespace cablenet

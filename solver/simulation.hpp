@@ -1,0 +1,87 @@
+#pragma once
+// The solver's front: a steady start (pseudo-transient continuation by default,
+// model.md 6) and one Newton solve per time step of the box scheme (model.md 3), with
+// step halving when Newton fails. Owns the state vectors; elements stay stateless
+// apart from the positions they integrate in accept().
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "core/model.hpp"
+#include "solver/assembler.hpp"
+#include "solver/newton.hpp"
+
+namespace cablenet {
+
+struct SteadySettings {
+  std::string method = "pseudo_transient";  ///< or "newton" (plain Newton; needs a regular Jacobian)
+  double initial_pseudo_step = 1.0;         ///< first pseudo-time step [s]; failures divide it by 4
+  double max_pseudo_step = 1e8;             ///< [s]
+  int max_pseudo_steps = 400;
+};
+
+struct SolverSettings {
+  double alpha = 0.5;                 ///< off-centring weight of the new level (0.5 = paper's box scheme)
+  NewtonSettings newton;
+  SteadySettings steady;
+  int max_step_halvings = 6;          ///< retries with dt/2, dt/4, ... before giving up
+  bool extrapolate = true;            ///< linear predictor from the last two levels
+};
+
+struct SteadyReport {
+  int pseudo_steps = 0;
+  int newton_iterations = 0;
+  double residual = 0.0;  ///< scaled max residual of the steady equations
+};
+
+struct SolverStats {
+  long steps = 0;
+  long newton_iterations = 0;
+  int max_iterations = 0;
+  long retries = 0;            ///< step halvings
+  double worst_residual = 0.0;
+};
+
+class Simulation {
+ public:
+  Simulation(Model& model, SolverSettings settings);
+  Model& model() { return *model_; }
+  const Assembler& assembler() const { return assembler_; }
+  const SolverSettings& settings() const { return settings_; }
+
+  /// Guesses the steady state from the network, solves it, places every node.
+  SteadyReport solve_steady();
+  /// Advances by dt (halving on failure; throws SolverError when it cannot).
+  void step(double dt);
+
+  double time() const { return time_; }
+  const Eigen::VectorXd& state() const { return x_; }
+  Eigen::VectorXd& state_mutable() { return x_; }
+  StateView view() const { return StateView(assembler_.dofs().unknown_offsets(), x_.data(), x_.data()); }
+  const SolverStats& stats() const { return stats_; }
+  int klu_full_factorisations() const { return newton_.klu().full_factorisations(); }
+  int klu_refactorisations() const { return newton_.klu().refactorisations(); }
+  const NewtonTimers& newton_timers() const { return newton_.timers(); }
+  int last_iterations() const { return last_iterations_; }
+  double last_residual() const { return last_residual_; }
+  /// Where the steady tow's reference velocity comes from, for the guess.
+  std::string describe_row(int row) const { return assembler_.dofs().describe_equation(model_->blocks, row); }
+
+ private:
+  bool try_step(double dt, NewtonResult& result);
+  void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old);
+  TimeLevels transient(double t_old, double dt) const;
+
+  Model* model_;
+  SolverSettings settings_;
+  Assembler assembler_;
+  NewtonSolver newton_;
+  Eigen::VectorXd x_, x_old_, x_prev_, x_guess_;
+  double time_ = 0.0, last_dt_ = 0.0;
+  bool have_prev_ = false;
+  SolverStats stats_;
+  int last_iterations_ = 0;
+  double last_residual_ = 0.0;
+};
+
+}  // namespace cablenet

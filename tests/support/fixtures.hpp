@@ -1,0 +1,67 @@
+#pragma once
+// Test fixtures: build models from JSON text and run them, through the same loader
+// and solver the command line uses.
+#include <Eigen/Core>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/registry.hpp"
+#include "solver/simulation.hpp"
+#include "topologies/loader/topology.hpp"
+
+namespace cablenet::testing {
+
+inline const ElementRegistry& builtin_registry() {
+  static const ElementRegistry registry = [] {
+    ElementRegistry r;
+    register_builtin_elements(r);
+    return r;
+  }();
+  return registry;
+}
+
+/// Path of a file in the source tree.
+inline std::string source_path(const std::string& relative) {
+  return std::string(CABLENET_SOURCE_DIR) + "/" + relative;
+}
+
+inline Json read_json_file(const std::string& relative) {
+  std::ifstream in(source_path(relative));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return Json::parse(buf.str());
+}
+
+/// Builds a topology from JSON (label names it in messages).
+inline Topology build(const Json& j, const std::string& label = "test.json") {
+  return load_topology_text(j.dump(), label, CABLENET_SOURCE_DIR, builtin_registry());
+}
+
+/// A topology and a simulation over it, steady state solved.
+struct Run {
+  Topology topology;
+  std::unique_ptr<Simulation> sim;
+  explicit Run(const Json& j, const std::string& label = "test.json") : topology(build(j, label)) {
+    sim = std::make_unique<Simulation>(*topology.model, topology.settings.solver);
+    sim->solve_steady();
+  }
+  NodeElement& node(const std::string& id) { return *topology.model->find_node(id); }
+  CableBase& cable(const std::string& id) { return *topology.model->find_cable(id); }
+  /// Tension at a cable end [N].
+  double tension(const std::string& cable_id, CableEnd end) {
+    return sim->view().cur(cable(cable_id).port(end).node)[kTension];
+  }
+  /// Mesh-node positions of a cable, reconstructed from its start node.
+  std::vector<Eigen::Vector3d> shape(const std::string& cable_id) {
+    const CableLink* link = nullptr;
+    for (const auto& l : topology.model->links)
+      if (l.cable->id() == cable_id) link = &l;
+    std::vector<Eigen::Vector3d> p;
+    std::vector<double> t;
+    link->cable->shape(sim->view(), link->start->port_position(link->start_port), p, t);
+    return p;
+  }
+};
+
+}  // namespace cablenet::testing

@@ -1,0 +1,158 @@
+// Validation: the steady state of the paper's two-part tow (paper-case.md, model.md 4, 6)
+// at 6.28 m/s against the independent RK4 reference ref::two_part_tow: depressor ball on a
+// 6 m cable, neutrally buoyant 20 m secondary to the vehicle's tow point, massless junction
+// (model.md 4.2), all hung on the 300 m primary. The topology is that of
+// topologies/two_part_tow.json with a constant-velocity ship, built inline.
+// Checks: the pseudo-transient steady solve (model.md 6) reaches the solver tolerance; the
+// vehicle and depressor depths and laybacks and the tensions at P0, DN and SN are within
+// 0.5% at the paper's 30/3/5 segments; and the errors fall at second order on x2 and x4 meshes.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "tests/support/fixtures.hpp"
+#include "tests/validation/reference/steady_tow.hpp"
+
+namespace {
+
+using cablenet::CableEnd;
+using cablenet::Json;
+
+constexpr double kRho = 1025.0, kG = 9.81, kV0 = 6.28;
+constexpr double kD = 0.02, kCt = 0.02, kCn = 2.0, kEA = 2.0e7;
+constexpr double kVehicleDiameter = 0.3, kVehicleCdx = 0.85;
+
+void note(const std::string& line) {
+  if (std::getenv("CABLENET_VALIDATION_VERBOSE")) std::printf("%s\n", line.c_str());
+}
+
+/// The shipped two-part tow with the ship at constant velocity -V0 i; segments x `refine`.
+Json two_part_json(int refine) {
+  const Json steel = {{"mass_per_length", 2.7}, {"diameter", kD}, {"tangential_drag", kCt},
+                      {"normal_drag", kCn}, {"axial_stiffness", kEA}};
+  const Json neutral = {{"neutrally_buoyant", true}, {"diameter", kD}, {"tangential_drag", kCt},
+                        {"normal_drag", kCn}, {"axial_stiffness", kEA}};
+  auto cable = [&](const char* id, const char* type, const char* from, const char* to, double length,
+                   int segments) {
+    return Json{{"id", id}, {"cable_type", type}, {"from", from}, {"to", to}, {"length", length},
+                {"segments", segments * refine}};
+  };
+  return Json{
+      {"name", "validation_two_part_tow"},
+      {"environment", {{"water_density", kRho}, {"gravity", kG}}},
+      {"cable_types", {{"steel_20mm", steel}, {"neutral_20mm", neutral}}},
+      {"nodes",
+       Json::array({{{"id", "ship"}, {"type", "ship"}, {"position", {0.0, 0.0, 0.0}},
+                     {"motion", {{"type", "constant_velocity"}, {"velocity", {-kV0, 0.0, 0.0}}}}},
+                    {{"id", "junction"}, {"type", "junction"}},
+                    {{"id", "depressor"}, {"type", "ball_depressor"}, {"diameter", 0.85},
+                     {"weight_in_water", 19620.0}, {"drag_coefficient", 0.5}, {"added_mass_coefficient", 0.5}},
+                    {{"id", "vehicle"}, {"type", "vehicle6dof"}, {"length", 2.0}, {"diameter", kVehicleDiameter},
+                     {"tow_point", {-1.0, 0.0, 0.0}}, {"crossflow_drag_coefficient", 1.2},
+                     {"axial_drag_coefficient", kVehicleCdx}}})},
+      {"cables", Json::array({cable("primary", "steel_20mm", "ship", "junction", 300.0, 30),
+                              cable("depressor_cable", "steel_20mm", "junction", "depressor", 6.0, 3),
+                              cable("secondary", "neutral_20mm", "junction", "vehicle", 20.0, 5)})},
+      {"simulation", {{"duration", 10.0}, {"dt", 0.3}, {"alpha", 0.51}}}};
+}
+
+/// The seven compared quantities, in the order of kNames.
+constexpr int kQuantities = 7;
+const char* const kNames[kQuantities] = {"vehicle depth", "vehicle layback", "ball depth", "ball layback",
+                                         "T_P0", "T_DN", "T_SN"};
+
+}  // namespace
+
+TEST_CASE("steady two-part tow matches the RK4 reference and converges at second order", "[validation]") {
+  constexpr double kResidualTolerance = 1e-8;  // the steady solve's scaled residual (brief, model.md 3.3)
+  constexpr double kPaperTolerance = 5e-3;     // 0.5% at 30/3/5 segments (brief)
+  // Second order in dS (model.md 3): each error must fall by 2^1.7 to 2^2.3 per halving.
+  constexpr double kMinOrder = 1.7, kMaxOrder = 2.3;
+  // T_DN (the ball's steady force) and T_SN (the vehicle's axial drag X_uu V0^2) are mesh
+  // independent (model.md 6): equal to the reference up to the solver tolerance (scaled
+  // residual 1e-8 on force scales of 1e3-2e4 N, i.e. ~1e-8 relative), and left out of the
+  // order check.
+  constexpr double kMeshIndependent = 1e-7;
+
+  const ref::RefEnv env{kRho, kG};
+  const double area = M_PI * kD * kD / 4.0;
+  const ref::RefCable primary{300.0, 2.7, kD, kCt, kCn, kEA};
+  const ref::RefCable depressor_cable{6.0, 2.7, kD, kCt, kCn, kEA};
+  const ref::RefCable secondary{20.0, kRho * area, kD, kCt, kCn, kEA};
+  const double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
+  const ref::RefTwoPartTow r = ref::two_part_tow(primary, depressor_cable, secondary, env, kV0,
+                                                 ref::sphere_ball(0.85, 19620.0, 0.5), x_uu, 20000);
+  const double expected[kQuantities] = {r.vehicle_depth, r.vehicle_layback, r.ball_depth, r.ball_layback,
+                                        r.T_P0,          r.T_DN,            r.T_SN};
+  {
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "two-part reference: vehicle tow point depth %.4f m layback %.4f m, ball depth %.4f m "
+                  "layback %.4f m, T_P0 %.2f N, T_DN %.2f N, T_SN %.2f N",
+                  expected[0], expected[1], expected[2], expected[3], expected[4], expected[5], expected[6]);
+    note(line);
+  }
+
+  std::vector<std::array<double, kQuantities>> errors;
+  for (int refine : {1, 2, 4}) {
+    cablenet::Topology topo = cablenet::testing::build(two_part_json(refine));
+    cablenet::Simulation sim(*topo.model, topo.settings.solver);
+    const cablenet::SteadyReport report = sim.solve_steady();
+    auto tension = [&](const char* cable, CableEnd end) {
+      return sim.view().cur(topo.model->find_cable(cable)->port(end).node)[cablenet::kTension];
+    };
+    const Eigen::Vector3d ship = topo.model->find_node("ship")->position();
+    const Eigen::Vector3d tow_point = topo.model->find_node("vehicle")->port_position(0);
+    const Eigen::Vector3d ball = topo.model->find_node("depressor")->position();
+    const double got[kQuantities] = {tow_point.z() - ship.z(),
+                                     tow_point.x() - ship.x(),
+                                     ball.z() - ship.z(),
+                                     ball.x() - ship.x(),
+                                     tension("primary", CableEnd::kStart),
+                                     tension("depressor_cable", CableEnd::kEnd),
+                                     tension("secondary", CableEnd::kEnd)};
+    std::array<double, kQuantities> e{};
+    char head[120];
+    std::snprintf(head, sizeof head, "  segments x%d: residual %.3e (%d pseudo steps, %d Newton iterations)",
+                  refine, report.residual, report.pseudo_steps, report.newton_iterations);
+    std::string line = head;
+    for (int q = 0; q < kQuantities; ++q) {
+      e[q] = got[q] / expected[q] - 1.0;
+      char buf[80];
+      std::snprintf(buf, sizeof buf, "; %s %.4e", kNames[q], e[q]);
+      line += buf;
+    }
+    note(line);
+    INFO(line);
+    CHECK(report.residual < kResidualTolerance);
+    // In-line tow: the vehicle tows straight and level, nothing leaves the x-z plane.
+    CHECK(std::fabs(tow_point.y() - ship.y()) < 1e-6);
+    CHECK(std::fabs(ball.y() - ship.y()) < 1e-6);
+    CHECK(std::fabs(e[5]) < kMeshIndependent);
+    CHECK(std::fabs(e[6]) < kMeshIndependent);
+    if (refine == 1)
+      for (int q = 0; q < kQuantities; ++q) {
+        INFO(kNames[q]);
+        CHECK(std::fabs(e[q]) < kPaperTolerance);
+      }
+    errors.push_back(e);
+  }
+  for (std::size_t k = 0; k + 1 < errors.size(); ++k) {
+    for (int q = 0; q < kQuantities; ++q) {
+      if (q == 5 || q == 6) continue;  // T_DN, T_SN: mesh independent
+      const double p = std::log2(std::fabs(errors[k][q]) / std::fabs(errors[k + 1][q]));
+      char line[120];
+      std::snprintf(line, sizeof line, "  order x%d->x%d %s: %.3f", 1 << k, 2 << k, kNames[q], p);
+      note(line);
+      INFO(line);
+      CHECK(p > kMinOrder);
+      CHECK(p < kMaxOrder);
+    }
+  }
+}

@@ -1,0 +1,238 @@
+#include "topologies/loader/builder.hpp"
+
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/network.hpp"
+
+namespace cablenet {
+
+namespace {
+
+Environment read_environment(Params& root) {
+  Params p = root.object("environment");
+  Environment env;
+  env.water_density = p.positive("water_density", 1025.0);
+  env.gravity = p.positive("gravity", 9.81);
+  p.finish();
+  return env;
+}
+
+std::map<std::string, CableType> read_cable_types(Params& root, double root_env_density) {
+  std::map<std::string, CableType> out;
+  const Json* types = root.raw("cable_types");
+  if (!types) {
+    root.diagnostics().add("/cable_types", "missing; expected an object of named cable types");
+    return out;
+  }
+  if (!types->is_object() || types->empty()) {
+    root.diagnostics().add("/cable_types", "expected a non-empty object of named cable types");
+    return out;
+  }
+  for (auto it = types->begin(); it != types->end(); ++it) {
+    Params p(it.value(), "/cable_types/" + pointer_escape(it.key()), root.diagnostics());
+    CableType t;
+    t.name = it.key();
+    t.diameter = p.positive("diameter");
+    // A neutrally buoyant cable (the paper's secondary) has m = rho A exactly, w = 0.
+    if (p.boolean("neutrally_buoyant", false)) {
+      if (p.has("mass_per_length"))
+        p.diagnostics().add(p.pointer("mass_per_length"), "give either mass_per_length or neutrally_buoyant, not both");
+      t.mass_per_length = root_env_density * 3.14159265358979323846 * 0.25 * t.diameter * t.diameter;
+    } else {
+      t.mass_per_length = p.positive("mass_per_length");
+    }
+    t.tangential_drag = p.non_negative("tangential_drag");
+    t.normal_drag = p.non_negative("normal_drag");
+    t.axial_stiffness = p.positive("axial_stiffness");
+    p.finish();
+    out[t.name] = t;
+  }
+  return out;
+}
+
+const Json* read_array(Params& root, const std::string& key) {
+  const Json* a = root.raw(key);
+  if (!a) {
+    root.diagnostics().add("/" + key, "missing; expected a non-empty array");
+    return nullptr;
+  }
+  if (!a->is_array() || a->empty()) {
+    root.diagnostics().add("/" + key, "expected a non-empty array");
+    return nullptr;
+  }
+  return a;
+}
+
+std::string quoted_list(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "\"" : ", \"") + x + "\"";
+  return s;
+}
+
+}  // namespace
+
+std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry, const std::string& base_dir) {
+  Diagnostics& diag = root.diagnostics();
+  auto model = std::make_unique<Model>();
+  model->env = read_environment(root);
+  const std::map<std::string, CableType> cable_types = read_cable_types(root, model->env.water_density);
+  BuildContext ctx{&model->env, &cable_types, base_dir};
+  std::map<std::string, std::string> ids;  // id -> pointer of its definition
+
+  auto claim_id = [&](Params& p, const std::string& what) -> std::string {
+    std::string id = p.string("id");
+    if (p.has("id") && id.empty()) diag.add(p.pointer("id"), "expected a non-empty string");
+    if (id.empty()) return id;
+    auto [it, fresh] = ids.emplace(id, p.pointer());
+    if (!fresh) diag.add(p.pointer("id"), "duplicate id \"" + id + "\" (" + what + "); first defined at " + it->second);
+    return id;
+  };
+
+  // Nodes.
+  std::map<std::string, NodeElement*> nodes_by_id;
+  std::map<std::string, std::string> node_pointer;
+  if (const Json* nodes = read_array(root, "nodes")) {
+    for (std::size_t i = 0; i < nodes->size(); ++i) {
+      Params p((*nodes)[i], "/nodes/" + std::to_string(i), diag);
+      const std::string id = claim_id(p, "node");
+      const std::string type = p.string("type");
+      if (!p.has("type")) continue;
+      const NodeFactory* f = registry.node(type);
+      if (!f) {
+        std::string hint = did_you_mean(type, registry.node_types());
+        diag.add(p.pointer("type"), "unknown node type \"" + type + "\"" +
+                                        (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                                        "; known types: " + quoted_list(registry.node_types()));
+        continue;
+      }
+      std::unique_ptr<NodeElement> node = (*f)(id, p, ctx);
+      if (!node) continue;
+      if (!id.empty() && !nodes_by_id.count(id)) {
+        nodes_by_id[id] = node.get();
+        node_pointer[id] = p.pointer();
+      }
+      model->nodes.push_back(std::move(node));
+    }
+  }
+
+  // Cables and the links they make.
+  if (const Json* cables = read_array(root, "cables")) {
+    for (std::size_t i = 0; i < cables->size(); ++i) {
+      Params p((*cables)[i], "/cables/" + std::to_string(i), diag);
+      const std::string id = claim_id(p, "cable");
+      const std::string from = p.string("from"), to = p.string("to");
+      const std::string element = p.string("element", "cable");
+      NodeElement* a = nullptr;
+      NodeElement* b = nullptr;
+      for (auto [key, name, slot] : {std::tuple{"from", from, &a}, std::tuple{"to", to, &b}}) {
+        if (!p.has(key)) continue;
+        auto it = nodes_by_id.find(name);
+        if (it != nodes_by_id.end()) {
+          *slot = it->second;
+          continue;
+        }
+        std::vector<std::string> known;
+        for (const auto& [k, v] : nodes_by_id) known.push_back(k);
+        std::string hint = did_you_mean(name, known);
+        diag.add(p.pointer(key), "no node with id \"" + name + "\"" +
+                                     (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                                     (known.empty() ? "" : "; nodes: " + quoted_list(known)));
+      }
+      if (a && a == b) diag.add(p.pointer("to"), "a cable must join two different nodes; both ends are \"" + from + "\"");
+      const CableFactory* f = registry.cable(element);
+      if (!f) {
+        diag.add(p.pointer("element"), "unknown cable element \"" + element + "\"; known: " +
+                                           quoted_list(registry.cable_types()));
+        continue;
+      }
+      std::unique_ptr<CableBase> cable = (*f)(id, p, ctx);
+      if (!cable) continue;
+      if (a && b && a != b) model->links.push_back({cable.get(), a, -1, b, -1});
+      model->cables.push_back(std::move(cable));
+    }
+  }
+  if (!diag.ok()) return nullptr;
+
+  // Ports per node: counts, then binding with each node's parent link first so that
+  // port 0 is never a closure port (the forest's tree edges come first).
+  // Cables first: their end nodes' blocks must exist before ports hand them out.
+  for (auto& c : model->cables) c->declare(model->blocks);
+  const SpanningForest forest = build_forest(*model);
+  std::vector<std::vector<int>> links_of(model->nodes.size());
+  for (std::size_t i = 0; i < model->nodes.size(); ++i) {
+    if (forest.parent_link[i] >= 0) links_of[i].push_back(forest.parent_link[i]);
+  }
+  for (std::size_t l = 0; l < model->links.size(); ++l)
+    for (NodeElement* n : {model->links[l].start, model->links[l].end}) {
+      const int i = node_index(*model, n);
+      if (forest.parent_link[i] != static_cast<int>(l)) links_of[i].push_back(static_cast<int>(l));
+    }
+  for (std::size_t i = 0; i < model->nodes.size(); ++i) {
+    NodeElement* n = model->nodes[i].get();
+    const int k = static_cast<int>(links_of[i].size());
+    if (k < n->min_ports() || k > n->max_ports()) {
+      std::ostringstream m;
+      m << "node \"" << n->id() << "\" of type \"" << n->type() << "\" has " << k << " cable end"
+        << (k == 1 ? "" : "s") << " attached; it takes ";
+      if (n->min_ports() == n->max_ports()) m << "exactly " << n->min_ports();
+      else m << n->min_ports() << " to " << n->max_ports();
+      diag.add(node_pointer[n->id()], m.str());
+    }
+    for (int l : links_of[i]) {
+      CableLink& link = model->links[l];
+      const bool at_start = link.start == n;
+      (at_start ? link.start_port : link.end_port) = static_cast<int>(n->ports().size());
+      n->attach(link.cable->port(at_start ? CableEnd::kStart : CableEnd::kEnd));
+    }
+  }
+  for (const auto& comp : forest.unreached_components) {
+    std::string names;
+    for (int i : comp) names += (names.empty() ? "\"" : ", \"") + model->nodes[i]->id() + "\"";
+    diag.add(node_pointer[model->nodes[comp.front()]->id()],
+             "nodes " + names + " are not connected to any ship or anchor; every part of the network needs a "
+             "prescribed-motion node");
+  }
+  if (!diag.ok()) return nullptr;
+
+  // Each cable that closes a loop replaces the velocity condition at its end node by
+  // the geometric closure of the loop in the steady problem.
+  for (int l : forest.closing_links) {
+    const CableLink& link = model->links[l];
+    const int a = node_index(*model, link.start), b = node_index(*model, link.end);
+    auto closure = std::make_unique<ClosurePath>();
+    closure->legs.push_back({link.cable, 1.0});
+    for (const auto& leg : path_from_root(*model, forest, a)) closure->legs.push_back(leg);
+    for (const auto& leg : path_from_root(*model, forest, b)) closure->legs.push_back({leg.cable, -leg.sign});
+    closure->target = model->nodes[forest.root[b]]->prescribed_position(0.0) -
+                      model->nodes[forest.root[a]]->prescribed_position(0.0);
+    model->nodes[b]->ports_mutable()[link.end_port].closure = closure.get();
+    model->closures.push_back(std::move(closure));
+  }
+
+  for (auto& n : model->nodes) n->declare(model->blocks);
+
+  // Exactly as many equations as unknowns (model.md 4.5).
+  std::map<const Element*, std::pair<int, int>> counts;
+  int unknowns = 0, equations = 0;
+  for (const auto& u : model->blocks.unknowns()) {
+    counts[u.owner].first += u.size();
+    unknowns += u.size();
+  }
+  for (const auto& e : model->blocks.equations()) {
+    counts[e.owner].second += e.size();
+    equations += e.size();
+  }
+  if (unknowns != equations) {
+    std::ostringstream m;
+    m << "the system has " << unknowns << " unknowns but " << equations << " equations:";
+    for (const Element* e : model->elements())
+      m << " " << e->type() << " '" << e->id() << "' " << counts[e].first << "/" << counts[e].second << ";";
+    diag.add("", m.str() + " (unknowns/equations per element)");
+    return nullptr;
+  }
+  return model;
+}
+
+}  // namespace cablenet

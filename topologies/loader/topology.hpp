@@ -1,0 +1,48 @@
+#pragma once
+// Loading a topology file: parse, validate everything (collecting every problem),
+// build the elements through the registry, wire ports, set up steady closures, and
+// check that equations and unknowns balance. Format: docs/topology-format.md.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model.hpp"
+#include "core/params.hpp"
+#include "core/registry.hpp"
+#include "solver/simulation.hpp"
+
+namespace cablenet {
+
+struct OutputSettings {
+  std::string directory;              ///< results folder
+  double shape_interval = 10.0;       ///< [s] between cable-shape snapshots (0: start and end only)
+  std::vector<double> shape_times;    ///< extra snapshot times [s]
+  int history_every = 1;              ///< write every n-th step to the CSV histories
+};
+
+struct RunSettings {
+  double duration = 600.0;  ///< [s]
+  double dt = 0.3;          ///< [s]
+  SolverSettings solver;
+  OutputSettings output;
+};
+
+struct Topology {
+  std::string file;          ///< path as given
+  std::string name;
+  Json source;               ///< the parsed file
+  std::string source_text;   ///< its bytes (for the input hash)
+  std::unique_ptr<Model> model;
+  RunSettings settings;
+};
+
+/// Loads and builds; throws InputError listing every problem (file, JSON pointer, expectation).
+Topology load_topology(const std::string& path, const ElementRegistry& registry);
+/// Same, from text already in memory (`label` names it in messages).
+Topology load_topology_text(const std::string& text, const std::string& label, const std::string& base_dir,
+                            const ElementRegistry& registry);
+
+/// "line L, column C" of a byte offset in text.
+std::string line_and_column(const std::string& text, std::size_t byte);
+
+}  // namespace cablenet
