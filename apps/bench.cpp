@@ -72,7 +72,8 @@ int command_bench(const std::vector<std::string>& args) {
   ElementRegistry registry;
   register_builtin_elements(registry);
 
-  std::printf("# cablenet bench: %s, %ld steps at dt = %g s after the steady start\n", file.c_str(), steps, dt);
+  std::printf("# cablenet bench: %s, %ld steps at dt = %g s after the steady start\n", file.c_str(), steps,
+              dt);
   std::printf("# Newton tolerance and solver: the file's defaults (exact Newton, KLU refactor)\n");
   std::printf("%9s %9s %10s %8s %12s %12s %12s %12s %12s\n", "segments", "unknowns", "nonzeros", "it/step",
               "us/iter", "us/step", "asm us/it", "fact us/it", "solve us/it");
@@ -82,7 +83,8 @@ int command_bench(const std::vector<std::string>& args) {
     j["cables"][0]["segments"] = n;
     j["cables"][0].erase("segment_lengths");
     j["output"] = Json::object();
-    Topology topo = load_topology_text(j.dump(), file, std::string(CABLENET_SOURCE_DIR) + "/examples", registry);
+    Topology topo =
+        load_topology_text(j.dump(), file, std::string(CABLENET_SOURCE_DIR) + "/examples", registry);
     Simulation sim(*topo.model, topo.settings.solver);
     sim.solve_steady();
     const NewtonTimers before = sim.newton_timers();
@@ -93,10 +95,10 @@ int command_bench(const std::vector<std::string>& args) {
     const double iters = static_cast<double>(sim.stats().newton_iterations - it0);
     const NewtonTimers& t = sim.newton_timers();
     const double us = 1e6;
-    std::printf("%9ld %9d %10d %8.2f %12.1f %12.1f %12.1f %12.1f %12.1f\n", n, sim.assembler().dofs().unknowns(),
-                sim.assembler().pattern().nonzeros(), iters / steps, us * wall / iters, us * wall / steps,
-                us * (t.assemble - before.assemble) / iters, us * (t.factor - before.factor) / iters,
-                us * (t.solve - before.solve) / iters);
+    std::printf("%9ld %9d %10d %8.2f %12.1f %12.1f %12.1f %12.1f %12.1f\n", n,
+                sim.assembler().dofs().unknowns(), sim.assembler().pattern().nonzeros(), iters / steps,
+                us * wall / iters, us * wall / steps, us * (t.assemble - before.assemble) / iters,
+                us * (t.factor - before.factor) / iters, us * (t.solve - before.solve) / iters);
     log_n.push_back(std::log(sim.assembler().dofs().unknowns()));
     log_cost.push_back(std::log(wall / steps));
   }

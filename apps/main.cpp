@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cablenet: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 1;
   } catch (const cablenet::UsageError& e) {
-    std::fprintf(stderr, "cablenet %s: %s\n(see 'cablenet %s --help')\n", command.c_str(), e.what(), command.c_str());
+    std::fprintf(stderr, "cablenet %s: %s\n(see 'cablenet %s --help')\n", command.c_str(), e.what(),
+                 command.c_str());
     return 1;
   } catch (const cablenet::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

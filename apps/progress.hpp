@@ -10,8 +10,12 @@ namespace cablenet {
 class Progress {
  public:
   Progress(bool quiet, bool terminal, double t_begin, double t_end)
-      : quiet_(quiet), terminal_(terminal), t_begin_(t_begin), t_end_(t_end),
-        start_(std::chrono::steady_clock::now()), last_(start_) {}
+      : quiet_(quiet),
+        terminal_(terminal),
+        t_begin_(t_begin),
+        t_end_(t_end),
+        start_(std::chrono::steady_clock::now()),
+        last_(start_) {}
 
   void update(double t) {
     if (quiet_) return;
@@ -44,8 +48,8 @@ class Progress {
     bar += std::string(width - filled, '.');
     const double rate = (t - t_begin_) / std::max(wall, 1e-9);
     const double eta = rate > 0 ? (t_end_ - t) / rate : 0.0;
-    std::fprintf(stderr, "%s[%s] t = %.1f / %.1f s  %.0fx real time  ETA %.0f s   ", prefix, bar.c_str(), t, t_end_,
-                 rate, eta);
+    std::fprintf(stderr, "%s[%s] t = %.1f / %.1f s  %.0fx real time  ETA %.0f s   ", prefix, bar.c_str(), t,
+                 t_end_, rate, eta);
     std::fflush(stderr);
   }
   static constexpr double kDelaySeconds = 2.0;

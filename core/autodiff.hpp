@@ -63,8 +63,7 @@ void add_autodiff(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
 }
 
 /// Adds a residual that reads no unknowns (a pure function of time or of the old level).
-inline void add_constant(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
-                         const double* values) {
+inline void add_constant(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, const double* values) {
   double* res = sink.residual(eq);
   for (int i = 0, n = ctx.size(eq); i < n; ++i) res[i] += values[i];
 }

@@ -5,8 +5,7 @@
 namespace cablenet {
 
 UnknownBlock BlockRegistry::add_unknowns(const Element& owner, std::string name,
-                                         std::vector<std::string> components,
-                                         std::vector<double> scales) {
+                                         std::vector<std::string> components, std::vector<double> scales) {
   if (components.size() != scales.size())
     throw std::logic_error("add_unknowns: one scale per component is required (" + name + ")");
   unknowns_.push_back({&owner, std::move(name), std::move(components), std::move(scales)});

@@ -25,18 +25,18 @@ struct EquationBlock {
 
 struct UnknownBlockInfo {
   const Element* owner = nullptr;
-  std::string name;                        ///< e.g. "node 12"
-  std::vector<std::string> components;     ///< e.g. {"T", "vt", ...}
-  std::vector<double> scales;              ///< natural magnitude of each unknown
+  std::string name;                     ///< e.g. "node 12"
+  std::vector<std::string> components;  ///< e.g. {"T", "vt", ...}
+  std::vector<double> scales;           ///< natural magnitude of each unknown
   int size() const { return static_cast<int>(components.size()); }
 };
 
 struct EquationBlockInfo {
   const Element* owner = nullptr;
-  std::string name;                        ///< e.g. "segment 12"
-  std::vector<std::string> rows;           ///< e.g. {"tangential momentum", ...}
-  std::vector<double> scales;              ///< natural magnitude of each residual row
-  std::vector<UnknownBlock> reads;         ///< every unknown block any row may depend on
+  std::string name;                 ///< e.g. "segment 12"
+  std::vector<std::string> rows;    ///< e.g. {"tangential momentum", ...}
+  std::vector<double> scales;       ///< natural magnitude of each residual row
+  std::vector<UnknownBlock> reads;  ///< every unknown block any row may depend on
   int size() const { return static_cast<int>(rows.size()); }
 };
 
@@ -44,8 +44,8 @@ struct EquationBlockInfo {
 /// global order; the solver's DofMap turns it into offsets.
 class BlockRegistry {
  public:
-  UnknownBlock add_unknowns(const Element& owner, std::string name,
-                            std::vector<std::string> components, std::vector<double> scales);
+  UnknownBlock add_unknowns(const Element& owner, std::string name, std::vector<std::string> components,
+                            std::vector<double> scales);
   EquationBlock add_equations(const Element& owner, std::string name, std::vector<std::string> rows,
                               std::vector<double> scales, std::vector<UnknownBlock> reads);
 

@@ -10,8 +10,8 @@ namespace cablenet {
 
 template <int W>
 struct Dual {
-  double v = 0.0;                ///< value
-  std::array<double, W> d{};     ///< derivatives with respect to the seeded inputs
+  double v = 0.0;             ///< value
+  std::array<double, W> d{};  ///< derivatives with respect to the seeded inputs
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: implicit from constants is the point
@@ -25,7 +25,9 @@ struct Dual {
 /// The value part of a scalar, whichever scalar it is.
 inline double value_of(double x) { return x; }
 template <int W>
-double value_of(const Dual<W>& x) { return x.v; }
+double value_of(const Dual<W>& x) {
+  return x.v;
+}
 
 template <int W>
 Dual<W> operator-(const Dual<W>& a) {
@@ -70,7 +72,9 @@ Dual<W> operator+(const Dual<W>& a, double b) {
   return r;
 }
 template <int W>
-Dual<W> operator+(double a, const Dual<W>& b) { return b + a; }
+Dual<W> operator+(double a, const Dual<W>& b) {
+  return b + a;
+}
 template <int W>
 Dual<W> operator-(const Dual<W>& a, double b) {
   Dual<W> r = a;
@@ -91,31 +95,57 @@ Dual<W> operator*(const Dual<W>& a, double b) {
   return r;
 }
 template <int W>
-Dual<W> operator*(double a, const Dual<W>& b) { return b * a; }
+Dual<W> operator*(double a, const Dual<W>& b) {
+  return b * a;
+}
 template <int W>
-Dual<W> operator/(const Dual<W>& a, double b) { return a * (1.0 / b); }
+Dual<W> operator/(const Dual<W>& a, double b) {
+  return a * (1.0 / b);
+}
 template <int W>
-Dual<W> operator/(double a, const Dual<W>& b) { return Dual<W>(a) / b; }
+Dual<W> operator/(double a, const Dual<W>& b) {
+  return Dual<W>(a) / b;
+}
 
 template <int W>
-Dual<W>& operator+=(Dual<W>& a, const Dual<W>& b) { return a = a + b; }
+Dual<W>& operator+=(Dual<W>& a, const Dual<W>& b) {
+  return a = a + b;
+}
 template <int W>
-Dual<W>& operator-=(Dual<W>& a, const Dual<W>& b) { return a = a - b; }
+Dual<W>& operator-=(Dual<W>& a, const Dual<W>& b) {
+  return a = a - b;
+}
 template <int W>
-Dual<W>& operator*=(Dual<W>& a, const Dual<W>& b) { return a = a * b; }
+Dual<W>& operator*=(Dual<W>& a, const Dual<W>& b) {
+  return a = a * b;
+}
 template <int W>
-Dual<W>& operator+=(Dual<W>& a, double b) { a.v += b; return a; }
+Dual<W>& operator+=(Dual<W>& a, double b) {
+  a.v += b;
+  return a;
+}
 template <int W>
-Dual<W>& operator-=(Dual<W>& a, double b) { a.v -= b; return a; }
+Dual<W>& operator-=(Dual<W>& a, double b) {
+  a.v -= b;
+  return a;
+}
 template <int W>
-Dual<W>& operator*=(Dual<W>& a, double b) { return a = a * b; }
+Dual<W>& operator*=(Dual<W>& a, double b) {
+  return a = a * b;
+}
 
 template <int W>
-bool operator<(const Dual<W>& a, const Dual<W>& b) { return a.v < b.v; }
+bool operator<(const Dual<W>& a, const Dual<W>& b) {
+  return a.v < b.v;
+}
 template <int W>
-bool operator<(const Dual<W>& a, double b) { return a.v < b; }
+bool operator<(const Dual<W>& a, double b) {
+  return a.v < b;
+}
 template <int W>
-bool operator>(const Dual<W>& a, double b) { return a.v > b; }
+bool operator>(const Dual<W>& a, double b) {
+  return a.v > b;
+}
 
 namespace detail {
 // Applies the chain rule for a unary function with value f and derivative df at a.v.
@@ -129,9 +159,13 @@ Dual<W> chain(const Dual<W>& a, double f, double df) {
 }  // namespace detail
 
 template <int W>
-Dual<W> sin(const Dual<W>& a) { return detail::chain(a, std::sin(a.v), std::cos(a.v)); }
+Dual<W> sin(const Dual<W>& a) {
+  return detail::chain(a, std::sin(a.v), std::cos(a.v));
+}
 template <int W>
-Dual<W> cos(const Dual<W>& a) { return detail::chain(a, std::cos(a.v), -std::sin(a.v)); }
+Dual<W> cos(const Dual<W>& a) {
+  return detail::chain(a, std::cos(a.v), -std::sin(a.v));
+}
 template <int W>
 Dual<W> tan(const Dual<W>& a) {
   const double t = std::tan(a.v);
@@ -143,7 +177,9 @@ Dual<W> exp(const Dual<W>& a) {
   return detail::chain(a, e, e);
 }
 template <int W>
-Dual<W> log(const Dual<W>& a) { return detail::chain(a, std::log(a.v), 1.0 / a.v); }
+Dual<W> log(const Dual<W>& a) {
+  return detail::chain(a, std::log(a.v), 1.0 / a.v);
+}
 /// sqrt of a strictly positive argument. For quantities that can be zero use
 /// smooth_norm / signed_square below (model.md section 3.2).
 template <int W>
@@ -152,7 +188,9 @@ Dual<W> sqrt(const Dual<W>& a) {
   return detail::chain(a, s, 0.5 / s);
 }
 template <int W>
-Dual<W> abs(const Dual<W>& a) { return a.v < 0.0 ? -a : a; }
+Dual<W> abs(const Dual<W>& a) {
+  return a.v < 0.0 ? -a : a;
+}
 template <int W>
 Dual<W> atan2(const Dual<W>& y, const Dual<W>& x) {
   const double r2 = x.v * x.v + y.v * y.v;

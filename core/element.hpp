@@ -50,9 +50,9 @@ struct ClosurePath;
 struct CablePort {
   const CableBase* cable = nullptr;
   CableEnd end = CableEnd::kStart;
-  UnknownBlock node;                              ///< the 6 unknowns of the end node
+  UnknownBlock node;                                    ///< the 6 unknowns of the end node
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  ///< [C]: the cable's angle frame
-  const ClosurePath* closure = nullptr;           ///< steady closure replacing this end's velocity condition
+  const ClosurePath* closure = nullptr;  ///< steady closure replacing this end's velocity condition
   /// The cable pulls on what is at its start with +T t, at its end with -T t (model.md 4).
   double pull_sign() const { return end == CableEnd::kStart ? 1.0 : -1.0; }
 };
@@ -81,8 +81,7 @@ class CableBase : public Element {
   /// Unstretched length of every segment [m], start to end.
   virtual const std::vector<double>& segment_lengths() const = 0;
   /// Adds sign * (R_end - R_start) (trapezoidal shape, model.md 2.4) to rows 0..2 of eq.
-  virtual void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
-                         double sign) const = 0;
+  virtual void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double sign) const = 0;
   /// Positions [m] and tensions [N] of every mesh node, from the start position.
   virtual void shape(const StateView& state, const Eigen::Vector3d& start,
                      std::vector<Eigen::Vector3d>& positions, std::vector<double>& tensions) const = 0;
@@ -90,9 +89,8 @@ class CableBase : public Element {
   /// where the attached body needs the cable to pull on it with `pull` [N, inertial],
   /// for a rigid tow at velocity U. Writes every node's 6 unknowns and returns the pull
   /// the cable then exerts on what is attached at its other end.
-  virtual Eigen::Vector3d guess_from(CableEnd from, const Eigen::Vector3d& pull,
-                                     const Eigen::Vector3d& U, double* x,
-                                     const std::vector<int>& offsets) const = 0;
+  virtual Eigen::Vector3d guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
+                                     double* x, const std::vector<int>& offsets) const = 0;
   /// Guess for a cable hanging between two known points at rest (a catenary).
   virtual void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                              const std::vector<int>& offsets) const = 0;
@@ -123,7 +121,8 @@ class NodeElement : public Element {
     return Eigen::Vector3d::Zero();
   }
   /// Writes the guess of the node's own unknowns (if any) for a rigid tow at velocity U.
-  virtual void guess(const Eigen::Vector3d& /*U*/, double* /*x*/, const std::vector<int>& /*offsets*/) const {}
+  virtual void guess(const Eigen::Vector3d& /*U*/, double* /*x*/, const std::vector<int>& /*offsets*/) const {
+  }
 
   /// Position of the point where port `i` attaches [m].
   virtual Eigen::Vector3d port_position(int /*i*/) const { return position_; }

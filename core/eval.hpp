@@ -20,11 +20,11 @@ enum class Mode {
 /// A steady evaluation has w_new = 1, w_old = 0 and inv_dt = 1/pseudo-step (0: pure steady).
 struct TimeLevels {
   Mode mode = Mode::kTransient;
-  double t_old = 0.0;  ///< [s]
-  double t_new = 0.0;  ///< [s]
-  double inv_dt = 0.0; ///< 1/dt [1/s]
-  double w_new = 0.5;  ///< weight of the new level (alpha)
-  double w_old = 0.5;  ///< weight of the old level (1 - alpha)
+  double t_old = 0.0;   ///< [s]
+  double t_new = 0.0;   ///< [s]
+  double inv_dt = 0.0;  ///< 1/dt [1/s]
+  double w_new = 0.5;   ///< weight of the new level (alpha)
+  double w_old = 0.5;   ///< weight of the old level (1 - alpha)
   double dt() const { return inv_dt > 0.0 ? 1.0 / inv_dt : 0.0; }
   bool steady() const { return mode == Mode::kSteady; }
 };

@@ -33,8 +33,7 @@ template <class S>
 V3<S> inertial_to_body(const S& phi, const S& theta, const S& psi, const V3<S>& a) {
   using std::cos;
   using std::sin;
-  const S cph = cos(phi), sph = sin(phi), cth = cos(theta), sth = sin(theta), cps = cos(psi),
-          sps = sin(psi);
+  const S cph = cos(phi), sph = sin(phi), cth = cos(theta), sth = sin(theta), cps = cos(psi), sps = sin(psi);
   return {cth * cps * a.x + cth * sps * a.y - sth * a.z,
           (sph * sth * cps - sps * cph) * a.x + (cph * cps + sph * sth * sps) * a.y + sph * cth * a.z,
           (sph * sps + cph * cps * sth) * a.x + (cph * sth * sps - sph * cps) * a.y + cph * cth * a.z};
@@ -45,8 +44,7 @@ template <class S>
 V3<S> body_to_inertial(const S& phi, const S& theta, const S& psi, const V3<S>& a) {
   using std::cos;
   using std::sin;
-  const S cph = cos(phi), sph = sin(phi), cth = cos(theta), sth = sin(theta), cps = cos(psi),
-          sps = sin(psi);
+  const S cph = cos(phi), sph = sin(phi), cth = cos(theta), sth = sin(theta), cps = cos(psi), sps = sin(psi);
   return {cth * cps * a.x + (sph * sth * cps - sps * cph) * a.y + (sph * sps + cph * cps * sth) * a.z,
           cth * sps * a.x + (cph * cps + sph * sth * sps) * a.y + (cph * sth * sps - sph * cps) * a.z,
           -sth * a.x + sph * cth * a.y + cph * cth * a.z};

@@ -26,7 +26,7 @@ class Model {
   std::vector<std::unique_ptr<CableBase>> cables;
   std::vector<std::unique_ptr<NodeElement>> nodes;
   std::vector<std::unique_ptr<ClosurePath>> closures;  ///< steady closure conditions (owned)
-  std::vector<CableLink> links;  ///< one per cable, same order as `cables`
+  std::vector<CableLink> links;                        ///< one per cable, same order as `cables`
   BlockRegistry blocks;
 
   /// Every element, in evaluation order (cables, then nodes).

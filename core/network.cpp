@@ -35,7 +35,8 @@ SpanningForest build_forest(const Model& model) {
     for (int l : adjacent[a]) {
       if (in_tree[l]) continue;
       const CableLink& link = model.links[l];
-      const int b = node_index(model, link.start) == a ? node_index(model, link.end) : node_index(model, link.start);
+      const int b =
+          node_index(model, link.start) == a ? node_index(model, link.end) : node_index(model, link.start);
       if (f.root[b] >= 0) continue;
       in_tree[l] = true;
       f.parent_link[b] = l;

@@ -10,9 +10,12 @@ const Json Params::kEmpty = Json::object();
 std::string pointer_escape(const std::string& key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -89,7 +92,8 @@ long Params::integer(const std::string& key, std::optional<long> def, long min, 
   const Json* v = lookup(key, !def, range.str().c_str());
   long out = def.value_or(min);
   if (!v) return out;
-  if (!v->is_number_integer() && !(v->is_number_float() && std::floor(v->get<double>()) == v->get<double>())) {
+  if (!v->is_number_integer() &&
+      !(v->is_number_float() && std::floor(v->get<double>()) == v->get<double>())) {
     diag_->add(pointer(key), "expected " + range.str() + ", got " + v->dump());
     return out;
   }
@@ -191,7 +195,8 @@ void Params::finish() {
     if (used_.count(key) || key == "$schema" || key == "description" || key == "comment") continue;
     std::string hint = did_you_mean(key, known);
     std::string msg = "unknown key \"" + key + "\"";
-    if (!hint.empty()) msg += " (did you mean \"" + hint + "\"?)";
+    if (!hint.empty())
+      msg += " (did you mean \"" + hint + "\"?)";
     else if (!known.empty()) {
       msg += "; known keys:";
       for (const auto& k : known) msg += " " + k;

@@ -40,8 +40,6 @@ std::vector<std::string> ElementRegistry::cable_types() const {
   return out;
 }
 
-const std::string& ElementRegistry::summary(const std::string& type) const {
-  return summaries_.at(type);
-}
+const std::string& ElementRegistry::summary(const std::string& type) const { return summaries_.at(type); }
 
 }  // namespace cablenet

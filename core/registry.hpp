@@ -16,11 +16,11 @@ namespace cablenet {
 /// Physical properties shared by cables of one named type (topology "cable_types").
 struct CableType {
   std::string name;
-  double mass_per_length = 0.0;   ///< m [kg/m] per unit unstretched length
-  double diameter = 0.0;          ///< d [m]
-  double tangential_drag = 0.0;   ///< Ct (multiplies pi d, model.md 2.2)
-  double normal_drag = 0.0;       ///< Cn
-  double axial_stiffness = 0.0;   ///< EA [N]; e = 1/EA
+  double mass_per_length = 0.0;  ///< m [kg/m] per unit unstretched length
+  double diameter = 0.0;         ///< d [m]
+  double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md 2.2)
+  double normal_drag = 0.0;      ///< Cn
+  double axial_stiffness = 0.0;  ///< EA [N]; e = 1/EA
 };
 
 /// What a factory may use besides its own JSON object.

@@ -47,15 +47,13 @@ auto cross(const V3<A>& a, const V3<B>& b) -> V3<decltype(a.x * b.x)> {
 /// A 3x3 rotation applied to a V3: out = R v (R plain double).
 template <class S>
 V3<S> apply(const Eigen::Matrix3d& R, const V3<S>& v) {
-  return {R(0, 0) * v.x + R(0, 1) * v.y + R(0, 2) * v.z,
-          R(1, 0) * v.x + R(1, 1) * v.y + R(1, 2) * v.z,
+  return {R(0, 0) * v.x + R(0, 1) * v.y + R(0, 2) * v.z, R(1, 0) * v.x + R(1, 1) * v.y + R(1, 2) * v.z,
           R(2, 0) * v.x + R(2, 1) * v.y + R(2, 2) * v.z};
 }
 /// out = R^T v.
 template <class S>
 V3<S> apply_transpose(const Eigen::Matrix3d& R, const V3<S>& v) {
-  return {R(0, 0) * v.x + R(1, 0) * v.y + R(2, 0) * v.z,
-          R(0, 1) * v.x + R(1, 1) * v.y + R(2, 1) * v.z,
+  return {R(0, 0) * v.x + R(1, 0) * v.y + R(2, 0) * v.z, R(0, 1) * v.x + R(1, 1) * v.y + R(2, 1) * v.z,
           R(0, 2) * v.x + R(1, 2) * v.y + R(2, 2) * v.z};
 }
 

@@ -3,10 +3,11 @@
 namespace cablenet {
 
 // One line per shipped element family; each lives in its own folder.
-void register_cable_elements(ElementRegistry& registry);          // elements/cable
-void register_prescribed_elements(ElementRegistry& registry);     // elements/prescribed: ship, anchor
-void register_point_body_elements(ElementRegistry& registry);     // elements/point_body: ball_depressor, junction, drogue
-void register_vehicle_elements(ElementRegistry& registry);        // elements/vehicle6dof
+void register_cable_elements(ElementRegistry& registry);       // elements/cable
+void register_prescribed_elements(ElementRegistry& registry);  // elements/prescribed: ship, anchor
+void register_point_body_elements(
+    ElementRegistry& registry);  // elements/point_body: ball_depressor, junction, drogue
+void register_vehicle_elements(ElementRegistry& registry);  // elements/vehicle6dof
 
 void register_builtin_elements(ElementRegistry& registry) {
   register_cable_elements(registry);

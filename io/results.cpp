@@ -41,12 +41,14 @@ namespace {
 
 std::string safe_name(const std::string& id) {
   std::string s;
-  for (char c : id) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  for (char c : id)
+    s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   return s;
 }
 
 void put(std::ostream& out, double v, const char* what) {
-  if (!std::isfinite(v)) throw SolverError(std::string("a non-finite value reached the output (") + what + ")");
+  if (!std::isfinite(v))
+    throw SolverError(std::string("a non-finite value reached the output (") + what + ")");
   out << ',' << v;
 }
 
@@ -106,7 +108,8 @@ std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
     const Eigen::Vector3d parent_port =
         rec[parent] + offset_of_port(parent, node_at_end ? link.start_port : link.end_port);
     link.cable->shape(state, Eigen::Vector3d::Zero(), positions, tensions);
-    rec[i] = node_at_end ? Eigen::Vector3d(parent_port + positions.back()) : Eigen::Vector3d(parent_port - positions.back());
+    rec[i] = node_at_end ? Eigen::Vector3d(parent_port + positions.back())
+                         : Eigen::Vector3d(parent_port - positions.back());
   }
   return rec;
 }
@@ -119,7 +122,8 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   const Model& m = *topology_->model;
   for (const auto& n : m.nodes) {
     NodeTrack tr;
-    tr.csv = std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "nodes" / (safe_name(n->id()) + ".csv")));
+    tr.csv =
+        std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "nodes" / (safe_name(n->id()) + ".csv")));
     *tr.csv << "t [s],x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s]";
     for (const auto& c : n->extra_columns()) *tr.csv << ',' << c;
     *tr.csv << ",position_gap [m]\n";
@@ -127,7 +131,8 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   }
   for (const auto& c : m.cables) {
     CableTrack tr;
-    tr.csv = std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "cables" / (safe_name(c->id()) + ".csv")));
+    tr.csv =
+        std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "cables" / (safe_name(c->id()) + ".csv")));
     *tr.csv << "t [s],tension_start [N],tension_end [N]\n";
     cables_.push_back(std::move(tr));
   }
@@ -163,7 +168,8 @@ void ResultsWriter::record_step(double dt) {
     write_shapes(t);
     const double interval = topology_->settings.output.shape_interval;
     while (interval > 0 && next_shape_ <= t + 1e-9 * std::max(1.0, t)) next_shape_ += interval;
-    while (next_shape_time_ < shape_times_.size() && shape_times_[next_shape_time_] <= t + 1e-9 * std::max(1.0, t))
+    while (next_shape_time_ < shape_times_.size() &&
+           shape_times_[next_shape_time_] <= t + 1e-9 * std::max(1.0, t))
       ++next_shape_time_;
   }
 }
@@ -247,7 +253,8 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
   const SolverStats& st = sim_->stats();
   Json summary;
   summary["cablenet"] = {{"version", CABLENET_VERSION}, {"commit", CABLENET_COMMIT}};
-  summary["input"] = {{"file", topology_->file}, {"name", topology_->name},
+  summary["input"] = {{"file", topology_->file},
+                      {"name", topology_->name},
                       {"hash_fnv1a64", fnv1a64_hex(topology_->source_text)}};
   summary["command"] = command_line;
   summary["completed"] = completed;
@@ -304,16 +311,15 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
     cables[m.cables[c]->id()] = {{"tension_start [N]", stats(cables_[c].t_start)},
                                  {"tension_end [N]", stats(cables_[c].t_end)}};
   summary["cables"] = cables;
-  summary["solver"] = {
-      {"steps", st.steps},
-      {"newton_iterations_mean", st.steps ? double(st.newton_iterations) / st.steps : 0.0},
-      {"newton_iterations_max", st.max_iterations},
-      {"step_retries", st.retries},
-      {"worst_scaled_residual", st.worst_residual},
-      {"wall_time [s]", wall_seconds},
-      {"simulated_per_wall_second", wall_seconds > 0 ? (sim_->time()) / wall_seconds : 0.0},
-      {"klu_full_factorisations", sim_->klu_full_factorisations()},
-      {"klu_refactorisations", sim_->klu_refactorisations()}};
+  summary["solver"] = {{"steps", st.steps},
+                       {"newton_iterations_mean", st.steps ? double(st.newton_iterations) / st.steps : 0.0},
+                       {"newton_iterations_max", st.max_iterations},
+                       {"step_retries", st.retries},
+                       {"worst_scaled_residual", st.worst_residual},
+                       {"wall_time [s]", wall_seconds},
+                       {"simulated_per_wall_second", wall_seconds > 0 ? (sim_->time()) / wall_seconds : 0.0},
+                       {"klu_full_factorisations", sim_->klu_full_factorisations()},
+                       {"klu_refactorisations", sim_->klu_refactorisations()}};
   write_file_atomically(fs::path(dir_) / "summary.json", summary.dump(2) + "\n");
 }
 

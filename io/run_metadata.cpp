@@ -19,21 +19,23 @@ std::string fnv1a64_hex(const std::string& bytes) {
 }
 
 Json settings_json(const RunSettings& s) {
-  return Json{{"duration [s]", s.duration},
-              {"dt [s]", s.dt},
-              {"alpha", s.solver.alpha},
-              {"max_step_halvings", s.solver.max_step_halvings},
-              {"extrapolate", s.solver.extrapolate},
-              {"newton", {{"tolerance", s.solver.newton.tolerance}, {"max_iterations", s.solver.newton.max_iterations}}},
-              {"steady",
-               {{"method", s.solver.steady.method},
-                {"initial_pseudo_step [s]", s.solver.steady.initial_pseudo_step},
-                {"max_pseudo_steps", s.solver.steady.max_pseudo_steps}}},
-              {"output",
-               {{"directory", s.output.directory},
-                {"shape_interval [s]", s.output.shape_interval},
-                {"shape_times [s]", s.output.shape_times},
-                {"history_every", s.output.history_every}}}};
+  return Json{
+      {"duration [s]", s.duration},
+      {"dt [s]", s.dt},
+      {"alpha", s.solver.alpha},
+      {"max_step_halvings", s.solver.max_step_halvings},
+      {"extrapolate", s.solver.extrapolate},
+      {"newton",
+       {{"tolerance", s.solver.newton.tolerance}, {"max_iterations", s.solver.newton.max_iterations}}},
+      {"steady",
+       {{"method", s.solver.steady.method},
+        {"initial_pseudo_step [s]", s.solver.steady.initial_pseudo_step},
+        {"max_pseudo_steps", s.solver.steady.max_pseudo_steps}}},
+      {"output",
+       {{"directory", s.output.directory},
+        {"shape_interval [s]", s.output.shape_interval},
+        {"shape_times [s]", s.output.shape_times},
+        {"history_every", s.output.history_every}}}};
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {

@@ -13,7 +13,8 @@ Assembler::Assembler(const Model& model)
 
 EvalContext Assembler::context(const TimeLevels& time, const Eigen::VectorXd& x,
                                const Eigen::VectorXd& x_old) const {
-  return EvalContext{time, &model_->env, &model_->blocks, StateView(dofs_.unknown_offsets(), x.data(), x_old.data())};
+  return EvalContext{time, &model_->env, &model_->blocks,
+                     StateView(dofs_.unknown_offsets(), x.data(), x_old.data())};
 }
 
 void Assembler::assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,

@@ -17,7 +17,8 @@ class Assembler {
   const SparsityPattern& pattern() const { return pattern_; }
 
   /// Residual (and Jacobian values when `jacobian`) at iterate x, previous level x_old.
-  void assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old, bool jacobian);
+  void assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                bool jacobian);
   const Eigen::VectorXd& residual() const { return residual_; }
   const std::vector<double>& values() const { return values_; }
   EvalContext context(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old) const;

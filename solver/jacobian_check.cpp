@@ -69,9 +69,9 @@ bool DenseEvaluator::couplings_cover(const Eigen::MatrixXd& fd, double tol, std:
   return true;
 }
 
-JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& blocks,
-                             const TimeLevels& time, const Environment& env, const Eigen::VectorXd& x,
-                             const Eigen::VectorXd& x_old, double h) {
+JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& blocks, const TimeLevels& time,
+                             const Environment& env, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                             double h) {
   JacobianCheck out;
   Eigen::MatrixXd jad;
   const Eigen::VectorXd r0 = ev.residual(time, env, x, x_old, jad);
@@ -83,7 +83,8 @@ JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& bloc
     Eigen::VectorXd xp = x, xm = x;
     xp[c] += step;
     xm[c] -= step;
-    const Eigen::VectorXd col = (ev.residual(time, env, xp, x_old) - ev.residual(time, env, xm, x_old)) / (2 * step);
+    const Eigen::VectorXd col =
+        (ev.residual(time, env, xp, x_old) - ev.residual(time, env, xm, x_old)) / (2 * step);
     if (!col.allFinite()) out.finite = false;
     for (int i = 0; i < col.size(); ++i) {
       // Error relative to the entry, floored by the natural size of an entry of this row

@@ -34,14 +34,14 @@ class DenseEvaluator {
 };
 
 struct JacobianCheck {
-  double max_error = 0.0;     ///< max |J_ad - J_fd| / (|J_fd| + scale)
-  std::string worst;          ///< "equation ... / unknown ..."
-  bool finite = true;         ///< no NaN/Inf in residual or Jacobian
+  double max_error = 0.0;  ///< max |J_ad - J_fd| / (|J_fd| + scale)
+  std::string worst;       ///< "equation ... / unknown ..."
+  bool finite = true;      ///< no NaN/Inf in residual or Jacobian
 };
 
 /// Compares autodiff with central differences at x (step h_k = h * scale_k).
-JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& blocks,
-                             const TimeLevels& time, const Environment& env, const Eigen::VectorXd& x,
-                             const Eigen::VectorXd& x_old, double h = 1e-6);
+JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& blocks, const TimeLevels& time,
+                             const Environment& env, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                             double h = 1e-6);
 
 }  // namespace cablenet

@@ -29,7 +29,8 @@ void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
   col_ptr_ = col_ptr;
   row_index_ = row_index;
   symbolic_ = klu_analyze(n, const_cast<int*>(col_ptr), const_cast<int*>(row_index), &common_);
-  if (!symbolic_) throw std::runtime_error("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")");
+  if (!symbolic_)
+    throw std::runtime_error("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")");
 }
 
 bool KluSolver::factor(const double* values) {

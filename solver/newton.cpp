@@ -7,7 +7,9 @@ namespace cablenet {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 }  // namespace
 
 NewtonSolver::NewtonSolver(Assembler& assembler, NewtonSettings settings)
@@ -19,7 +21,8 @@ NewtonSolver::NewtonSolver(Assembler& assembler, NewtonSettings settings)
   x_trial_.resize(n);
   inv_eq_scale_.resize(assembler.dofs().equations());
   inv_unknown_scale_.resize(n);
-  for (int i = 0; i < inv_eq_scale_.size(); ++i) inv_eq_scale_[i] = 1.0 / assembler.dofs().equation_scales()[i];
+  for (int i = 0; i < inv_eq_scale_.size(); ++i)
+    inv_eq_scale_[i] = 1.0 / assembler.dofs().equation_scales()[i];
   for (int i = 0; i < n; ++i) inv_unknown_scale_[i] = 1.0 / assembler.dofs().unknown_scales()[i];
 }
 
@@ -94,7 +97,8 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
       assembler_->assemble(time, x_trial_, x_old, true);
       timers_.assemble += seconds_since(t0);
       out.residual = residual_norm(&out.worst_row);
-      if ((std::isfinite(out.residual) && out.residual < 10.0 * before + tol) || b >= settings_.max_backtracks)
+      if ((std::isfinite(out.residual) && out.residual < 10.0 * before + tol) ||
+          b >= settings_.max_backtracks)
         break;
       step *= 0.5;
     }

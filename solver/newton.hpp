@@ -10,18 +10,18 @@
 namespace cablenet {
 
 struct NewtonSettings {
-  double tolerance = 1e-8;   ///< on max |dx_k|/scale_k and max |F_i|/scale_i
+  double tolerance = 1e-8;  ///< on max |dx_k|/scale_k and max |F_i|/scale_i
   int max_iterations = 25;
-  int max_backtracks = 6;    ///< halvings of a step that increases the scaled residual
+  int max_backtracks = 6;  ///< halvings of a step that increases the scaled residual
 };
 
 struct NewtonResult {
   bool converged = false;
-  int iterations = 0;           ///< linear solves
-  double residual = 0.0;        ///< final scaled max residual
-  double update = 0.0;          ///< last scaled max update
-  int worst_row = -1;           ///< equation with the largest scaled residual
-  std::string failure;          ///< why it stopped, when it did not converge
+  int iterations = 0;     ///< linear solves
+  double residual = 0.0;  ///< final scaled max residual
+  double update = 0.0;    ///< last scaled max update
+  int worst_row = -1;     ///< equation with the largest scaled residual
+  std::string failure;    ///< why it stopped, when it did not converge
 };
 
 /// Where Newton's time goes (for the benchmark), accumulated over all solves.

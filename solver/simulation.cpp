@@ -36,8 +36,9 @@ SteadyReport Simulation::solve_steady() {
   place_nodes(*model_, forest, view(), t0);
   for (int l : forest.closing_links) {
     const CableLink& link = model_->links[l];
-    link.cable->guess_between(link.start->port_position(link.start_port), link.end->port_position(link.end_port),
-                              x_.data(), assembler_.dofs().unknown_offsets());
+    link.cable->guess_between(link.start->port_position(link.start_port),
+                              link.end->port_position(link.end_port), x_.data(),
+                              assembler_.dofs().unknown_offsets());
   }
 
   const TimeLevels pure{Mode::kSteady, t0, t0, 0.0, 1.0, 0.0};
@@ -77,7 +78,8 @@ SteadyReport Simulation::solve_steady() {
       }
       x_ = x_guess_;
       const double res = newton_.scaled_residual(pure, x_, x_, &row);
-      tau = std::min(settings_.steady.max_pseudo_step, tau * std::clamp(r_prev / std::max(res, 1e-300), 0.5, 10.0));
+      tau = std::min(settings_.steady.max_pseudo_step,
+                     tau * std::clamp(r_prev / std::max(res, 1e-300), 0.5, 10.0));
       r_prev = res;
     }
     report.residual = r_prev;
@@ -135,8 +137,8 @@ void Simulation::step(double dt) {
   }
   std::ostringstream m;
   m << "Newton did not converge at t = " << time_ << " s (step from " << t_start << " s to " << t_target
-    << " s): " << result.failure << "; largest residual in " << describe_row(result.worst_row)
-    << " (scaled " << result.residual << "). Tried dt =";
+    << " s): " << result.failure << "; largest residual in " << describe_row(result.worst_row) << " (scaled "
+    << result.residual << "). Tried dt =";
   for (double d : tried) m << ' ' << d;
   m << " s with up to " << settings_.newton.max_iterations << " Newton iterations each.";
   throw SolverError(m.str());

@@ -21,11 +21,11 @@ struct SteadySettings {
 };
 
 struct SolverSettings {
-  double alpha = 0.5;                 ///< off-centring weight of the new level (0.5 = paper's box scheme)
+  double alpha = 0.5;  ///< off-centring weight of the new level (0.5 = paper's box scheme)
   NewtonSettings newton;
   SteadySettings steady;
-  int max_step_halvings = 6;          ///< retries with dt/2, dt/4, ... before giving up
-  bool extrapolate = true;            ///< linear predictor from the last two levels
+  int max_step_halvings = 6;  ///< retries with dt/2, dt/4, ... before giving up
+  bool extrapolate = true;    ///< linear predictor from the last two levels
 };
 
 struct SteadyReport {
@@ -38,7 +38,7 @@ struct SolverStats {
   long steps = 0;
   long newton_iterations = 0;
   int max_iterations = 0;
-  long retries = 0;            ///< step halvings
+  long retries = 0;  ///< step halvings
   double worst_residual = 0.0;
 };
 

@@ -30,7 +30,8 @@ SparsityPattern::SparsityPattern(const BlockRegistry& blocks, const DofMap& dofs
     for (int u : reads[e])
       for (int c = uoff[u]; c < uoff[u + 1]; ++c)
         for (int r = eoff[e]; r < eoff[e + 1]; ++r) row_index_[fill[c]++] = r;
-  for (int c = 0; c < n_; ++c) std::sort(row_index_.begin() + col_ptr_[c], row_index_.begin() + col_ptr_[c + 1]);
+  for (int c = 0; c < n_; ++c)
+    std::sort(row_index_.begin() + col_ptr_[c], row_index_.begin() + col_ptr_[c + 1]);
 
   // Slot tables, row-major per (equation block, unknown block).
   couplings_.resize(eqs.size());

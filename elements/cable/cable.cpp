@@ -17,13 +17,13 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// Per-cable constants of the residual kernels (plain doubles, model.md 2.1-2.3).
 struct Coefficients {
-  double m = 0.0;        ///< mass per length [kg/m]
-  double m1 = 0.0;       ///< m + rho A [kg/m]
-  double e = 0.0;        ///< 1/EA [1/N]
-  double w = 0.0;        ///< submerged weight per length [N/m]
-  double ct = 0.0;       ///< 1/2 rho pi d Ct [kg/m^2]
-  double cn = 0.0;       ///< 1/2 rho d Cn [kg/m^2]
-  V3<double> k_c;        ///< inertial down (+k) in the angle frame: [C]^T (0,0,1)
+  double m = 0.0;   ///< mass per length [kg/m]
+  double m1 = 0.0;  ///< m + rho A [kg/m]
+  double e = 0.0;   ///< 1/EA [1/N]
+  double w = 0.0;   ///< submerged weight per length [N/m]
+  double ct = 0.0;  ///< 1/2 rho pi d Ct [kg/m^2]
+  double cn = 0.0;  ///< 1/2 rho d Cn [kg/m^2]
+  V3<double> k_c;   ///< inertial down (+k) in the angle frame: [C]^T (0,0,1)
   bool paper_tdot = false;
   bool normal_acc = false;
 };
@@ -84,7 +84,8 @@ void n_apply(const Coefficients& c, const A* y, const S* dy, S* out) {
 /// Steady-state part of one time level of the momentum rows: Mbar dY - dS Qbar
 /// (rows 1, 5, 6 of model.md 2.3; Mbar, Qbar averaged over the two nodes).
 template <class A, class B, class S>
-void momentum_level(const A* y0, const A* y1, const NodeTerms<B>& a, const NodeTerms<B>& b, double ds, S* out) {
+void momentum_level(const A* y0, const A* y1, const NodeTerms<B>& a, const NodeTerms<B>& b, double ds,
+                    S* out) {
   out[0] = (y1[kTension] - y0[kTension]) - (0.5 * ds) * (a.q[0] + b.q[0]);
   out[1] = -0.5 * (y0[kTension] * a.f.n.z + y1[kTension] * b.f.n.z) * (y1[kTheta] - y0[kTheta]) -
            (0.5 * ds) * (a.q[1] + b.q[1]);
@@ -205,15 +206,16 @@ void Cable::declare(BlockRegistry& blocks) {
   segment_eqs_.clear();
   const double t_ref = tension_scale();
   for (int j = 0; j <= segments(); ++j)
-    nodes_.push_back(blocks.add_unknowns(*this, "node " + std::to_string(j),
-                                         {"T [N]", "vt [m/s]", "vn [m/s]", "vb [m/s]", "theta [rad]", "phi [rad]"},
-                                         {t_ref, 1.0, 1.0, 1.0, 1.0, 1.0}));
+    nodes_.push_back(
+        blocks.add_unknowns(*this, "node " + std::to_string(j),
+                            {"T [N]", "vt [m/s]", "vn [m/s]", "vb [m/s]", "theta [rad]", "phi [rad]"},
+                            {t_ref, 1.0, 1.0, 1.0, 1.0, 1.0}));
   for (int j = 0; j < segments(); ++j)
-    segment_eqs_.push_back(blocks.add_equations(
-        *this, "segment " + std::to_string(j),
-        {"tangential momentum", "compatibility x", "compatibility y", "compatibility z", "binormal momentum",
-         "normal momentum"},
-        {t_ref, 1.0, 1.0, 1.0, t_ref, t_ref}, {nodes_[j], nodes_[j + 1]}));
+    segment_eqs_.push_back(blocks.add_equations(*this, "segment " + std::to_string(j),
+                                                {"tangential momentum", "compatibility x", "compatibility y",
+                                                 "compatibility z", "binormal momentum", "normal momentum"},
+                                                {t_ref, 1.0, 1.0, 1.0, t_ref, t_ref},
+                                                {nodes_[j], nodes_[j + 1]}));
 }
 
 void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
@@ -262,8 +264,8 @@ void Cable::add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock 
   }
 }
 
-void Cable::shape(const StateView& state, const Eigen::Vector3d& start, std::vector<Eigen::Vector3d>& positions,
-                  std::vector<double>& tensions) const {
+void Cable::shape(const StateView& state, const Eigen::Vector3d& start,
+                  std::vector<Eigen::Vector3d>& positions, std::vector<double>& tensions) const {
   const double e = 1.0 / props_.axial_stiffness;
   const int n = segments();
   positions.resize(n + 1);

@@ -80,8 +80,8 @@ class Cable final : public CableBase {
                              const Eigen::Vector3d& t_fallback) const;
   /// Writes node j's 6 unknowns for tension T, inertial tangent t, inertial velocity U;
   /// theta is unwrapped next to `theta_prev` (when given). Returns the theta written.
-  double write_node(int j, double T, const Eigen::Vector3d& t, const Eigen::Vector3d& U, const double* theta_prev,
-                    double* x, const std::vector<int>& offsets) const;
+  double write_node(int j, double T, const Eigen::Vector3d& t, const Eigen::Vector3d& U,
+                    const double* theta_prev, double* x, const std::vector<int>& offsets) const;
   void guess_straight(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                       const std::vector<int>& offsets) const;
 

@@ -82,8 +82,9 @@ Eigen::Vector3d Cable::guess_from(CableEnd from, const Eigen::Vector3d& pull, co
   // (w < 0) it. t points that way when s increases away from the body (body at the
   // start) and the opposite way when the body is at the end.
   const double sgn = forward ? -1.0 : 1.0;
-  Eigen::Vector3d t_last = U.norm() > 0.0 ? Eigen::Vector3d(-sgn * U.normalized())
-                                          : Eigen::Vector3d(sgn * (w_ >= 0.0 ? 1.0 : -1.0) * Eigen::Vector3d::UnitZ());
+  Eigen::Vector3d t_last = U.norm() > 0.0
+                               ? Eigen::Vector3d(-sgn * U.normalized())
+                               : Eigen::Vector3d(sgn * (w_ >= 0.0 ? 1.0 : -1.0) * Eigen::Vector3d::UnitZ());
   auto clamp_force = [&](Eigen::Vector3d& f) {
     const double T = f.norm();
     if (T < kMinGuessTension) f = kMinGuessTension * (T > 1e-12 ? Eigen::Vector3d(f / T) : t_last);
@@ -114,7 +115,8 @@ Eigen::Vector3d Cable::guess_from(CableEnd from, const Eigen::Vector3d& pull, co
 void Cable::guess_straight(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                            const std::vector<int>& offsets) const {
   const Eigen::Vector3d chord = end - start;
-  const Eigen::Vector3d t = chord.norm() > 0.0 ? Eigen::Vector3d(chord.normalized()) : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d t =
+      chord.norm() > 0.0 ? Eigen::Vector3d(chord.normalized()) : Eigen::Vector3d::UnitZ();
   const double T = std::max(1.0, std::abs(w_) * length_);
   double theta = 0.0;
   for (int j = 0; j <= segments(); ++j)

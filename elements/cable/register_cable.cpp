@@ -69,7 +69,8 @@ std::vector<double> read_mesh(Params& p, double L) {
     }
     if (std::abs(sum - L) > 1e-9 * L) {
       p.diagnostics().add(p.pointer("segment_lengths"), "segment lengths sum to " + std::to_string(sum) +
-                                                            " m but \"length\" is " + std::to_string(L) + " m");
+                                                            " m but \"length\" is " + std::to_string(L) +
+                                                            " m");
       return {L};
     }
     return ds;
@@ -108,9 +109,10 @@ CableProperties read_cable_type(Params& p, const BuildContext& ctx) {
   props = {t.mass_per_length, t.diameter, t.tangential_drag, t.normal_drag, t.axial_stiffness};
   if (!(props.mass_per_length > 0.0) || !(props.diameter > 0.0) || !(props.axial_stiffness > 0.0) ||
       !(props.tangential_drag >= 0.0) || !(props.normal_drag >= 0.0)) {
-    p.diagnostics().add(p.pointer("cable_type"), "cable type \"" + name +
-                                                     "\" needs mass_per_length, diameter, axial_stiffness > 0 "
-                                                     "and drag coefficients >= 0");
+    p.diagnostics().add(p.pointer("cable_type"),
+                        "cable type \"" + name +
+                            "\" needs mass_per_length, diameter, axial_stiffness > 0 "
+                            "and drag coefficients >= 0");
     props = {1.0, 0.01, 0.0, 0.0, 1.0};
   }
   return props;
@@ -119,9 +121,8 @@ CableProperties read_cable_type(Params& p, const BuildContext& ctx) {
 CableOptions read_options(Params& p) {
   CableOptions opts;
   opts.paper_tdot_terms = p.boolean("paper_tdot_terms", false);
-  opts.normal_acceleration_added_mass =
-      p.choice("added_mass_form", {"momentum", "normal_acceleration"}, std::string("momentum")) ==
-      "normal_acceleration";
+  opts.normal_acceleration_added_mass = p.choice("added_mass_form", {"momentum", "normal_acceleration"},
+                                                 std::string("momentum")) == "normal_acceleration";
   if (p.has("angle_frame")) {
     Params f = p.object("angle_frame");
     const Eigen::Vector3d pole = f.vec3("pole");

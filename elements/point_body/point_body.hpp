@@ -17,11 +17,11 @@ class ElementRegistry;
 
 /// Physical parameters of a point body.
 struct PointBodyParams {
-  double mass = 0.0;             ///< m, dry mass [kg]
-  double added_mass = 0.0;       ///< ma [kg]
-  double weight_in_water = 0.0;  ///< W, net downward force (+k) [N]; negative = buoyant
-  double drag_area = 0.0;        ///< CdA [m^2]: drag = -1/2 rho CdA |V| V
-  double water_density = 1025.0; ///< rho [kg/m^3]
+  double mass = 0.0;              ///< m, dry mass [kg]
+  double added_mass = 0.0;        ///< ma [kg]
+  double weight_in_water = 0.0;   ///< W, net downward force (+k) [N]; negative = buoyant
+  double drag_area = 0.0;         ///< CdA [m^2]: drag = -1/2 rho CdA |V| V
+  double water_density = 1025.0;  ///< rho [kg/m^3]
 };
 
 class PointBody : public NodeElement {
@@ -29,8 +29,8 @@ class PointBody : public NodeElement {
   static constexpr int kMaxPorts = 64;
 
   /// `type`: the registered type name; the body accepts min_ports..max_ports cable ends.
-  PointBody(std::string id, std::string where, std::string type, const PointBodyParams& params,
-            int min_ports, int max_ports);
+  PointBody(std::string id, std::string where, std::string type, const PointBodyParams& params, int min_ports,
+            int max_ports);
 
   std::string_view type() const override { return type_; }
   int min_ports() const override { return min_ports_; }

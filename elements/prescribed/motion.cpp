@@ -48,8 +48,7 @@ Eigen::Vector3d WavePathMotion::velocity(double t) const {
   const double cs = std::cos(we * t + p_.surge_phase), ss = std::sin(we * t + p_.surge_phase);
   const double ch = std::cos(we * t + p_.heave_phase), sh = std::sin(we * t + p_.heave_phase);
   const double wy = 2.0 * kPi / p_.sway_period;
-  return {-p_.speed + p_.surge_ratio * (da * cs - a * we * ss),
-          -p_.sway_amplitude * wy * std::sin(wy * t),
+  return {-p_.speed + p_.surge_ratio * (da * cs - a * we * ss), -p_.sway_amplitude * wy * std::sin(wy * t),
           p_.heave_ratio * (da * ch - a * we * sh)};
 }
 
@@ -128,8 +127,7 @@ bool parse_row(const std::string& line, std::vector<double>& out, std::string& b
 }  // namespace
 
 std::unique_ptr<TimeSeriesMotion> TimeSeriesMotion::parse(std::istream& in, const std::string& name,
-                                                          SeriesQuantity quantity,
-                                                          const std::string& pointer,
+                                                          SeriesQuantity quantity, const std::string& pointer,
                                                           Diagnostics& diag) {
   std::vector<double> times;
   std::vector<Eigen::Vector3d> values;
@@ -174,10 +172,8 @@ std::unique_ptr<TimeSeriesMotion> TimeSeriesMotion::parse(std::istream& in, cons
   return std::make_unique<TimeSeriesMotion>(quantity, std::move(times), std::move(values));
 }
 
-std::unique_ptr<TimeSeriesMotion> TimeSeriesMotion::load(const std::string& path,
-                                                         SeriesQuantity quantity,
-                                                         const std::string& pointer,
-                                                         Diagnostics& diag) {
+std::unique_ptr<TimeSeriesMotion> TimeSeriesMotion::load(const std::string& path, SeriesQuantity quantity,
+                                                         const std::string& pointer, Diagnostics& diag) {
   std::ifstream in(path);
   if (!in) {
     diag.add(pointer, path + ": cannot open the time series file");
@@ -199,9 +195,8 @@ std::unique_ptr<MotionLaw> parse_wave_path(Params& p, const BuildContext& ctx) {
   w.wave_amplitude = p.non_negative("wave_amplitude", 0.0);
   const double period = p.positive("wave_period", 6.0);
   const Sea sea = p.choice("sea", {"head", "following"}, "head") == "head" ? Sea::kHead : Sea::kFollowing;
-  w.encounter_frequency = p.has("encounter_frequency")
-                              ? p.non_negative("encounter_frequency")
-                              : encounter_frequency(w.speed, period, sea, gravity);
+  w.encounter_frequency = p.has("encounter_frequency") ? p.non_negative("encounter_frequency")
+                                                       : encounter_frequency(w.speed, period, sea, gravity);
   p.accept("encounter_frequency");
   w.sway_amplitude = p.non_negative("sway_amplitude", 0.0);
   w.sway_period = p.positive("sway_period", 150.0);
@@ -237,9 +232,12 @@ std::unique_ptr<MotionLaw> parse_motion(Params& p, const BuildContext& ctx) {
   const bool type_ok = p.diagnostics().problems().size() == before;
   std::unique_ptr<MotionLaw> law;
   if (type_ok) {
-    if (type == "constant_velocity") law = std::make_unique<ConstantVelocityMotion>(p.vec3("velocity"));
-    else if (type == "wave_path") law = parse_wave_path(p, ctx);
-    else law = parse_time_series(p, ctx);
+    if (type == "constant_velocity")
+      law = std::make_unique<ConstantVelocityMotion>(p.vec3("velocity"));
+    else if (type == "wave_path")
+      law = parse_wave_path(p, ctx);
+    else
+      law = parse_time_series(p, ctx);
     p.finish();
   }
   if (!law) law = std::make_unique<FixedMotion>();

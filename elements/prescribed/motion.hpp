@@ -105,8 +105,7 @@ enum class SeriesQuantity { kVelocity, kPosition };
 class TimeSeriesMotion : public MotionLaw {
  public:
   /// `times` strictly increasing, non-empty; `values` the same length.
-  TimeSeriesMotion(SeriesQuantity quantity, std::vector<double> times,
-                   std::vector<Eigen::Vector3d> values);
+  TimeSeriesMotion(SeriesQuantity quantity, std::vector<double> times, std::vector<Eigen::Vector3d> values);
   /// Reads a CSV: a header row (skipped unless it is numeric), then rows t,x,y,z with
   /// strictly increasing t. Blank lines and lines starting with '#' are skipped. Problems
   /// go to `diag` at `pointer`, each naming the file and line; returns nullptr on failure.

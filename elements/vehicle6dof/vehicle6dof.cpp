@@ -70,7 +70,11 @@ VehicleParams VehicleParams::defaults(double length, double diameter, const Envi
   p.inertia = {0.5 * p.mass * rad2, p.mass * (3.0 * rad2 + length * length) / 12.0,
                p.mass * (3.0 * rad2 + length * length) / 12.0};
   const double strip = rho * a * length;  // slender-body added mass
-  p.added_mass = {-0.0386 * rho * vol, -strip, -strip, 0.0, -strip * length * length / 12.0,
+  p.added_mass = {-0.0386 * rho * vol,
+                  -strip,
+                  -strip,
+                  0.0,
+                  -strip * length * length / 12.0,
                   -strip * length * length / 12.0};
   p.x_uu = 0.5 * rho * 0.85 * a;  // CDx = 0.85 on pi D^2/4
   p.crossflow_cd = 1.2;
@@ -84,12 +88,9 @@ Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p) {
   const double ixy = p.products.x(), iyz = p.products.y(), ixz = p.products.z();
   const auto& am = p.added_mass;
   Eigen::Matrix<double, 6, 6> mt;
-  mt << m - am[0], 0, 0, 0, m * zg, -m * yg,
-        0, m - am[1], 0, -m * zg, 0, m * xg,
-        0, 0, m - am[2], m * yg, -m * xg, 0,
-        0, -m * zg, m * yg, p.inertia.x() - am[3], -ixy, -ixz,
-        m * zg, 0, -m * xg, -ixy, p.inertia.y() - am[4], -iyz,
-        -m * yg, m * xg, 0, -ixz, -iyz, p.inertia.z() - am[5];
+  mt << m - am[0], 0, 0, 0, m * zg, -m * yg, 0, m - am[1], 0, -m * zg, 0, m * xg, 0, 0, m - am[2], m * yg,
+      -m * xg, 0, 0, -m * zg, m * yg, p.inertia.x() - am[3], -ixy, -ixz, m * zg, 0, -m * xg, -ixy,
+      p.inertia.y() - am[4], -iyz, -m * yg, m * xg, 0, -ixz, -iyz, p.inertia.z() - am[5];
   return mt;
 }
 
@@ -122,11 +123,10 @@ void Vehicle6Dof::declare(BlockRegistry& blocks) {
       for (UnknownBlock b : port.closure->reads())
         if (std::find(reads.begin(), reads.end(), b) == reads.end()) reads.push_back(b);
     }
-    const std::string name = ports().size() == 1 ? "tow point coupling"
-                                                 : "tow point coupling " + std::to_string(i);
-    coupling_.push_back(blocks.add_equations(*this, name, {"body x velocity", "body y velocity",
-                                                           "body z velocity"},
-                                             {1.0, 1.0, 1.0}, reads));
+    const std::string name =
+        ports().size() == 1 ? "tow point coupling" : "tow point coupling " + std::to_string(i);
+    coupling_.push_back(blocks.add_equations(
+        *this, name, {"body x velocity", "body y velocity", "body z velocity"}, {1.0, 1.0, 1.0}, reads));
     if (std::find(dyn_reads.begin(), dyn_reads.end(), port.node) == dyn_reads.end())
       dyn_reads.push_back(port.node);
   }
@@ -220,13 +220,19 @@ void Vehicle6Dof::evaluate_kinematics(const EvalContext& ctx, ResidualSink& sink
 
 void Vehicle6Dof::accept(const EvalContext& ctx) {
   const double* x = ctx.state.cur(state_);
-  if (!ctx.time.steady()) {
-    const double* xo = ctx.state.old(state_);
-    const Eigen::Vector3d v_new =
-        to_eigen(body_to_inertial(x[kRoll], x[kPitch], x[kYaw], V3<double>{x[kU], x[kV], x[kW]}));
-    const Eigen::Vector3d v_old =
-        to_eigen(body_to_inertial(xo[kRoll], xo[kPitch], xo[kYaw], V3<double>{xo[kU], xo[kV], xo[kW]}));
-    position_ += ctx.time.dt() * (ctx.time.w_new * v_new + ctx.time.w_old * v_old);
+  if (!ctx.time.steady() && !ports().empty()) {
+    // Integrate the tow point, whose velocity is the cable end's (coupling M8), with the
+    // scheme's weights (docs/model.md section 4), and place the centre from it with the new
+    // attitude: the track then stays on the cables to solver tolerance. Integrating the
+    // centre's velocity instead would leave the O(dt^2) error of d([E]^T r_T)/dt.
+    const CablePort& p = ports().front();
+    const Eigen::Vector3d tow_new = to_eigen(port_velocity(p, ctx.state.cur(p.node)));
+    const Eigen::Vector3d tow_old = to_eigen(port_velocity(p, ctx.state.old(p.node)));
+    const Eigen::Vector3d tow =
+        port_position(0) + ctx.time.dt() * (ctx.time.w_new * tow_new + ctx.time.w_old * tow_old);
+    angles_ = {x[kRoll], x[kPitch], x[kYaw]};
+    place(0, tow);
+    return;
   }
   angles_ = {x[kRoll], x[kPitch], x[kYaw]};
 }
@@ -263,8 +269,8 @@ void Vehicle6Dof::place(int i, const Eigen::Vector3d& p) {
 }
 
 std::vector<std::string> Vehicle6Dof::extra_columns() const {
-  return {"u [m/s]", "v [m/s]", "w [m/s]", "p [deg/s]", "q [deg/s]", "r [deg/s]",
-          "roll [deg]", "pitch [deg]", "yaw [deg]"};
+  return {"u [m/s]",   "v [m/s]",    "w [m/s]",     "p [deg/s]", "q [deg/s]",
+          "r [deg/s]", "roll [deg]", "pitch [deg]", "yaw [deg]"};
 }
 
 void Vehicle6Dof::extra_values(const StateView& state, std::vector<double>& out) const {
@@ -286,8 +292,8 @@ std::array<double, 6> six_numbers(Params& p, const std::string& key, const std::
   const std::vector<double> v = p.numbers(key);
   if (v.empty()) return def;  // problem already recorded
   if (v.size() != 6) {
-    p.diagnostics().add(p.pointer(key), "expected 6 numbers [X, Y, Z, K, M, N], got " +
-                                            std::to_string(v.size()));
+    p.diagnostics().add(p.pointer(key),
+                        "expected 6 numbers [X, Y, Z, K, M, N], got " + std::to_string(v.size()));
     return def;
   }
   std::array<double, 6> out;
@@ -314,8 +320,7 @@ void parse_added_mass(Params& p, VehicleParams& vp) {
 void check_positive_definite(Params& p, const std::string& what, const Eigen::MatrixXd& m,
                              const std::string& key) {
   Eigen::LLT<Eigen::MatrixXd> llt(m);
-  if (llt.info() != Eigen::Success)
-    p.diagnostics().add(p.pointer(key), what + " is not positive definite");
+  if (llt.info() != Eigen::Success) p.diagnostics().add(p.pointer(key), what + " is not positive definite");
 }
 
 }  // namespace
@@ -334,8 +339,10 @@ VehicleParams parse_vehicle_params(Params& p, const Environment& env) {
     vp.inertia *= vp.mass / VehicleParams::defaults(length, diameter, env).mass;
   }
   const Eigen::Vector3d inertia = p.vec3("inertia", vp.inertia);
-  if (inertia.minCoeff() > 0.0) vp.inertia = inertia;
-  else p.diagnostics().add(p.pointer("inertia"), "expected 3 numbers > 0 [Ix, Iy, Iz] in kg m^2");
+  if (inertia.minCoeff() > 0.0)
+    vp.inertia = inertia;
+  else
+    p.diagnostics().add(p.pointer("inertia"), "expected 3 numbers > 0 [Ix, Iy, Iz] in kg m^2");
   vp.products = p.vec3("products_of_inertia", vp.products);
   parse_added_mass(p, vp);
   if (p.has("X_uu") && p.has("axial_drag_coefficient"))
@@ -359,13 +366,14 @@ VehicleParams parse_vehicle_params(Params& p, const Environment& env) {
   // The rigid inertia tensor about the origin and the total mass matrix must be
   // positive definite, or the dynamics rows cannot be solved for the accelerations.
   Eigen::Matrix3d tensor;
-  tensor << vp.inertia.x(), -vp.products.x(), -vp.products.z(),
-            -vp.products.x(), vp.inertia.y(), -vp.products.y(),
-            -vp.products.z(), -vp.products.y(), vp.inertia.z();
-  check_positive_definite(p, "the inertia tensor [Ix -Ixy -Ixz; -Ixy Iy -Iyz; -Ixz -Iyz Iz]",
-                          tensor, "products_of_inertia");
-  check_positive_definite(p, "the mass matrix (rigid body + added mass, with the centre of gravity "
-                          "offset)", vehicle_mass_matrix(vp), "centre_of_gravity");
+  tensor << vp.inertia.x(), -vp.products.x(), -vp.products.z(), -vp.products.x(), vp.inertia.y(),
+      -vp.products.y(), -vp.products.z(), -vp.products.y(), vp.inertia.z();
+  check_positive_definite(p, "the inertia tensor [Ix -Ixy -Ixz; -Ixy Iy -Iyz; -Ixz -Iyz Iz]", tensor,
+                          "products_of_inertia");
+  check_positive_definite(p,
+                          "the mass matrix (rigid body + added mass, with the centre of gravity "
+                          "offset)",
+                          vehicle_mass_matrix(vp), "centre_of_gravity");
   return vp;
 }
 

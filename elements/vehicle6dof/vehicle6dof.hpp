@@ -35,17 +35,17 @@ struct VehicleParams {
   double buoyancy = 0.0;        ///< B [N], acts at the centre of buoyancy
   Eigen::Vector3d centre_of_gravity = Eigen::Vector3d::Zero();   ///< (xG, yG, zG) [m]
   Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();  ///< (xB, yB, zB) [m]
-  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();    ///< (Ix, Iy, Iz) [kg m^2] about the origin
-  Eigen::Vector3d products = Eigen::Vector3d::Zero();   ///< (Ixy, Iyz, Ixz) [kg m^2]
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();             ///< (Ix, Iy, Iz) [kg m^2] about the origin
+  Eigen::Vector3d products = Eigen::Vector3d::Zero();            ///< (Ixy, Iyz, Ixz) [kg m^2]
   /// (X_udot, Y_vdot, Z_wdot) [kg], (K_pdot, M_qdot, N_rdot) [kg m^2]; <= 0 (model.md 5.2).
   std::array<double, 6> added_mass{};
-  double x_uu = 0.0;            ///< axial drag X_uu [kg/m] (> 0, magnitude; X_H = -X_uu u|u|)
-  double crossflow_cd = 1.2;    ///< CDv, on the projected area Dv dx
+  double x_uu = 0.0;          ///< axial drag X_uu [kg/m] (> 0, magnitude; X_H = -X_uu u|u|)
+  double crossflow_cd = 1.2;  ///< CDv, on the projected area Dv dx
   Eigen::Vector3d tow_point = Eigen::Vector3d(-1.0, 0.0, 0.0);  ///< r_T [m, body frame]
-  int quadrature_points = 16;   ///< Gauss-Legendre points of the cross-flow integrals
-  bool munk_terms = false;      ///< add -C_A(nu) nu (model.md 5.2)
+  int quadrature_points = 16;              ///< Gauss-Legendre points of the cross-flow integrals
+  bool munk_terms = false;                 ///< add -C_A(nu) nu (model.md 5.2)
   std::array<double, 6> control_forces{};  ///< constant (X_C, Y_C, Z_C) [N], (K_C, M_C, N_C) [N m]
-  double steady_roll = 0.0;     ///< roll pinned by the steady solve [rad]
+  double steady_roll = 0.0;                ///< roll pinned by the steady solve [rad]
 
   /// The model.md 5.5 defaults for a neutrally buoyant solid cylinder of this size.
   static VehicleParams defaults(double length, double diameter, const Environment& env);
@@ -157,8 +157,8 @@ class Vehicle6Dof final : public NodeElement {
 
   VehicleParams params_;
   Eigen::Matrix<double, 6, 6> mass_;
-  std::vector<double> quad_x_, quad_w_;   ///< nodes [m] and weights [m] on [-L/2, L/2]
-  double crossflow_coef_ = 0.0;           ///< 1/2 rho CDv Dv [kg/m^3 * m]
+  std::vector<double> quad_x_, quad_w_;      ///< nodes [m] and weights [m] on [-L/2, L/2]
+  double crossflow_coef_ = 0.0;              ///< 1/2 rho CDv Dv [kg/m^3 * m]
   std::vector<Eigen::Vector3d> tow_points_;  ///< r_T per port [m, body frame]
   std::unique_ptr<ControlSurfaces> control_;
   Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
@@ -214,12 +214,12 @@ void Vehicle6Dof::rigid_body_terms(const S* x, S* c) const {
   c[0] = m * (ax - xg * (q * q + r * r) + yg * (p * q) + zg * (p * r));
   c[1] = m * (ay + xg * (p * q) - yg * (p * p + r * r) + zg * (q * r));
   c[2] = m * (az + xg * (p * r) + yg * (q * r) - zg * (p * p + q * q));
-  c[3] = (iz - iy) * (q * r) + ixy * (p * r) - iyz * (q * q - r * r) - ixz * (p * q) +
-         m * (yg * az - zg * ay);
-  c[4] = (ix - iz) * (p * r) - ixy * (q * r) + iyz * (p * q) + ixz * (p * p - r * r) -
-         m * (xg * az - zg * ax);
-  c[5] = (iy - ix) * (p * q) - ixy * (p * p - q * q) - iyz * (p * r) + ixz * (q * r) +
-         m * (xg * ay - yg * ax);
+  c[3] =
+      (iz - iy) * (q * r) + ixy * (p * r) - iyz * (q * q - r * r) - ixz * (p * q) + m * (yg * az - zg * ay);
+  c[4] =
+      (ix - iz) * (p * r) - ixy * (q * r) + iyz * (p * q) + ixz * (p * p - r * r) - m * (xg * az - zg * ax);
+  c[5] =
+      (iy - ix) * (p * q) - ixy * (p * p - q * q) - iyz * (p * r) + ixz * (q * r) + m * (xg * ay - yg * ax);
 }
 
 template <class S>
@@ -239,8 +239,8 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
   // Hydrostatics (model.md 5.3); theta = pitch, phi = roll.
   const S sph = sin(x[kRoll]), cph = cos(x[kRoll]), sth = sin(x[kPitch]), cth = cos(x[kPitch]);
   const double wb = params_.weight - params_.buoyancy;
-  const Eigen::Vector3d gw = params_.weight * params_.centre_of_gravity -
-                             params_.buoyancy * params_.centre_of_buoyancy;
+  const Eigen::Vector3d gw =
+      params_.weight * params_.centre_of_gravity - params_.buoyancy * params_.centre_of_buoyancy;
   f[0] += -wb * sth;
   f[1] += wb * (cth * sph);
   f[2] += wb * (cth * cph);

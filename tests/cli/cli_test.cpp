@@ -30,8 +30,9 @@ TEST_CASE("help names every command and each command has its own help", "[cli]")
 }
 
 TEST_CASE("every shipped topology and example validates", "[cli]") {
-  const auto r = run_cablenet("validate " + source_path("topologies/two_part_tow.json") + " " +
-                              source_path("examples/single_tow.json") + " " + source_path("examples/catenary.json"));
+  const auto r =
+      run_cablenet("validate " + source_path("topologies/two_part_tow.json") + " " +
+                   source_path("examples/single_tow.json") + " " + source_path("examples/catenary.json"));
   INFO(r.output);
   CHECK(r.exit_code == 0);
 }
@@ -58,7 +59,8 @@ TEST_CASE("a bad file gets one clear message per problem with its JSON pointer",
   INFO(r.output);
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("bad.json: /cables/0/segments") != std::string::npos);
-  CHECK(r.output.find("/cables/0/to: no node with id \"depresor\" (did you mean \"depressor\"?)") != std::string::npos);
+  CHECK(r.output.find("/cables/0/to: no node with id \"depresor\" (did you mean \"depressor\"?)") !=
+        std::string::npos);
   CHECK(r.output.find("/nodes/1/diameter") != std::string::npos);
   CHECK(r.output.find("/simulation/dtt: unknown key \"dtt\" (did you mean \"dt\"?)") != std::string::npos);
   // Nothing was computed: no results folder.
@@ -68,7 +70,8 @@ TEST_CASE("a bad file gets one clear message per problem with its JSON pointer",
 TEST_CASE("a run writes a complete results folder with named columns", "[cli]") {
   TempDir dir;
   const std::string out = (dir.path / "res").string();
-  const auto r = run_cablenet("run " + source_path("examples/single_tow.json") + " --duration 6 --dt 0.3 --quiet --out " + out);
+  const auto r = run_cablenet("run " + source_path("examples/single_tow.json") +
+                              " --duration 6 --dt 0.3 --quiet --out " + out);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.empty());  // --quiet

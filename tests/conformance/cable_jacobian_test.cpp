@@ -2,9 +2,8 @@
 // differences, and no dependence outside the declared couplings, over the states and
 // evaluation modes the solver uses (model.md 3, 3.1, 3.2), the option variants of
 // model.md 2.3 and a rotated angle frame (model.md 1.2). Also the chord of add_chord.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -47,8 +46,8 @@ struct Rig {
   std::unique_ptr<DenseEvaluator> ev;
 
   explicit Rig(CableOptions opts, bool with_probe = false) {
-    cable = std::make_unique<Cable>("c", "/cables/0", paper_cable(), std::vector<double>{70.0, 130.0, 40.0, 210.0, 100.0},
-                                    env, opts);
+    cable = std::make_unique<Cable>("c", "/cables/0", paper_cable(),
+                                    std::vector<double>{70.0, 130.0, 40.0, 210.0, 100.0}, env, opts);
     cable->declare(blocks);
     std::vector<const Element*> elements{cable.get()};
     if (with_probe) {
@@ -79,13 +78,16 @@ Eigen::VectorXd random_state(int n, std::mt19937& rng, double t_lo = 100.0, doub
 }
 
 /// A distinct previous level: the state nudged by up to `amount` (relative for T).
-Eigen::VectorXd nudged(const Eigen::VectorXd& x, std::mt19937& rng, double amount, bool keep_velocity = false) {
+Eigen::VectorXd nudged(const Eigen::VectorXd& x, std::mt19937& rng, double amount,
+                       bool keep_velocity = false) {
   std::uniform_real_distribution<double> u(-amount, amount);
   Eigen::VectorXd out = x;
   for (int i = 0; i < x.size(); ++i) {
     const int c = i % kCableUnknowns;
-    if (c == kTension) out[i] *= 1.0 + u(rng);
-    else if (!keep_velocity || (c != kVt && c != kVn && c != kVb)) out[i] += u(rng);
+    if (c == kTension)
+      out[i] *= 1.0 + u(rng);
+    else if (!keep_velocity || (c != kVt && c != kVn && c != kVb))
+      out[i] += u(rng);
   }
   return out;
 }
@@ -103,7 +105,8 @@ Eigen::MatrixXd fd_jacobian(const Rig& rig, const TimeLevels& tl, const Eigen::V
     Eigen::VectorXd xp = x, xm = x;
     xp[c] += step;
     xm[c] -= step;
-    J.col(c) = (rig.ev->residual(tl, rig.env, xp, x_old) - rig.ev->residual(tl, rig.env, xm, x_old)) / (2.0 * step);
+    J.col(c) =
+        (rig.ev->residual(tl, rig.env, xp, x_old) - rig.ev->residual(tl, rig.env, xm, x_old)) / (2.0 * step);
   }
   return J;
 }
@@ -116,8 +119,8 @@ Eigen::MatrixXd fd_jacobian(const Rig& rig, const TimeLevels& tl, const Eigen::V
 /// smooth entries, 2 D(h/2) - D(h) removes the exact c h of a drag kink; an entry passes
 /// with the better of the two (both are consistent estimates of the same derivative, so a
 /// wrong autodiff entry fails both).
-double best_fd_error(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
-                     std::string* worst) {
+double best_fd_error(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x,
+                     const Eigen::VectorXd& x_old, std::string* worst) {
   Eigen::MatrixXd ad;
   rig.ev->residual(tl, rig.env, x, x_old, ad);
   const Eigen::MatrixXd d1 = fd_jacobian(rig, tl, x, x_old, 1e-3), d2 = fd_jacobian(rig, tl, x, x_old, 5e-4);
@@ -188,14 +191,16 @@ void check_all_states(const CableOptions& opts, const std::string& label) {
   }
   {
     Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
-    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 300.0, -19620.0}, {-6.28, 0.4, 0.0}, x.data(), rig.offsets());
+    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 300.0, -19620.0}, {-6.28, 0.4, 0.0}, x.data(),
+                          rig.offsets());
     cases.push_back({"steady tow guess", {x, nudged(x, rng, 0.02)}});
   }
   {
     // In-line tow guess: vb = 0 and theta = 0 exactly where C = I (a zero cross-flow
     // component in every binormal drag term).
     Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
-    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 0.0, -19620.0}, {-6.28, 0.0, 0.0}, x.data(), rig.offsets());
+    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 0.0, -19620.0}, {-6.28, 0.0, 0.0}, x.data(),
+                          rig.offsets());
     cases.push_back({"in-line tow guess", {x, x}});
   }
   for (const auto& [name, xs] : cases) {

@@ -43,7 +43,9 @@ class FakeEnds : public Element {
 class FakeCable : public CableBase {
  public:
   FakeCable(std::vector<UnknownBlock> nodes, const Eigen::Matrix3d& frame)
-      : CableBase("fake", "/test/cable"), nodes_(std::move(nodes)), frame_(frame),
+      : CableBase("fake", "/test/cable"),
+        nodes_(std::move(nodes)),
+        frame_(frame),
         segments_(nodes_.size() - 1, 10.0) {}
   std::string_view type() const override { return "fake_cable"; }
   void declare(BlockRegistry&) override {}
@@ -232,7 +234,8 @@ void check_all_levels(const Rig& rig, unsigned seed) {
       const bool zero = trial == 2;
       const Eigen::VectorXd x = random_state(rig.size(), rng, zero);
       const Eigen::VectorXd x_old = random_state(rig.size(), rng, zero);
-      INFO("mode " << (tl.steady() ? "steady" : "transient") << " inv_dt " << tl.inv_dt << " trial " << trial);
+      INFO("mode " << (tl.steady() ? "steady" : "transient") << " inv_dt " << tl.inv_dt << " trial "
+                   << trial);
       check_rig(rig, tl, x, x_old, zero);
     }
   }

@@ -23,8 +23,7 @@ class FakeEnd final : public Element {
   FakeEnd() : Element("fake end", "") {}
   std::string_view type() const override { return "fake_end"; }
   void declare(BlockRegistry& b) override {
-    node = b.add_unknowns(*this, "node", {"T", "vt", "vn", "vb", "theta", "phi"},
-                          {1000, 1, 1, 1, 1, 1});
+    node = b.add_unknowns(*this, "node", {"T", "vt", "vn", "vb", "theta", "phi"}, {1000, 1, 1, 1, 1, 1});
   }
   void evaluate(const EvalContext&, ResidualSink&) const override {}
   UnknownBlock node;
@@ -107,7 +106,9 @@ struct Rig {
     ev = std::make_unique<DenseEvaluator>(blocks, std::vector<const Element*>{&fake, &vehicle});
   }
   int n() const { return ev->dofs().unknowns(); }
-  double* state(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id]; }
+  double* state(Eigen::VectorXd& x) {
+    return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id];
+  }
   double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.node.id]; }
 
   BlockRegistry blocks;
@@ -135,8 +136,8 @@ Eigen::MatrixXd fd_jacobian(const DenseEvaluator& ev, const TimeLevels& t, const
 /// everywhere carry an error c h Int m(x) a(x)^2 dx (model.md 3.2; the autodiff value, zero,
 /// is exact): m = 1 (sway, heave) or |x| (pitch, yaw), a = 1 (v, w) or |x| (q, r). The same
 /// for the axial drag, X_uu h, at u = 0. Returns that allowance, or 0 for any other entry.
-double kink_allowance(const Vehicle6Dof& v, const DenseEvaluator& ev, const TimeLevels& t, int row,
-                      int col, double h, bool at_rest) {
+double kink_allowance(const Vehicle6Dof& v, const DenseEvaluator& ev, const TimeLevels& t, int row, int col,
+                      double h, bool at_rest) {
   const int r0 = ev.dofs().equation_offsets()[v.dynamics_block().id];
   const int c0 = ev.dofs().unknown_offsets()[v.state_block().id];
   const int i = row - r0, j = col - c0;
@@ -147,11 +148,11 @@ double kink_allowance(const Vehicle6Dof& v, const DenseEvaluator& ev, const Time
   if (i == 0 && j == kU && at_rest) a = p.x_uu;
   const bool force_row = i == 1 || i == 2, moment_row = i == 4 || i == 5;
   const bool vel_col = j == kV || j == kW, rate_col = j == kQ || j == kR;
-  if (force_row && vel_col) a = c * len;                       // Int 1
-  if (force_row && rate_col) a = c * len * len * len / 12;     // Int x^2
-  if (moment_row && vel_col) a = c * len * len / 4;            // Int |x|
-  if (moment_row && rate_col) a = c * std::pow(len, 4) / 32;   // Int |x|^3
-  return 1.02 * t.w_new * a * h;  // 2% for the quadrature of |x| and |x|^3
+  if (force_row && vel_col) a = c * len;                      // Int 1
+  if (force_row && rate_col) a = c * len * len * len / 12;    // Int x^2
+  if (moment_row && vel_col) a = c * len * len / 4;           // Int |x|
+  if (moment_row && rate_col) a = c * std::pow(len, 4) / 32;  // Int |x|^3
+  return 1.02 * t.w_new * a * h;                              // 2% for the quadrature of |x| and |x|^3
 }
 
 /// Autodiff against central differences, with the harness's metric
@@ -247,8 +248,8 @@ Eigen::Matrix3d tilted_frame() {
 TEST_CASE("vehicle6dof Jacobian at random states, transient and steady", "[conformance]") {
   std::mt19937 gen(7);
   for (int variant = 0; variant < 4; ++variant) {
-    const VehicleParams p = variant == 0 ? VehicleParams::defaults(2.0, 0.3, Environment{})
-                                         : offset_params(variant >= 2);
+    const VehicleParams p =
+        variant == 0 ? VehicleParams::defaults(2.0, 0.3, Environment{}) : offset_params(variant >= 2);
     const CableEnd end = variant == 3 ? CableEnd::kStart : CableEnd::kEnd;
     Rig rig(p, end, variant == 3 ? tilted_frame() : Eigen::Matrix3d::Identity());
     for (int trial = 0; trial < 3; ++trial) {

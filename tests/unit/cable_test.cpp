@@ -3,9 +3,10 @@
 // state (model.md 3.1), the steady guess against the critical angle of model.md 6 and
 // against the discrete residual, positions (model.md 2.4), the catenary guess and the
 // JSON factory.
-#include <catch2/catch.hpp>
+#include "elements/cable/cable.hpp"
 
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -17,7 +18,6 @@
 #include "core/diagnostics.hpp"
 #include "core/params.hpp"
 #include "core/registry.hpp"
-#include "elements/cable/cable.hpp"
 #include "solver/jacobian_check.hpp"
 
 namespace cablenet {
@@ -56,7 +56,8 @@ struct Rig {
   }
   int n() const { return ev->dofs().unknowns(); }
   const std::vector<int>& offsets() const { return ev->dofs().unknown_offsets(); }
-  Eigen::VectorXd residual(const TimeLevels& tl, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old) const {
+  Eigen::VectorXd residual(const TimeLevels& tl, const Eigen::VectorXd& x,
+                           const Eigen::VectorXd& x_old) const {
     return ev->residual(tl, env, x, x_old);
   }
   /// max_i |r_i| / scale_i over the cable's rows (rows 0 .. 6N-1).
@@ -71,7 +72,9 @@ struct Rig {
 
 std::vector<double> uniform(double L, int n) { return std::vector<double>(n, L / n); }
 
-TimeLevels transient(double alpha, double dt) { return {Mode::kTransient, 0.0, dt, 1.0 / dt, alpha, 1.0 - alpha}; }
+TimeLevels transient(double alpha, double dt) {
+  return {Mode::kTransient, 0.0, dt, 1.0 / dt, alpha, 1.0 - alpha};
+}
 TimeLevels steady() { return {Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0}; }
 
 // ---- independent transcription of model.md 2.3 (C = I) ------------------------------
@@ -91,19 +94,19 @@ ModelMatrices model_matrices(const CableProperties& p, const double* y, bool pap
   const double T = y[0], vt = y[1], vn = y[2], vb = y[3], ph = y[5];
   const double cp = std::cos(ph), sp = std::sin(ph), s = std::sqrt(1.0 + e * T), un = std::hypot(vn, vb);
   ModelMatrices out;
-  out.M << 1, 0, 0, 0, 0, 0,  //
-      0, 1, 0, 0, vb * cp, -vn,   //
-      0, 0, 1, 0, -vb * sp, vt,   //
+  out.M << 1, 0, 0, 0, 0, 0,             //
+      0, 1, 0, 0, vb * cp, -vn,          //
+      0, 0, 1, 0, -vb * sp, vt,          //
       0, 0, 0, 1, vn * sp - vt * cp, 0,  //
-      0, 0, 0, 0, -T * cp, 0,     //
+      0, 0, 0, 0, -T * cp, 0,            //
       0, 0, 0, 0, 0, T;
   const double ntt = paper ? -m * e * vt / (1 + e * T) : 0.0;
   const double nbt = paper ? -e * m1 * vb / (1 + e * T) : 0.0;
   const double nnt = paper ? -e * m1 * vn / (1 + e * T) : 0.0;
-  out.N << ntt, m, 0, 0, m1 * vb * cp, -m1 * vn,  //
-      e, 0, 0, 0, 0, 0,                           //
-      0, 0, 0, 0, 0, 1 + e * T,                   //
-      0, 0, 0, 0, -(1 + e * T) * cp, 0,           //
+  out.N << ntt, m, 0, 0, m1 * vb * cp, -m1 * vn,     //
+      e, 0, 0, 0, 0, 0,                              //
+      0, 0, 0, 0, 0, 1 + e * T,                      //
+      0, 0, 0, 0, -(1 + e * T) * cp, 0,              //
       nbt, 0, 0, m1, m1 * vn * sp - m * vt * cp, 0,  //
       nnt, 0, m1, 0, -m1 * vb * sp, m * vt;
   if (normal_acc) {
@@ -112,7 +115,8 @@ ModelMatrices model_matrices(const CableProperties& p, const double* y, bool pap
     out.N(4, 4) = m1 * (vn * sp - vt * cp);
     out.N(5, 5) = m1 * vt;
   }
-  const double ct = 0.5 * kRho * kPi * p.diameter * p.tangential_drag, cn = 0.5 * kRho * p.diameter * p.normal_drag;
+  const double ct = 0.5 * kRho * kPi * p.diameter * p.tangential_drag,
+               cn = 0.5 * kRho * p.diameter * p.normal_drag;
   out.Q << -w * sp + ct * vt * std::abs(vt) * s, 0, 0, 0, cn * vb * un * s, -w * cp + cn * vn * un * s;
   return out;
 }
@@ -145,7 +149,8 @@ Vec6 model_segment(const CableProperties& p, double ds, double dt, const double*
        model_stretched_tangent(p, o0)) /
           dt;
   Vec6 out;
-  out << ds / 4 * box[0], ds / 2 * comp[0], ds / 2 * comp[1], ds / 2 * comp[2], ds / 4 * box[4], ds / 4 * box[5];
+  out << ds / 4 * box[0], ds / 2 * comp[0], ds / 2 * comp[1], ds / 2 * comp[2], ds / 4 * box[4],
+      ds / 4 * box[5];
   return out;
 }
 
@@ -162,7 +167,6 @@ Eigen::VectorXd random_state(int n, std::mt19937& rng) {
   }
   return x;
 }
-
 
 /// Test-side boundary conditions at the cable's end node (model.md 4): the body there needs
 /// the cable to pull on it with `pull` (3 rows) and moves with velocity U (3 rows).
@@ -247,7 +251,8 @@ TEST_CASE("cable residual equals paper eq. 33 and model.md 3.1 (alpha 0.5) and t
         INFO("variant " << variant << " trial " << trial << " segment " << j);
         for (int i = 0; i < 6; ++i) CHECK(r[6 * j + i] == Approx(expect[i]).epsilon(1e-10).margin(1e-9));
         // Pure steady: M dY - dS Q (rows 1, 5, 6) and V_{j+1} - V_j.
-        const ModelMatrices a = model_matrices(props, y0, false, false), b = model_matrices(props, y0 + 6, false, false);
+        const ModelMatrices a = model_matrices(props, y0, false, false),
+                            b = model_matrices(props, y0 + 6, false, false);
         const Vec6 mom = 0.5 * (a.M + b.M) * (Eigen::Map<const Vec6>(y0 + 6) - Eigen::Map<const Vec6>(y0)) -
                          0.5 * ds[j] * (a.Q + b.Q);
         const Eigen::Vector3d dv = model_velocity(y0 + 6) - model_velocity(y0);
@@ -260,7 +265,8 @@ TEST_CASE("cable residual equals paper eq. 33 and model.md 3.1 (alpha 0.5) and t
 
 TEST_CASE("cable angle frame from a pole is a proper rotation, identity for +k", "[unit]") {
   CHECK((angle_frame_from_pole({0, 0, 2}) - Eigen::Matrix3d::Identity()).norm() < 1e-15);
-  for (const Eigen::Vector3d& pole : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0.3, -1, 0.2), Eigen::Vector3d(0, 0, -1)}) {
+  for (const Eigen::Vector3d& pole :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0.3, -1, 0.2), Eigen::Vector3d(0, 0, -1)}) {
     const Eigen::Matrix3d C = angle_frame_from_pole(pole);
     CHECK((C.transpose() * C - Eigen::Matrix3d::Identity()).norm() < 1e-14);
     CHECK(C.determinant() == Approx(1.0).epsilon(1e-14));
@@ -268,7 +274,6 @@ TEST_CASE("cable angle frame from a pole is a proper rotation, identity for +k",
   }
   CHECK_THROWS(angle_frame_from_pole(Eigen::Vector3d::Zero()));
 }
-
 
 TEST_CASE("cable: rigid translation is an exact discrete steady state (model.md 3.1)", "[unit]") {
   const Eigen::Vector3d U(-kV0, 0.8, 0.3);  // oblique: every angle and velocity component nonzero
@@ -286,7 +291,8 @@ TEST_CASE("cable: rigid translation is an exact discrete steady state (model.md 
       const Eigen::VectorXd r = rig.residual(transient(alpha, 0.3), x, x);
       for (int j = 0; j < 30; ++j) {
         for (int i = 1; i <= 3; ++i) CHECK(std::abs(r[6 * j + i]) < 1e-13);
-        for (int i : {0, 4, 5}) CHECK(std::abs(r[6 * j + i] - rs[6 * j + i]) < 1e-13 * rig.cable->tension_scale());
+        for (int i : {0, 4, 5})
+          CHECK(std::abs(r[6 * j + i] - rs[6 * j + i]) < 1e-13 * rig.cable->tension_scale());
       }
     }
   }
@@ -443,8 +449,8 @@ TEST_CASE("cable shape: straight cable with stretch, in any angle frame (model.m
     std::vector<double> ten;
     const Eigen::Vector3d start(10, -5, 2);
     rig.cable->shape(StateView(rig.offsets(), x.data(), x.data()), start, pos, ten);
-    const Eigen::Vector3d t =
-        o.angle_frame * Eigen::Vector3d(std::cos(th) * std::cos(ph), std::sin(th) * std::cos(ph), std::sin(ph));
+    const Eigen::Vector3d t = o.angle_frame * Eigen::Vector3d(std::cos(th) * std::cos(ph),
+                                                              std::sin(th) * std::cos(ph), std::sin(ph));
     double stretched = 0.0;
     for (int j = 0; j < 4; ++j) stretched += ds[j] * (1.0 + 0.5 * (T[j] + T[j + 1]) / p.axial_stiffness);
     CHECK(stretched > 20.0 * 1.02);
@@ -456,7 +462,7 @@ TEST_CASE("cable shape: straight cable with stretch, in any angle frame (model.m
 
 TEST_CASE("cable guess_between: catenary through two points at rest", "[unit]") {
   CableProperties p = primary();
-  p.axial_stiffness = 1e15;  // the guess is inextensible
+  p.axial_stiffness = 1e15;                          // the guess is inextensible
   const Eigen::Vector3d a(0, 0, 10), b(60, 40, 30);  // span 72.1 m, 20 m deeper
   Rig rig(p, uniform(120.0, 400));
   rig.finish();
@@ -566,7 +572,8 @@ TEST_CASE("cable factory: JSON keys, meshes and problems at their pointers", "[u
   }
   for (const char* toward : {"start", "end"}) {
     const Built b = build(std::string(R"({"cable_type": "primary", "length": 100,
-                              "grading": {"segments": 5, "ratio": 8, "toward": ")") + toward + "\"}}");
+                              "grading": {"segments": 5, "ratio": 8, "toward": ")") +
+                          toward + "\"}}");
     REQUIRE(b.diag.ok());
     const auto& ds = b.get()->segment_lengths();
     REQUIRE(ds.size() == 5);
@@ -584,18 +591,24 @@ TEST_CASE("cable factory: JSON keys, meshes and problems at their pointers", "[u
   CHECK(build(R"({"cable_type": "primary", "segments": 30})").has_problem("/cables/0/length"));
   CHECK(build(R"({"cable_type": "primary", "length": -3, "segments": 30})").has_problem("/cables/0/length"));
   CHECK(build(R"({"cable_type": "primary", "length": 300})").has_problem("/cables/0", "exactly one of"));
-  CHECK(build(R"({"cable_type": "primary", "length": 300, "segments": 3, "grading": {"segments": 3, "ratio": 2}})")
-            .has_problem("/cables/0", "exactly one of"));
-  CHECK(build(R"({"cable_type": "primary", "length": 300, "segments": 0})").has_problem("/cables/0/segments"));
-  CHECK(build(R"({"cable_type": "primary", "length": 300, "segments": 2.5})").has_problem("/cables/0/segments"));
+  CHECK(
+      build(
+          R"({"cable_type": "primary", "length": 300, "segments": 3, "grading": {"segments": 3, "ratio": 2}})")
+          .has_problem("/cables/0", "exactly one of"));
+  CHECK(
+      build(R"({"cable_type": "primary", "length": 300, "segments": 0})").has_problem("/cables/0/segments"));
+  CHECK(build(R"({"cable_type": "primary", "length": 300, "segments": 2.5})")
+            .has_problem("/cables/0/segments"));
   CHECK(build(R"({"cable_type": "primary", "length": 10, "segment_lengths": [1, 2, 3]})")
             .has_problem("/cables/0/segment_lengths", "sum"));
   CHECK(build(R"({"cable_type": "primary", "length": 6, "segment_lengths": [1, 0, 5]})")
             .has_problem("/cables/0/segment_lengths/1"));
   CHECK(build(R"({"cable_type": "primary", "length": 6, "grading": {"segments": 3, "ratio": -1}})")
             .has_problem("/cables/0/grading/ratio"));
-  CHECK(build(R"({"cable_type": "primary", "length": 6, "grading": {"segments": 3, "ratio": 2, "towards": "end"}})")
-            .has_problem("/cables/0/grading/towards", "did you mean \"toward\""));
+  CHECK(
+      build(
+          R"({"cable_type": "primary", "length": 6, "grading": {"segments": 3, "ratio": 2, "towards": "end"}})")
+          .has_problem("/cables/0/grading/towards", "did you mean \"toward\""));
   CHECK(build(R"({"cable_type": "primary", "length": 6, "segments": 3, "angle_frame": {"pole": [0, 0, 0]}})")
             .has_problem("/cables/0/angle_frame/pole", "nonzero"));
   CHECK(build(R"({"cable_type": "primary", "length": 6, "segments": 3, "added_mass_form": "normal"})")

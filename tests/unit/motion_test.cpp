@@ -1,5 +1,7 @@
 // Motion laws of prescribed nodes: the wave path of model.md 7 (eq. 37), time series, and
 // the path-consistent tow-point velocity of model.md 4.1.
+#include "elements/prescribed/motion.hpp"
+
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <string>
 
 #include "core/registry.hpp"
-#include "elements/prescribed/motion.hpp"
 #include "elements/prescribed/prescribed_node.hpp"
 #include "solver/jacobian_check.hpp"
 
@@ -26,9 +27,9 @@ std::unique_ptr<MotionLaw> motion_from(const Json& j, Diagnostics& diag, const s
 }
 
 /// Table 1 of model.md 7, with phases and a ramp so that every term is exercised.
-const Json kTable1 = {{"type", "wave_path"},    {"speed", 6.28},      {"wave_amplitude", 1.0},
-                      {"wave_period", 6.0},     {"sway_amplitude", 8.0}, {"sway_period", 150.0},
-                      {"surge_ratio", 0.1},     {"heave_ratio", 0.9}};
+const Json kTable1 = {{"type", "wave_path"}, {"speed", 6.28},         {"wave_amplitude", 1.0},
+                      {"wave_period", 6.0},  {"sway_amplitude", 8.0}, {"sway_period", 150.0},
+                      {"surge_ratio", 0.1},  {"heave_ratio", 0.9}};
 
 /// A scratch file in the system temp folder, removed at scope exit.
 struct TempFile {
@@ -153,14 +154,15 @@ TEST_CASE("ship: path-consistent tow-point velocity reproduces the path", "[unit
   for (int n = 1; n <= 400; ++n) {
     const TimeLevels tl{Mode::kTransient, (n - 1) * dt, n * dt, 1.0 / dt, 0.5, 0.5};
     Eigen::VectorXd x_new = x;
-    x_new[kTheta] += 0.01;  // the end's angles move; the inertial velocity must not care
+    x_new[kTheta] += 0.01;            // the end's angles move; the inertial velocity must not care
     for (int it = 0; it < 2; ++it) {  // linear in the velocities: one Newton step is exact
       Eigen::MatrixXd jac;
       const Eigen::VectorXd r = ev.residual(tl, env, x_new, x, jac);
       x_new.segment<3>(kVt) -= jac.block<3, 3>(0, kVt).lu().solve(r);
     }
     integral += 0.5 * dt * (velocity(x_new) + velocity(x));
-    worst = std::max(worst, (integral - (ship->prescribed_position(n * dt) - ship->prescribed_position(0.0))).norm());
+    worst = std::max(
+        worst, (integral - (ship->prescribed_position(n * dt) - ship->prescribed_position(0.0))).norm());
     x = x_new;
   }
   CHECK(worst < 1e-9);
@@ -171,8 +173,9 @@ TEST_CASE("ship: path-consistent tow-point velocity reproduces the path", "[unit
 TEST_CASE("time series: velocity series integrates exactly", "[unit]") {
   TempFile f("velocity.csv", "t,vx,vy,vz\n0, 1, 0, 0\n2, 3, -1, 0\n\n# a comment\n5, 3, 2, 0.5\n");
   Diagnostics diag;
-  auto law = motion_from({{"type", "time_series"}, {"file", f.path.filename().string()}, {"quantity", "velocity"}},
-                         diag, f.path.parent_path().string());
+  auto law =
+      motion_from({{"type", "time_series"}, {"file", f.path.filename().string()}, {"quantity", "velocity"}},
+                  diag, f.path.parent_path().string());
   INFO(diag.format());
   REQUIRE(diag.ok());
   // Interpolation and held end values.
@@ -207,7 +210,8 @@ TEST_CASE("time series: velocity series integrates exactly", "[unit]") {
 TEST_CASE("time series: position series interpolates and differentiates", "[unit]") {
   TempFile f("position.csv", "time,x,y,z\n1,0,0,10\n3,4,2,10\n4,4,2,13\n");
   Diagnostics diag;
-  auto law = motion_from({{"type", "time_series"}, {"file", f.path.string()}, {"quantity", "position"}}, diag);
+  auto law =
+      motion_from({{"type", "time_series"}, {"file", f.path.string()}, {"quantity", "position"}}, diag);
   REQUIRE(diag.ok());
   CHECK((law->position(2.0) - Eigen::Vector3d(2.0, 1.0, 10.0)).norm() < 1e-14);
   CHECK((law->position(3.5) - Eigen::Vector3d(4.0, 2.0, 11.5)).norm() < 1e-14);
@@ -231,8 +235,9 @@ TEST_CASE("time series: bad files are clear problems", "[unit]") {
   }
   SECTION("missing file") {
     Diagnostics diag;
-    auto law = motion_from({{"type", "time_series"}, {"file", "no_such_series.csv"}, {"quantity", "velocity"}},
-                           diag, "/nonexistent_dir");
+    auto law =
+        motion_from({{"type", "time_series"}, {"file", "no_such_series.csv"}, {"quantity", "velocity"}}, diag,
+                    "/nonexistent_dir");
     REQUIRE(diag.problems().size() == 1);
     CHECK(diag.problems()[0].pointer == "/nodes/0/motion/file");
     CHECK_THAT(diag.problems()[0].message, Catch::Contains("no_such_series.csv"));

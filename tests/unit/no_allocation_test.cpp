@@ -55,9 +55,11 @@ TEST_CASE("the counting allocator sees allocations at all", "[unit]") {
 }
 
 TEST_CASE("time steps of the single tow allocate nothing", "[unit]") {
-  CHECK(allocations_during_steps(cablenet::testing::read_json_file("examples/single_tow.json"), 20, 0.3) == 0);
+  CHECK(allocations_during_steps(cablenet::testing::read_json_file("examples/single_tow.json"), 20, 0.3) ==
+        0);
 }
 
 TEST_CASE("time steps of the two-part tow allocate nothing", "[unit]") {
-  CHECK(allocations_during_steps(cablenet::testing::read_json_file("topologies/two_part_tow.json"), 20, 0.3) == 0);
+  CHECK(allocations_during_steps(cablenet::testing::read_json_file("topologies/two_part_tow.json"), 20,
+                                 0.3) == 0);
 }

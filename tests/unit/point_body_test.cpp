@@ -1,6 +1,8 @@
 // Point bodies (model.md 4.2, 4.3, 4.5): the sphere defaults of the paper's depressor, the
 // steady force balance of a rigid tow, the junction sign rule, velocity continuity and the
 // trapezoidal momentum update of a body with mass.
+#include "elements/point_body/point_body.hpp"
+
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "core/registry.hpp"
-#include "elements/point_body/point_body.hpp"
 #include "solver/jacobian_check.hpp"
 
 namespace cablenet {
@@ -21,8 +22,8 @@ class Ends : public Element {
   std::string_view type() const override { return "ends"; }
   void declare(BlockRegistry& b) override {
     for (int i = 0; i < k_; ++i)
-      nodes.push_back(b.add_unknowns(*this, "end " + std::to_string(i), {"T", "vt", "vn", "vb", "theta", "phi"},
-                                     {1e4, 1, 1, 1, 1, 1}));
+      nodes.push_back(b.add_unknowns(*this, "end " + std::to_string(i),
+                                     {"T", "vt", "vn", "vb", "theta", "phi"}, {1e4, 1, 1, 1, 1, 1}));
   }
   void evaluate(const EvalContext&, ResidualSink&) const override {}
   std::vector<UnknownBlock> nodes;
@@ -44,7 +45,8 @@ std::unique_ptr<NodeElement> build(const Json& j, Diagnostics& diag) {
 
 /// Cable-end unknowns whose end pulls `pull` [N, inertial] on the body and moves at V,
 /// for a port with angle frame C at the given end: pull = sign T [C] t (model.md 4).
-Eigen::Matrix<double, 6, 1> end_state(const Eigen::Vector3d& pull, const Eigen::Vector3d& V, const CablePort& port) {
+Eigen::Matrix<double, 6, 1> end_state(const Eigen::Vector3d& pull, const Eigen::Vector3d& V,
+                                      const CablePort& port) {
   const Eigen::Vector3d t = port.frame.transpose() * (port.pull_sign() * pull.normalized());
   Eigen::Matrix<double, 6, 1> y;
   y[kTension] = pull.norm();
@@ -64,7 +66,8 @@ struct Rig {
   Ends ends;
   std::unique_ptr<NodeElement> body;
   BlockRegistry blocks;
-  Rig(std::unique_ptr<NodeElement> b, const std::vector<CableEnd>& which, const std::vector<Eigen::Matrix3d>& frames)
+  Rig(std::unique_ptr<NodeElement> b, const std::vector<CableEnd>& which,
+      const std::vector<Eigen::Matrix3d>& frames)
       : ends(static_cast<int>(which.size())), body(std::move(b)) {
     ends.declare(blocks);
     for (std::size_t a = 0; a < which.size(); ++a) {
@@ -76,7 +79,8 @@ struct Rig {
     }
     body->declare(blocks);
   }
-  Eigen::VectorXd residual(const TimeLevels& tl, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old) const {
+  Eigen::VectorXd residual(const TimeLevels& tl, const Eigen::VectorXd& x,
+                           const Eigen::VectorXd& x_old) const {
     DenseEvaluator ev(blocks, {&ends, body.get()});
     return ev.residual(tl, Environment{}, x, x_old);
   }
@@ -142,7 +146,8 @@ TEST_CASE("junction: force balance sign rule and velocity continuity", "[unit]")
   REQUIRE(diag.ok());
   CHECK(j->min_ports() == 2);
   CHECK(j->max_ports() == 64);
-  const std::vector<Eigen::Matrix3d> frames = {Eigen::Matrix3d::Identity(), tilted(), Eigen::Matrix3d::Identity()};
+  const std::vector<Eigen::Matrix3d> frames = {Eigen::Matrix3d::Identity(), tilted(),
+                                               Eigen::Matrix3d::Identity()};
   Rig rig(std::move(j), {CableEnd::kEnd, CableEnd::kStart, CableEnd::kStart}, frames);
   const auto& ports = rig.body->ports();
   const Eigen::Vector3d U(-6.28, 0.0, 0.1);
@@ -159,7 +164,7 @@ TEST_CASE("junction: force balance sign rule and velocity continuity", "[unit]")
   Eigen::VectorXd x2 = x;
   x2.segment<6>(12) = end_state(pull_s, U + Eigen::Vector3d(0.0, 0.2, 0.0), ports[2]);
   const Eigen::VectorXd r = rig.residual(kSteady, x2, x2);
-  CHECK(r.segment<3>(0).norm() < 1e-9);                                   // port 1 continuity
+  CHECK(r.segment<3>(0).norm() < 1e-9);                                     // port 1 continuity
   CHECK((r.segment<3>(3) - Eigen::Vector3d(0.0, 0.2, 0.0)).norm() < 1e-9);  // port 2 continuity
   CHECK(r.segment<3>(6).norm() < 1e-9);  // massless, no drag: the force balance ignores V
 }

@@ -3,7 +3,6 @@
 // against each other (a drag-free tow is an elastic catenary), so that the validation tests
 // can trust them. No framework code is involved.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -48,16 +47,15 @@ TEST_CASE("reference: Ct = 0, e ~ 0 tow matches the closed-form tension ratio", 
   // Far-end angles above and below the critical angle (9.709 deg): both sides converge to it.
   for (double phi_N_deg : {40.0, 75.0, 3.0}) {
     const double TN = 5000.0, phi_N = phi_N_deg * kDeg;
-    const auto r = ref::integrate_cable_up(cable, env, V0, TN * std::cos(phi_N),
-                                           TN * std::sin(phi_N), 20000);
+    const auto r = ref::integrate_cable_up(cable, env, V0, TN * std::cos(phi_N), TN * std::sin(phi_N), 20000);
     REQUIRE(r.s.size() == 20001u);
     CHECK(r.s.front() == 0.0);
     CHECK(r.s.back() == 300.0);
     CHECK(r.phi.back() == Approx(phi_N).epsilon(1e-14));
     double worst = 0.0;
     for (std::size_t i = 0; i < r.s.size(); i += 500) {
-      const double closed = ref::log_tension_ratio_no_tangential_drag(w, kRho, 0.02, 2.0, V0,
-                                                                      phi_N, r.phi[i]);
+      const double closed =
+          ref::log_tension_ratio_no_tangential_drag(w, kRho, 0.02, 2.0, V0, phi_N, r.phi[i]);
       worst = std::max(worst, std::fabs(r.T[i] / (TN * std::exp(closed)) - 1.0));
     }
     INFO("phi_N = " << phi_N_deg << " deg, worst relative error " << worst);
@@ -76,17 +74,14 @@ TEST_CASE("reference: a long cable's top angle approaches the critical angle", "
   for (double phi_N_deg : {60.0, 1.0}) {
     const double phi_N = phi_N_deg * kDeg;
     // Inextensible: the classical critical angle.
-    const auto r = ref::integrate_cable_up(primary_cable(3000.0, 1e15), env, V0,
-                                           1000.0 * std::cos(phi_N), 1000.0 * std::sin(phi_N),
-                                           30000);
+    const auto r = ref::integrate_cable_up(primary_cable(3000.0, 1e15), env, V0, 1000.0 * std::cos(phi_N),
+                                           1000.0 * std::sin(phi_N), 30000);
     CHECK(r.phi0 == Approx(ref::critical_angle(w, kRho, 0.02, 2.0, V0)).epsilon(1e-8));
     // Along the critical part the tension gradient is the closed form.
     const double dT = (r.T[0] - r.T[10]) / (r.s[0] - r.s[10]);
-    CHECK(dT == Approx(ref::critical_tension_gradient(w, kRho, 0.02, 0.02, 2.0, V0))
-                    .epsilon(1e-6));
+    CHECK(dT == Approx(ref::critical_tension_gradient(w, kRho, 0.02, 0.02, 2.0, V0)).epsilon(1e-6));
     // Elastic (EA 2e7): the normal drag grows by sqrt(1+eT), shifting the angle slightly.
-    const auto re = ref::integrate_cable_up(primary_cable(3000.0, 2e7), env, V0,
-                                            1000.0 * std::cos(phi_N),
+    const auto re = ref::integrate_cable_up(primary_cable(3000.0, 2e7), env, V0, 1000.0 * std::cos(phi_N),
                                             1000.0 * std::sin(phi_N), 30000);
     // The elastic shift is about -phi e T / 4 = -1.8e-4 rad here. The fixed point drifts with
     // T along the cable and the angle lags it by (dphi_c/ds) / (relaxation rate ~ 275/T)
@@ -165,8 +160,7 @@ TEST_CASE("reference: inextensible symmetric catenary matches the textbook", "[u
   CHECK(mid[2] == Approx(a * (std::cosh(h / (2 * a)) - 1.0)).epsilon(1e-9));
   for (double s : {0.0, 7.0, 33.0, 81.0, 119.0}) {
     const auto p = c.position(s);
-    CHECK(p[2] == Approx(a * (std::cosh(h / (2 * a)) - std::cosh((p[0] - h / 2) / a)))
-                      .margin(1e-9));
+    CHECK(p[2] == Approx(a * (std::cosh(h / (2 * a)) - std::cosh((p[0] - h / 2) / a))).margin(1e-9));
     // Arclength from A of the textbook curve.
     CHECK(s == Approx(a * (std::sinh((p[0] - h / 2) / a) + std::sinh(h / (2 * a)))).margin(1e-9));
     CHECK(c.tension(s) == Approx(H * std::cosh((p[0] - h / 2) / a)).epsilon(1e-9));
@@ -179,18 +173,15 @@ TEST_CASE("reference: elastic 3-D catenary satisfies its end conditions and bala
     std::array<double, 3> AB;
   };
   // Level, B deeper, B higher, out-of-plane in 3-D, nearly taut, very slack, stretchy.
-  const Case cases[] = {{120.0, 50.0, 1e6, {100.0, 0.0, 0.0}},
-                        {300.0, 23.3, 2e7, {150.0, 0.0, 200.0}},
-                        {300.0, 23.3, 2e7, {-120.0, 0.0, -180.0}},
-                        {80.0, 10.0, 5e4, {30.0, -40.0, 20.0}},
-                        {100.0, 10.0, 1e7, {-60.0, 79.0, 5.0}},
-                        {500.0, 100.0, 1e8, {10.0, 5.0, 30.0}},
+  const Case cases[] = {{120.0, 50.0, 1e6, {100.0, 0.0, 0.0}},     {300.0, 23.3, 2e7, {150.0, 0.0, 200.0}},
+                        {300.0, 23.3, 2e7, {-120.0, 0.0, -180.0}}, {80.0, 10.0, 5e4, {30.0, -40.0, 20.0}},
+                        {100.0, 10.0, 1e7, {-60.0, 79.0, 5.0}},    {500.0, 100.0, 1e8, {10.0, 5.0, 30.0}},
                         {100.0, 200.0, 1e5, {70.0, 20.0, -40.0}}};
   for (const auto& k : cases) {
     const auto c = ref::solve_catenary(k.L, k.w, k.EA, k.AB);
     const auto B = c.position(k.L);
-    INFO("L " << k.L << " AB " << k.AB[0] << "," << k.AB[1] << "," << k.AB[2] << " H " << c.H
-              << " VA " << c.VA << " iterations " << c.iterations);
+    INFO("L " << k.L << " AB " << k.AB[0] << "," << k.AB[1] << "," << k.AB[2] << " H " << c.H << " VA "
+              << c.VA << " iterations " << c.iterations);
     for (int i = 0; i < 3; ++i) CHECK(B[i] == Approx(k.AB[i]).margin(1e-9));
     CHECK(c.vertical(k.L) - c.VA == Approx(k.w * k.L).epsilon(1e-14));
     CHECK(c.H > 0.0);
@@ -229,13 +220,12 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
 
   std::ostringstream msg;
   msg.precision(10);
-  msg << "two-part tow (paper case, V0 6.28): T_P0 " << r.T_P0 << " T_PN " << r.T_PN << " T_D0 "
-      << r.T_D0 << " T_DN " << r.T_DN << " T_S0 " << r.T_S0 << " T_SN " << r.T_SN
-      << " N; phi_P0 " << r.phi_P0 / kDeg << " phi_PN " << r.phi_PN / kDeg << " phi_D0 "
-      << r.phi_D0 / kDeg << " phi_DN " << r.phi_DN / kDeg << " deg; junction depth "
-      << r.junction_depth << " layback " << r.junction_layback << "; ball depth "
-      << r.ball_depth << " layback " << r.ball_layback << "; vehicle depth "
-      << r.vehicle_depth << " layback " << r.vehicle_layback << " m";
+  msg << "two-part tow (paper case, V0 6.28): T_P0 " << r.T_P0 << " T_PN " << r.T_PN << " T_D0 " << r.T_D0
+      << " T_DN " << r.T_DN << " T_S0 " << r.T_S0 << " T_SN " << r.T_SN << " N; phi_P0 " << r.phi_P0 / kDeg
+      << " phi_PN " << r.phi_PN / kDeg << " phi_D0 " << r.phi_D0 / kDeg << " phi_DN " << r.phi_DN / kDeg
+      << " deg; junction depth " << r.junction_depth << " layback " << r.junction_layback << "; ball depth "
+      << r.ball_depth << " layback " << r.ball_layback << "; vehicle depth " << r.vehicle_depth << " layback "
+      << r.vehicle_layback << " m";
   WARN(msg.str());
 
   // Vehicle end: T_SN = X_uu V0^2 = 1214 N, horizontal; the weightless secondary stays
@@ -248,8 +238,7 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
   CHECK(r.vehicle_depth == Approx(r.junction_depth).margin(1e-9));
   // Along a horizontal cable only tangential drag acts: T' = -q_t sqrt(1+eT), so T_S0 ~
   // T_SN + 1/2 rho pi d Ct V0^2 L_S (stretch correction 1e-5).
-  CHECK(r.T_S0 == Approx(r.T_SN + ref::tangential_drag_scale(kRho, 0.02, 0.02, V0) * 20.0)
-                      .epsilon(2e-5));
+  CHECK(r.T_S0 == Approx(r.T_SN + ref::tangential_drag_scale(kRho, 0.02, 0.02, V0) * 20.0).epsilon(2e-5));
   // Ball end: tension vector = (drag, weight).
   const double ball_drag = 0.5 * kRho * 0.5 * ball.area * V0 * V0;
   CHECK(r.T_DN == Approx(std::hypot(ball_drag, 19620.0)).epsilon(1e-14));
@@ -270,8 +259,7 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
   // model.md 11.7: with the defaults, 300 m of primary puts the vehicle near the paper's
   // 86.3 m (the length for 86.3 m is within about 1 % of 300 m).
   CHECK(r.vehicle_depth == Approx(86.3).epsilon(0.02));
-  const double L_86 = ref::primary_length_for_vehicle_depth(P, D, S, env, V0, ball, Xuu, 86.3,
-                                                            200.0, 400.0);
+  const double L_86 = ref::primary_length_for_vehicle_depth(P, D, S, env, V0, ball, Xuu, 86.3, 200.0, 400.0);
   WARN("primary length for a vehicle depth of 86.3 m at 6.28 m/s: " << L_86 << " m");
   CHECK(L_86 == Approx(300.0).epsilon(0.015));
 }

@@ -1,9 +1,9 @@
 // Physics of the 6-DOF vehicle (model.md 5): the steady tow balance, the 5.5 defaults,
 // kinematics against dE/dt = -S(omega) E, closed-form cross-flow integrals, the rigid-body
 // terms against Newton-Euler, the trapezoidal surge step, position bookkeeping and JSON.
+#include <Eigen/LU>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <Eigen/LU>
 #include <random>
 
 #include "core/registry.hpp"
@@ -23,8 +23,7 @@ class FakeEnd final : public Element {
   FakeEnd() : Element("fake end", "") {}
   std::string_view type() const override { return "fake_end"; }
   void declare(BlockRegistry& b) override {
-    node = b.add_unknowns(*this, "node", {"T", "vt", "vn", "vb", "theta", "phi"},
-                          {1000, 1, 1, 1, 1, 1});
+    node = b.add_unknowns(*this, "node", {"T", "vt", "vn", "vb", "theta", "phi"}, {1000, 1, 1, 1, 1, 1});
   }
   void evaluate(const EvalContext&, ResidualSink&) const override {}
   UnknownBlock node;
@@ -41,7 +40,9 @@ struct Rig {
     ev = std::make_unique<DenseEvaluator>(blocks, std::vector<const Element*>{&fake, &vehicle});
   }
   int n() const { return ev->dofs().unknowns(); }
-  double* state(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id]; }
+  double* state(Eigen::VectorXd& x) {
+    return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id];
+  }
   double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.node.id]; }
   int row(EquationBlock e, int k) const { return ev->dofs().equation_offsets()[e.id] + k; }
 
@@ -144,7 +145,28 @@ TEST_CASE("vehicle6dof steady tow balance (model.md 6)", "[unit]") {
   CHECK(rt[pin_row] == Approx((p.inertia.x() - p.added_mass[3]) * 0.02 / 0.3).epsilon(1e-12));
 }
 
-TEST_CASE("vehicle6dof pure steady Jacobian: the roll pin leaves no vehicle unknown unconstrained", "[unit]") {
+TEST_CASE("vehicle6dof steady guess: force and body velocity at a pinned roll", "[unit]") {
+  // An axisymmetric vehicle: the steady external force on it in a rigid tow cannot depend
+  // on the roll it is pinned at, and the guess's body velocity is [E] U at that roll.
+  VehicleParams p = defaults();
+  p.weight *= 1.1;
+  VehicleParams rolled = p;
+  rolled.steady_roll = 30 * kDeg;
+  Rig a(p), b(rolled);
+  const Eigen::Vector3d U(-6.0, 1.0, 0.5);
+  const Eigen::Vector3d fa = a.vehicle.steady_external_force(U), fb = b.vehicle.steady_external_force(U);
+  CHECK((fa - fb).norm() < 1e-9 * fa.norm());
+  CHECK(fa.z() < 0.2 * p.weight);  // heave: submerged weight 0.1 W down, cross-flow drag up
+  CHECK(fa.y() < 0.0);             // sway drag opposes the lateral velocity
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(b.n());
+  b.vehicle.guess(U, x.data(), b.ev->dofs().unknown_offsets());
+  const double att[3] = {30 * kDeg, 0, 0};
+  const Eigen::Vector3d vb = matrix_e(att) * U;
+  for (int i = 0; i < 3; ++i) CHECK(b.state(x)[i] == Approx(vb[i]).margin(1e-12));
+}
+
+TEST_CASE("vehicle6dof pure steady Jacobian: the roll pin leaves no vehicle unknown unconstrained",
+          "[unit]") {
   // model.md 6: the default vehicle's roll-moment row is identically zero in a steady tow;
   // the pin replaces it, and p keeps its kinematic row, so every vehicle column is non-empty
   // and the vehicle rows lose only the two pitch/yaw modes of zero drag slope.
@@ -192,7 +214,8 @@ TEST_CASE("vehicle6dof defaults equal the model.md 5.5 table", "[unit]") {
   Vehicle6Dof v("v", "", parsed);
   CHECK(v.mass_matrix()(0, 0) == Approx(144.91 + 5.59).margin(0.01));
   CHECK(v.mass_matrix()(4, 4) == Approx(49.12 + 48.30).margin(0.01));
-  CHECK((v.mass_matrix() - Eigen::Matrix<double, 6, 6>(v.mass_matrix().diagonal().asDiagonal())).norm() == 0.0);
+  CHECK((v.mass_matrix() - Eigen::Matrix<double, 6, 6>(v.mass_matrix().diagonal().asDiagonal())).norm() ==
+        0.0);
 }
 
 TEST_CASE("vehicle6dof Euler rates give dE/dt = -S(omega) E (model.md 5.4)", "[unit]") {
@@ -235,7 +258,8 @@ TEST_CASE("vehicle6dof cross-flow integrals against closed forms (model.md 5.2)"
   // Heave and pitch with the stagnation point inside the body (a kink at x = w/q):
   // Int (w - x q)|w - x q| dx = (|w + q L/2|^3 - |w - q L/2|^3) / (3 q).
   const double w = 0.3;
-  const double exact = -c * (std::pow(std::abs(w + q * half), 3) - std::pow(std::abs(w - q * half), 3)) / (3 * q);
+  const double exact =
+      -c * (std::pow(std::abs(w + q * half), 3) - std::pow(std::abs(w - q * half), 3)) / (3 * q);
   v.crossflow(0.0, w, q, 0.0, f);
   const double err16 = std::abs(f[1] - exact);
   CHECK(err16 < 1e-3 * std::abs(exact));
@@ -270,7 +294,8 @@ TEST_CASE("vehicle6dof rigid-body terms match Newton-Euler about the origin (mod
     const Eigen::Vector3d vd = nudot.head<3>(), omd = nudot.tail<3>();
     const Eigen::Vector3d force = p.mass * (vd + om.cross(vel) + omd.cross(rg) + om.cross(om.cross(rg)));
     const Eigen::Vector3d moment = io * omd + om.cross(io * om) + p.mass * rg.cross(vd + om.cross(vel));
-    const Eigen::Matrix<double, 6, 1> lhs = v.mass_matrix() * nudot - Eigen::Map<Eigen::Matrix<double, 6, 1>>(f);
+    const Eigen::Matrix<double, 6, 1> lhs =
+        v.mass_matrix() * nudot - Eigen::Map<Eigen::Matrix<double, 6, 1>>(f);
     CHECK((lhs.head<3>() - force).norm() < 1e-10 * (1 + force.norm()));
     CHECK((lhs.tail<3>() - moment).norm() < 1e-10 * (1 + moment.norm()));
   }
@@ -311,9 +336,10 @@ TEST_CASE("vehicle6dof surge step is the trapezoidal rule with M_tot", "[unit]")
   rig.node(x)[kTension] = 300.0;
   rig.node(xo)[kTension] = 200.0;
   const double alpha = 0.6;
-  const Eigen::VectorXd ra = rig.ev->residual({Mode::kTransient, 0, dt, 1 / dt, alpha, 1 - alpha}, env, x, xo);
-  const double expected = m * (u1 - u0) / dt - alpha * (p.x_uu * u1 * u1 - 300.0) -
-                          (1 - alpha) * (p.x_uu * u0 * u0 - 200.0);
+  const Eigen::VectorXd ra =
+      rig.ev->residual({Mode::kTransient, 0, dt, 1 / dt, alpha, 1 - alpha}, env, x, xo);
+  const double expected =
+      m * (u1 - u0) / dt - alpha * (p.x_uu * u1 * u1 - 300.0) - (1 - alpha) * (p.x_uu * u0 * u0 - 200.0);
   CHECK(ra[rig.row(rig.vehicle.dynamics_block(), 0)] == Approx(expected).epsilon(1e-12));
   // The pitch kinematic row: (theta1 - theta0)/dt = (q0 + q1)/2 at zero roll.
   rig.state(xo)[kQ] = 0.1;
@@ -332,18 +358,25 @@ TEST_CASE("vehicle6dof position bookkeeping: place, port_position and accept", "
   CHECK((v.port_position(0) - Eigen::Vector3d(5.0, 1.0, 80.0)).norm() < 1e-12);
   CHECK((v.position() - Eigen::Vector3d(6.0, 1.0, 80.0)).norm() < 1e-12);  // roll about x: r_T unchanged
 
-  // A transient step with constant body velocity at a yaw of 90 deg: dR = dt [E]^T (u, v, w).
+  // A transient step: the tow point moves with the cable end's velocity, trapezoidally
+  // (docs/model.md 4), and the centre follows from the new attitude. Cable end along +i
+  // (theta = phi = 0) moving at vt = -2 (new level) and 1 (old level).
   Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
   double* s = rig.state(x);
   s[kU] = -2.0;
   s[kW] = 0.5;
   s[kYaw] = 90 * kDeg;
-  const Eigen::VectorXd xo = x;
+  rig.node(x)[kVt] = -2.0;
+  rig.node(x)[kVn] = 0.5;  // n = +k for phi = 0
+  Eigen::VectorXd xo = Eigen::VectorXd::Zero(rig.n());
+  rig.node(xo)[kVt] = 1.0;
   const StateView view(rig.ev->dofs().unknown_offsets(), x.data(), xo.data());
-  EvalContext ctx{{Mode::kTransient, 0, 0.5, 2.0, 0.5, 0.5}, nullptr, &rig.blocks, view};
-  const Eigen::Vector3d r0 = v.position();
+  EvalContext ctx{{Mode::kTransient, 0, 0.5, 2.0, 0.6, 0.4}, nullptr, &rig.blocks, view};
+  const Eigen::Vector3d tow0 = v.port_position(0);
   v.accept(ctx);
-  CHECK((v.position() - r0 - 0.5 * Eigen::Vector3d(0.0, -2.0, 0.5)).norm() < 1e-12);
+  const Eigen::Vector3d expected_step =
+      0.5 * (0.6 * Eigen::Vector3d(-2.0, 0.0, 0.5) + 0.4 * Eigen::Vector3d(1, 0, 0));
+  CHECK((v.port_position(0) - tow0 - expected_step).norm() < 1e-12);
   CHECK((v.velocity(view) - Eigen::Vector3d(0.0, -2.0, 0.5)).norm() < 1e-12);
   CHECK(v.attitude().z() == Approx(90 * kDeg));
   // The tow point now sits 1 m ahead of the centre along the yawed body x-axis (-j).
@@ -353,15 +386,6 @@ TEST_CASE("vehicle6dof position bookkeeping: place, port_position and accept", "
   ctx.time = {Mode::kSteady, 0, 0, 0, 1, 0};
   v.accept(ctx);
   CHECK(v.position() == r1);
-  // Different levels, alpha = 0.6: dR = dt (0.6 [E]^T_new V_new + 0.4 [E]^T_old V_old);
-  // the old level sits at zero yaw moving along +i at 1 m/s.
-  Eigen::VectorXd x_old = Eigen::VectorXd::Zero(rig.n());
-  rig.state(x_old)[kU] = 1.0;
-  const StateView two(rig.ev->dofs().unknown_offsets(), x.data(), x_old.data());
-  EvalContext ctx2{{Mode::kTransient, 0, 0.5, 2.0, 0.6, 0.4}, nullptr, &rig.blocks, two};
-  v.accept(ctx2);
-  const Eigen::Vector3d expected_step = 0.5 * (0.6 * Eigen::Vector3d(0.0, -2.0, 0.5) + 0.4 * Eigen::Vector3d(1, 0, 0));
-  CHECK((v.position() - r1 - expected_step).norm() < 1e-12);
 
   std::vector<double> out;
   v.extra_values(view, out);
@@ -370,7 +394,8 @@ TEST_CASE("vehicle6dof position bookkeeping: place, port_position and accept", "
   CHECK(out[8] == Approx(90.0));
 }
 
-TEST_CASE("vehicle6dof hydrostatics: moments of W at G and B at B in the body frame (model.md 5.3)", "[unit]") {
+TEST_CASE("vehicle6dof hydrostatics: moments of W at G and B at B in the body frame (model.md 5.3)",
+          "[unit]") {
   VehicleParams p = rigid_only(false);
   p.weight = 1500.0;
   p.buoyancy = 1400.0;
@@ -384,7 +409,8 @@ TEST_CASE("vehicle6dof hydrostatics: moments of W at G and B at B in the body fr
     double f[6];
     v.body_forces(x, 0.0, f);  // at rest: hydrostatics only
     const Eigen::Matrix3d e = matrix_e(x + kRoll);
-    const Eigen::Vector3d fw = e * Eigen::Vector3d(0, 0, p.weight), fb = e * Eigen::Vector3d(0, 0, -p.buoyancy);
+    const Eigen::Vector3d fw = e * Eigen::Vector3d(0, 0, p.weight),
+                          fb = e * Eigen::Vector3d(0, 0, -p.buoyancy);
     const Eigen::Vector3d force = fw + fb;
     const Eigen::Vector3d moment = p.centre_of_gravity.cross(fw) + p.centre_of_buoyancy.cross(fb);
     for (int i = 0; i < 3; ++i) {
@@ -464,7 +490,8 @@ TEST_CASE("vehicle6dof tow force and moment: r_T x [E] pull, restoring in yaw (m
   CHECK(f[5] == Approx(-t * std::sin(psi)).epsilon(1e-12));
 }
 
-TEST_CASE("vehicle6dof tow point coupling is the rigid-body velocity of the tow point (model.md 4.4, 5.4)", "[unit]") {
+TEST_CASE("vehicle6dof tow point coupling is the rigid-body velocity of the tow point (model.md 4.4, 5.4)",
+          "[unit]") {
   // d/dt (R + [E]^T r_T) along the Euler rates K must equal [E]^T ((u,v,w) + omega x r_T):
   // a cable end moving with that velocity leaves the coupling rows at zero.
   VehicleParams p = defaults();
@@ -486,7 +513,8 @@ TEST_CASE("vehicle6dof tow point coupling is the rigid-body velocity of the tow 
       am[i] = s[kRoll + i] - h * k[i];
     }
     const Eigen::Vector3d centre = matrix_e(s + kRoll).transpose() * Eigen::Vector3d(s[kU], s[kV], s[kW]);
-    const Eigen::Vector3d vt = centre + (matrix_e(ap).transpose() - matrix_e(am).transpose()) * p.tow_point / (2 * h);
+    const Eigen::Vector3d vt =
+        centre + (matrix_e(ap).transpose() - matrix_e(am).transpose()) * p.tow_point / (2 * h);
     // Express that velocity as a cable end: t along it, vt = |V|, vn = vb = 0.
     double* y = rig.node(x);
     y[kTension] = 500.0;
@@ -518,8 +546,8 @@ TEST_CASE("vehicle6dof dynamics rows use the full Newton-Euler mass matrix", "[u
   const Eigen::VectorXd r = rig.ev->residual({Mode::kTransient, 0, dt, 1 / dt, alpha, 1 - alpha}, env, x, xo);
   double phi[6];
   rig.vehicle.body_forces(rig.state(x), dt, phi);
-  const Eigen::Matrix<double, 6, 1> expected =
-      mne * Eigen::Map<const Eigen::Matrix<double, 6, 1>>(nu1) / dt - alpha * Eigen::Map<Eigen::Matrix<double, 6, 1>>(phi);
+  const Eigen::Matrix<double, 6, 1> expected = mne * Eigen::Map<const Eigen::Matrix<double, 6, 1>>(nu1) / dt -
+                                               alpha * Eigen::Map<Eigen::Matrix<double, 6, 1>>(phi);
   for (int i = 0; i < 6; ++i)
     CHECK(r[rig.row(rig.vehicle.dynamics_block(), i)] == Approx(expected[i]).margin(1e-9));
 }
@@ -560,9 +588,9 @@ TEST_CASE("vehicle6dof JSON: registry factory, units and problems", "[unit]") {
     (*f)("veh", p, bc);
     const std::string msg = diag.format();
     INFO(msg);
-    for (const char* key : {"/nodes/2/length", "/nodes/2/X_uu", "/nodes/2/control_forces",
-                            "/nodes/2/added_mass/X_udot", "/nodes/2/added_mass/Y_vdotx",
-                            "/nodes/2/inertia", "/nodes/2/quadrature_points", "/nodes/2/lenght"})
+    for (const char* key :
+         {"/nodes/2/length", "/nodes/2/X_uu", "/nodes/2/control_forces", "/nodes/2/added_mass/X_udot",
+          "/nodes/2/added_mass/Y_vdotx", "/nodes/2/inertia", "/nodes/2/quadrature_points", "/nodes/2/lenght"})
       CHECK(msg.find(key) != std::string::npos);
   }
   {

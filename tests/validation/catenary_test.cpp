@@ -5,10 +5,11 @@
 // azimuth theta is nonzero and the closure works in 3-D. The box scheme and the
 // trapezoidal shape (model.md 2.4, 3) are second order in dS: the error must fall by ~4
 // per halving of the segments.
-#include <catch2/catch.hpp>
+#include "tests/validation/reference/catenary.hpp"
 
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,7 +17,6 @@
 #include <vector>
 
 #include "tests/support/fixtures.hpp"
-#include "tests/validation/reference/catenary.hpp"
 
 namespace {
 
@@ -34,25 +34,31 @@ void note(const std::string& line) {
 }
 
 Json catenary_json(int segments) {
-  return Json{
-      {"name", "validation_catenary"},
-      {"environment", {{"water_density", kRho}, {"gravity", kG}}},
-      {"cable_types",
-       {{"steel",
-         {{"mass_per_length", kMass}, {"diameter", kDiameter}, {"tangential_drag", 0.02},
-          {"normal_drag", 2.0}, {"axial_stiffness", kEA}}}}},
-      {"nodes", Json::array({{{"id", "a"}, {"type", "anchor"}, {"position", kA}},
-                             {{"id", "b"}, {"type", "anchor"}, {"position", kB}}})},
-      {"cables", Json::array({{{"id", "line"}, {"cable_type", "steel"}, {"from", "a"}, {"to", "b"},
-                               {"length", kLength}, {"segments", segments}}})},
-      {"simulation", {{"duration", 10.0}, {"dt", 1.0}}}};
+  return Json{{"name", "validation_catenary"},
+              {"environment", {{"water_density", kRho}, {"gravity", kG}}},
+              {"cable_types",
+               {{"steel",
+                 {{"mass_per_length", kMass},
+                  {"diameter", kDiameter},
+                  {"tangential_drag", 0.02},
+                  {"normal_drag", 2.0},
+                  {"axial_stiffness", kEA}}}}},
+              {"nodes", Json::array({{{"id", "a"}, {"type", "anchor"}, {"position", kA}},
+                                     {{"id", "b"}, {"type", "anchor"}, {"position", kB}}})},
+              {"cables", Json::array({{{"id", "line"},
+                                       {"cable_type", "steel"},
+                                       {"from", "a"},
+                                       {"to", "b"},
+                                       {"length", kLength},
+                                       {"segments", segments}}})},
+              {"simulation", {{"duration", 10.0}, {"dt", 1.0}}}};
 }
 
 struct CatenaryErrors {
-  double position;  ///< max |R_j - R_ref(s_j)| over the mesh nodes [m]
-  double tension;   ///< max relative error of T at the two ends
+  double position;     ///< max |R_j - R_ref(s_j)| over the mesh nodes [m]
+  double tension;      ///< max relative error of T at the two ends
   double tension_all;  ///< max relative error of T over all nodes
-  double angle;     ///< max error of phi and theta over all nodes [rad]
+  double angle;        ///< max error of phi and theta over all nodes [rad]
 };
 
 CatenaryErrors solve_and_compare(int segments, const ref::CatenaryResult& c) {
@@ -89,24 +95,25 @@ TEST_CASE("steady elastic catenary between two anchors matches the closed form a
   constexpr double kMinOrder = 1.8, kMaxOrder = 2.2;
   // Absolute accuracy at 40 segments (7.5 m): the O(dS^2) error is a few cm and ~1e-4 in T;
   // these bounds catch a wrong weight (rho A g), stretch or closure long before the order does.
-  constexpr double kPositionTolerance40 = 0.1;   // [m]
-  constexpr double kTensionTolerance40 = 1e-3;   // relative
-  constexpr double kAngleTolerance40 = 1e-3;     // [rad]
+  constexpr double kPositionTolerance40 = 0.1;  // [m]
+  constexpr double kTensionTolerance40 = 1e-3;  // relative
+  constexpr double kAngleTolerance40 = 1e-3;    // [rad]
 
   const double w = (kMass - kRho * M_PI * kDiameter * kDiameter / 4.0) * kG;
   const ref::CatenaryResult c =
       ref::solve_catenary(kLength, w, kEA, {kB[0] - kA[0], kB[1] - kA[1], kB[2] - kA[2]});
-  note("catenary reference: H " + std::to_string(c.H) + " N, VA " + std::to_string(c.VA) +
-       " N, TA " + std::to_string(c.tension(0.0)) + " N, TB " + std::to_string(c.tension(kLength)) + " N");
+  note("catenary reference: H " + std::to_string(c.H) + " N, VA " + std::to_string(c.VA) + " N, TA " +
+       std::to_string(c.tension(0.0)) + " N, TB " + std::to_string(c.tension(kLength)) + " N");
 
   std::vector<CatenaryErrors> errors;
   const std::vector<int> meshes{10, 20, 40, 80};
   for (int n : meshes) {
     const CatenaryErrors e = solve_and_compare(n, c);
     char line[200];
-    std::snprintf(line, sizeof line,
-                  "  N = %2d: max position error %.4e m, end tension %.4e, all-node tension %.4e, angle %.4e rad",
-                  n, e.position, e.tension, e.tension_all, e.angle);
+    std::snprintf(
+        line, sizeof line,
+        "  N = %2d: max position error %.4e m, end tension %.4e, all-node tension %.4e, angle %.4e rad", n,
+        e.position, e.tension, e.tension_all, e.angle);
     note(line);
     INFO(line);
     if (n == 40) {
@@ -121,8 +128,8 @@ TEST_CASE("steady elastic catenary between two anchors matches the closed form a
     const double p_pos = std::log2(errors[k].position / errors[k + 1].position);
     const double p_ten = std::log2(errors[k].tension / errors[k + 1].tension);
     char line[160];
-    std::snprintf(line, sizeof line, "  order %d->%d: position %.3f, end tension %.3f", meshes[k], meshes[k + 1],
-                  p_pos, p_ten);
+    std::snprintf(line, sizeof line, "  order %d->%d: position %.3f, end tension %.3f", meshes[k],
+                  meshes[k + 1], p_pos, p_ten);
     note(line);
     INFO(line);
     CHECK(p_pos > kMinOrder);

@@ -18,20 +18,23 @@
 namespace cablenet::testing::dynamics {
 
 inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kRho = 1025.0;  ///< water density [kg/m^3] (model.md 8)
+inline constexpr double kRho = 1025.0;       ///< water density [kg/m^3] (model.md 8)
 inline constexpr double kPaperSpeed = 6.28;  ///< V0 [m/s] (model.md 7, Table 1)
 
 /// The paper's primary cable (model.md 8): steel, 20 mm.
 inline Json steel_20mm() {
-  return {{"mass_per_length", 2.7}, {"diameter", 0.02}, {"tangential_drag", 0.02},
-          {"normal_drag", 2.0},     {"axial_stiffness", 2.0e7}};
+  return {{"mass_per_length", 2.7},
+          {"diameter", 0.02},
+          {"tangential_drag", 0.02},
+          {"normal_drag", 2.0},
+          {"axial_stiffness", 2.0e7}};
 }
 
 /// The wave-and-sway path of model.md 7 (eq. 37, Table 1), head sea.
 inline Json paper_wave_path() {
-  return {{"type", "wave_path"},     {"speed", kPaperSpeed},  {"wave_amplitude", 1.0},
-          {"wave_period", 6.0},      {"sea", "head"},         {"sway_amplitude", 8.0},
-          {"sway_period", 150.0},    {"surge_ratio", 0.1},    {"heave_ratio", 0.9}};
+  return {{"type", "wave_path"},  {"speed", kPaperSpeed}, {"wave_amplitude", 1.0},
+          {"wave_period", 6.0},   {"sea", "head"},        {"sway_amplitude", 8.0},
+          {"sway_period", 150.0}, {"surge_ratio", 0.1},   {"heave_ratio", 0.9}};
 }
 
 /// Towing at constant speed [m/s] towards -i.
@@ -46,26 +49,25 @@ inline Json time_series(const std::string& file, const std::string& quantity) {
 
 /// The paper's single tow: ship -> 300 m primary cable -> ball depressor (model.md 8).
 inline Json single_tow(int segments, const Json& motion, double alpha = 0.5) {
-  Json j = {
-      {"name", "dynamics_single_tow"},
-      {"environment", {{"water_density", kRho}, {"gravity", 9.81}}},
-      {"cable_types", {{"steel_20mm", steel_20mm()}}},
-      {"nodes",
-       {{{"id", "ship"}, {"type", "ship"}, {"position", {0.0, 0.0, 0.0}}, {"motion", motion}},
-        {{"id", "depressor"},
-         {"type", "ball_depressor"},
-         {"diameter", 0.85},
-         {"weight_in_water", 19620.0},
-         {"drag_coefficient", 0.5},
-         {"added_mass_coefficient", 0.5}}}},
-      {"cables",
-       {{{"id", "primary"},
-         {"cable_type", "steel_20mm"},
-         {"from", "ship"},
-         {"to", "depressor"},
-         {"length", 300.0},
-         {"segments", segments}}}},
-      {"simulation", {{"duration", 600.0}, {"dt", 0.3}, {"alpha", alpha}}}};
+  Json j = {{"name", "dynamics_single_tow"},
+            {"environment", {{"water_density", kRho}, {"gravity", 9.81}}},
+            {"cable_types", {{"steel_20mm", steel_20mm()}}},
+            {"nodes",
+             {{{"id", "ship"}, {"type", "ship"}, {"position", {0.0, 0.0, 0.0}}, {"motion", motion}},
+              {{"id", "depressor"},
+               {"type", "ball_depressor"},
+               {"diameter", 0.85},
+               {"weight_in_water", 19620.0},
+               {"drag_coefficient", 0.5},
+               {"added_mass_coefficient", 0.5}}}},
+            {"cables",
+             {{{"id", "primary"},
+               {"cable_type", "steel_20mm"},
+               {"from", "ship"},
+               {"to", "depressor"},
+               {"length", 300.0},
+               {"segments", segments}}}},
+            {"simulation", {{"duration", 600.0}, {"dt", 0.3}, {"alpha", alpha}}}};
   return j;
 }
 
@@ -77,7 +79,7 @@ struct TautLine {
   double diameter = 0.05;        ///< [m]
   double axial_stiffness = 2e6;  ///< EA [N]
   int segments = 100;
-  double depth = 20.0;           ///< depth of the line [m]
+  double depth = 20.0;  ///< depth of the line [m]
 };
 
 inline Json taut_line(const TautLine& c, const Json& motion) {
@@ -133,7 +135,8 @@ inline void write_series(const std::string& path, const std::vector<double>& t,
   std::ofstream out(path);
   out.precision(17);
   out << "t,x,y,z\n";
-  for (std::size_t k = 0; k < t.size(); ++k) out << t[k] << ',' << v[k].x() << ',' << v[k].y() << ',' << v[k].z() << '\n';
+  for (std::size_t k = 0; k < t.size(); ++k)
+    out << t[k] << ',' << v[k].x() << ',' << v[k].y() << ',' << v[k].z() << '\n';
 }
 
 /// Inertial velocity [m/s] of mesh node j of a cable with the default angle frame ([C] = I):

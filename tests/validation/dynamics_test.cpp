@@ -10,9 +10,8 @@
 //   4. rigid translation is an exact discrete steady state (model.md 3.1);
 //   5. the integrated body position equals the position reconstructed along the cable
 //      (model.md 2.4, 3.1).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -157,7 +156,8 @@ TEST_CASE("Speed step at dt = 20 s: bounded with alpha = 0.5, settles with alpha
   SECTION("alpha = 0.55: the ringing decays and the tow reaches the new steady state") {
     const StepResponse r = speed_step(csv, 0.55, dt, steps);
     const double first = ringing(r.tension, 1, third), last = ringing(r.tension, 2 * third, r.tension.size());
-    INFO("alternation first third " << first << " N, last third " << last << " N; final depth " << r.final_depth
+    INFO("alternation first third " << first << " N, last third " << last << " N; final depth "
+                                    << r.final_depth
                                     << " m, minus the steady depth at 3 m/s: " << r.final_depth - depth_3
                                     << " m; final top tension minus steady: " << r.tension.back() - tension_3
                                     << " N (of " << tension_3 << " N)");
@@ -169,8 +169,8 @@ TEST_CASE("Speed step at dt = 20 s: bounded with alpha = 0.5, settles with alpha
     // Steady states do not depend on alpha (no time-derivative terms survive), so the
     // settled transient must reach the 3 m/s steady tow; 1 cm of ~200 m depth and 0.1 % of
     // the tension are far above what a 3000 s relaxation leaves.
-    constexpr double kDepthTolerance = 0.01;     // [m]
-    constexpr double kTensionTolerance = 1e-3;   // relative
+    constexpr double kDepthTolerance = 0.01;    // [m]
+    constexpr double kTensionTolerance = 1e-3;  // relative
     CHECK(std::abs(r.final_depth - depth_3) < kDepthTolerance);
     CHECK(std::abs(r.tension.back() - tension_3) < kTensionTolerance * tension_3);
   }
@@ -288,7 +288,8 @@ TEST_CASE("Rigid translation at constant tow speed is an exact discrete steady s
 
 // ------------------------------------------------------------------ 5. position consistency
 
-TEST_CASE("Single tow in waves: integrated depressor position = cable shape end, every step", "[validation]") {
+TEST_CASE("Single tow in waves: integrated depressor position = cable shape end, every step",
+          "[validation]") {
   // model.md 2.4 / 3.1: with the inertial-form compatibility rows the trapezoidal shape and
   // the trapezoidal time integration of the end velocity agree to solver tolerance forever.
   Run run(single_tow(30, paper_wave_path()));

@@ -7,9 +7,10 @@
 //     (model.md 6), and its tension follows the closed-form tension ratio (Ct = 0, e ~ 0).
 // The framework runs through tests/support/fixtures.hpp, i.e. the JSON loader and the
 // default steady solver (pseudo-transient continuation). Frame: z down, ship towards -x.
-#include <catch2/catch.hpp>
+#include "tests/validation/reference/steady_tow.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,7 +19,6 @@
 
 #include "tests/support/fixtures.hpp"
 #include "tests/validation/reference/critical_angle.hpp"
-#include "tests/validation/reference/steady_tow.hpp"
 
 namespace {
 
@@ -42,15 +42,26 @@ Json single_tow_json(double length, int segments, double ct, double ea) {
       {"environment", {{"water_density", kRho}, {"gravity", kG}}},
       {"cable_types",
        {{"wire",
-         {{"mass_per_length", kMass}, {"diameter", kDiameter}, {"tangential_drag", ct},
-          {"normal_drag", kCn}, {"axial_stiffness", ea}}}}},
-      {"nodes",
-       Json::array({{{"id", "ship"}, {"type", "ship"}, {"position", {0.0, 0.0, 0.0}},
-                     {"motion", {{"type", "constant_velocity"}, {"velocity", {-kV0, 0.0, 0.0}}}}},
-                    {{"id", "depressor"}, {"type", "ball_depressor"}, {"diameter", kBallDiameter},
-                     {"weight_in_water", kBallWeight}, {"drag_coefficient", kBallCd}}})},
-      {"cables", Json::array({{{"id", "primary"}, {"cable_type", "wire"}, {"from", "ship"},
-                               {"to", "depressor"}, {"length", length}, {"segments", segments}}})},
+         {{"mass_per_length", kMass},
+          {"diameter", kDiameter},
+          {"tangential_drag", ct},
+          {"normal_drag", kCn},
+          {"axial_stiffness", ea}}}}},
+      {"nodes", Json::array({{{"id", "ship"},
+                              {"type", "ship"},
+                              {"position", {0.0, 0.0, 0.0}},
+                              {"motion", {{"type", "constant_velocity"}, {"velocity", {-kV0, 0.0, 0.0}}}}},
+                             {{"id", "depressor"},
+                              {"type", "ball_depressor"},
+                              {"diameter", kBallDiameter},
+                              {"weight_in_water", kBallWeight},
+                              {"drag_coefficient", kBallCd}}})},
+      {"cables", Json::array({{{"id", "primary"},
+                               {"cable_type", "wire"},
+                               {"from", "ship"},
+                               {"to", "depressor"},
+                               {"length", length},
+                               {"segments", segments}}})},
       {"simulation", {{"duration", 10.0}, {"dt", 1.0}}}};
 }
 
@@ -63,8 +74,7 @@ struct TowErrors {
 
 }  // namespace
 
-TEST_CASE("steady single tow matches the RK4 reference and converges at second order",
-          "[validation]") {
+TEST_CASE("steady single tow matches the RK4 reference and converges at second order", "[validation]") {
   // Within 0.5% at the paper's 30 segments (brief). The discretisation error there is
   // 1.8e-3 in depth, 7e-4 in layback, 1.3e-4 in T0; a 2% change of Cn already breaks it.
   constexpr double kPaperTolerance = 5e-3;
@@ -82,16 +92,15 @@ TEST_CASE("steady single tow matches the RK4 reference and converges at second o
   const ref::RefEnv env{kRho, kG};
   const auto ball = ref::sphere_ball(kBallDiameter, kBallWeight, kBallCd);
   const ref::RefSingleTow r = ref::single_tow(cable, env, kV0, ball, 20000);
-  note("single tow reference: depth " + std::to_string(r.depth) + " m, layback " +
-       std::to_string(r.layback) + " m, T0 " + std::to_string(r.T0) + " N");
+  note("single tow reference: depth " + std::to_string(r.depth) + " m, layback " + std::to_string(r.layback) +
+       " m, T0 " + std::to_string(r.T0) + " N");
 
   std::vector<TowErrors> errors;
   for (int segments : {15, 30, 60, 120}) {
     Run run(single_tow_json(300.0, segments, kCt, kEA));
     const Eigen::Vector3d ship = run.node("ship").position();
     const Eigen::Vector3d ball_pos = run.node("depressor").position();
-    const TowErrors e{(ball_pos.z() - ship.z()) / r.depth - 1.0,
-                      (ball_pos.x() - ship.x()) / r.layback - 1.0,
+    const TowErrors e{(ball_pos.z() - ship.z()) / r.depth - 1.0, (ball_pos.x() - ship.x()) / r.layback - 1.0,
                       run.tension("primary", CableEnd::kStart) / r.T0 - 1.0};
     // The end tension is the ball's steady force exactly (model.md 6): mesh independent.
     const double TN = run.tension("primary", CableEnd::kEnd);

@@ -6,10 +6,9 @@
 // Checks: the pseudo-transient steady solve (model.md 6) reaches the solver tolerance; the
 // vehicle and depressor depths and laybacks and the tensions at P0, DN and SN are within
 // 0.5% at the paper's 30/3/5 segments; and the errors fall at second order on x2 and x4 meshes.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,28 +33,43 @@ void note(const std::string& line) {
 
 /// The shipped two-part tow with the ship at constant velocity -V0 i; segments x `refine`.
 Json two_part_json(int refine) {
-  const Json steel = {{"mass_per_length", 2.7}, {"diameter", kD}, {"tangential_drag", kCt},
-                      {"normal_drag", kCn}, {"axial_stiffness", kEA}};
-  const Json neutral = {{"neutrally_buoyant", true}, {"diameter", kD}, {"tangential_drag", kCt},
-                        {"normal_drag", kCn}, {"axial_stiffness", kEA}};
+  const Json steel = {{"mass_per_length", 2.7},
+                      {"diameter", kD},
+                      {"tangential_drag", kCt},
+                      {"normal_drag", kCn},
+                      {"axial_stiffness", kEA}};
+  const Json neutral = {{"neutrally_buoyant", true},
+                        {"diameter", kD},
+                        {"tangential_drag", kCt},
+                        {"normal_drag", kCn},
+                        {"axial_stiffness", kEA}};
   auto cable = [&](const char* id, const char* type, const char* from, const char* to, double length,
                    int segments) {
-    return Json{{"id", id}, {"cable_type", type}, {"from", from}, {"to", to}, {"length", length},
-                {"segments", segments * refine}};
+    return Json{{"id", id}, {"cable_type", type}, {"from", from},
+                {"to", to}, {"length", length},   {"segments", segments * refine}};
   };
   return Json{
       {"name", "validation_two_part_tow"},
       {"environment", {{"water_density", kRho}, {"gravity", kG}}},
       {"cable_types", {{"steel_20mm", steel}, {"neutral_20mm", neutral}}},
-      {"nodes",
-       Json::array({{{"id", "ship"}, {"type", "ship"}, {"position", {0.0, 0.0, 0.0}},
-                     {"motion", {{"type", "constant_velocity"}, {"velocity", {-kV0, 0.0, 0.0}}}}},
-                    {{"id", "junction"}, {"type", "junction"}},
-                    {{"id", "depressor"}, {"type", "ball_depressor"}, {"diameter", 0.85},
-                     {"weight_in_water", 19620.0}, {"drag_coefficient", 0.5}, {"added_mass_coefficient", 0.5}},
-                    {{"id", "vehicle"}, {"type", "vehicle6dof"}, {"length", 2.0}, {"diameter", kVehicleDiameter},
-                     {"tow_point", {-1.0, 0.0, 0.0}}, {"crossflow_drag_coefficient", 1.2},
-                     {"axial_drag_coefficient", kVehicleCdx}}})},
+      {"nodes", Json::array({{{"id", "ship"},
+                              {"type", "ship"},
+                              {"position", {0.0, 0.0, 0.0}},
+                              {"motion", {{"type", "constant_velocity"}, {"velocity", {-kV0, 0.0, 0.0}}}}},
+                             {{"id", "junction"}, {"type", "junction"}},
+                             {{"id", "depressor"},
+                              {"type", "ball_depressor"},
+                              {"diameter", 0.85},
+                              {"weight_in_water", 19620.0},
+                              {"drag_coefficient", 0.5},
+                              {"added_mass_coefficient", 0.5}},
+                             {{"id", "vehicle"},
+                              {"type", "vehicle6dof"},
+                              {"length", 2.0},
+                              {"diameter", kVehicleDiameter},
+                              {"tow_point", {-1.0, 0.0, 0.0}},
+                              {"crossflow_drag_coefficient", 1.2},
+                              {"axial_drag_coefficient", kVehicleCdx}}})},
       {"cables", Json::array({cable("primary", "steel_20mm", "ship", "junction", 300.0, 30),
                               cable("depressor_cable", "steel_20mm", "junction", "depressor", 6.0, 3),
                               cable("secondary", "neutral_20mm", "junction", "vehicle", 20.0, 5)})},
@@ -64,8 +78,8 @@ Json two_part_json(int refine) {
 
 /// The seven compared quantities, in the order of kNames.
 constexpr int kQuantities = 7;
-const char* const kNames[kQuantities] = {"vehicle depth", "vehicle layback", "ball depth", "ball layback",
-                                         "T_P0", "T_DN", "T_SN"};
+const char* const kNames[kQuantities] = {
+    "vehicle depth", "vehicle layback", "ball depth", "ball layback", "T_P0", "T_DN", "T_SN"};
 
 }  // namespace
 
@@ -88,8 +102,8 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
   const double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
   const ref::RefTwoPartTow r = ref::two_part_tow(primary, depressor_cable, secondary, env, kV0,
                                                  ref::sphere_ball(0.85, 19620.0, 0.5), x_uu, 20000);
-  const double expected[kQuantities] = {r.vehicle_depth, r.vehicle_layback, r.ball_depth, r.ball_layback,
-                                        r.T_P0,          r.T_DN,            r.T_SN};
+  const double expected[kQuantities] = {
+      r.vehicle_depth, r.vehicle_layback, r.ball_depth, r.ball_layback, r.T_P0, r.T_DN, r.T_SN};
   {
     char line[240];
     std::snprintf(line, sizeof line,

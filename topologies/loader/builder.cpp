@@ -38,7 +38,8 @@ std::map<std::string, CableType> read_cable_types(Params& root, double root_env_
     // A neutrally buoyant cable (the paper's secondary) has m = rho A exactly, w = 0.
     if (p.boolean("neutrally_buoyant", false)) {
       if (p.has("mass_per_length"))
-        p.diagnostics().add(p.pointer("mass_per_length"), "give either mass_per_length or neutrally_buoyant, not both");
+        p.diagnostics().add(p.pointer("mass_per_length"),
+                            "give either mass_per_length or neutrally_buoyant, not both");
       t.mass_per_length = root_env_density * 3.14159265358979323846 * 0.25 * t.diameter * t.diameter;
     } else {
       t.mass_per_length = p.positive("mass_per_length");
@@ -73,7 +74,8 @@ std::string quoted_list(const std::vector<std::string>& v) {
 
 }  // namespace
 
-std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry, const std::string& base_dir) {
+std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry,
+                                   const std::string& base_dir) {
   Diagnostics& diag = root.diagnostics();
   auto model = std::make_unique<Model>();
   model->env = read_environment(root);
@@ -86,7 +88,8 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
     if (p.has("id") && id.empty()) diag.add(p.pointer("id"), "expected a non-empty string");
     if (id.empty()) return id;
     auto [it, fresh] = ids.emplace(id, p.pointer());
-    if (!fresh) diag.add(p.pointer("id"), "duplicate id \"" + id + "\" (" + what + "); first defined at " + it->second);
+    if (!fresh)
+      diag.add(p.pointer("id"), "duplicate id \"" + id + "\" (" + what + "); first defined at " + it->second);
     return id;
   };
 
@@ -140,11 +143,12 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
                                      (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
                                      (known.empty() ? "" : "; nodes: " + quoted_list(known)));
       }
-      if (a && a == b) diag.add(p.pointer("to"), "a cable must join two different nodes; both ends are \"" + from + "\"");
+      if (a && a == b)
+        diag.add(p.pointer("to"), "a cable must join two different nodes; both ends are \"" + from + "\"");
       const CableFactory* f = registry.cable(element);
       if (!f) {
-        diag.add(p.pointer("element"), "unknown cable element \"" + element + "\"; known: " +
-                                           quoted_list(registry.cable_types()));
+        diag.add(p.pointer("element"),
+                 "unknown cable element \"" + element + "\"; known: " + quoted_list(registry.cable_types()));
         continue;
       }
       std::unique_ptr<CableBase> cable = (*f)(id, p, ctx);
@@ -176,8 +180,10 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
       std::ostringstream m;
       m << "node \"" << n->id() << "\" of type \"" << n->type() << "\" has " << k << " cable end"
         << (k == 1 ? "" : "s") << " attached; it takes ";
-      if (n->min_ports() == n->max_ports()) m << "exactly " << n->min_ports();
-      else m << n->min_ports() << " to " << n->max_ports();
+      if (n->min_ports() == n->max_ports())
+        m << "exactly " << n->min_ports();
+      else
+        m << n->min_ports() << " to " << n->max_ports();
       diag.add(node_pointer[n->id()], m.str());
     }
     for (int l : links_of[i]) {
@@ -191,8 +197,9 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
     std::string names;
     for (int i : comp) names += (names.empty() ? "\"" : ", \"") + model->nodes[i]->id() + "\"";
     diag.add(node_pointer[model->nodes[comp.front()]->id()],
-             "nodes " + names + " are not connected to any ship or anchor; every part of the network needs a "
-             "prescribed-motion node");
+             "nodes " + names +
+                 " are not connected to any ship or anchor; every part of the network needs a "
+                 "prescribed-motion node");
   }
   if (!diag.ok()) return nullptr;
 

@@ -10,6 +10,7 @@ namespace cablenet {
 
 /// Builds the model; records every problem in `diag` and returns nullptr when the
 /// input is not valid.
-std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry, const std::string& base_dir);
+std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry,
+                                   const std::string& base_dir);
 
 }  // namespace cablenet

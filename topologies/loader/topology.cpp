@@ -30,18 +30,23 @@ RunSettings read_settings(Params& root, const std::string& name) {
   s.dt = sim.positive("dt", s.dt);
   s.solver.alpha = sim.number("alpha", s.solver.alpha);
   if (s.solver.alpha < 0.5 || s.solver.alpha > 1.0)
-    sim.diagnostics().add(sim.pointer("alpha"), "expected a number from 0.5 (the paper's centred scheme) to 1 "
-                                                "(backward Euler)");
-  s.solver.max_step_halvings = static_cast<int>(sim.integer("max_step_halvings", s.solver.max_step_halvings, 0, 30));
+    sim.diagnostics().add(sim.pointer("alpha"),
+                          "expected a number from 0.5 (the paper's centred scheme) to 1 "
+                          "(backward Euler)");
+  s.solver.max_step_halvings =
+      static_cast<int>(sim.integer("max_step_halvings", s.solver.max_step_halvings, 0, 30));
   s.solver.extrapolate = sim.boolean("extrapolate", s.solver.extrapolate);
   Params newton = sim.object("newton");
   s.solver.newton.tolerance = newton.positive("tolerance", s.solver.newton.tolerance);
-  s.solver.newton.max_iterations = static_cast<int>(newton.integer("max_iterations", s.solver.newton.max_iterations, 1, 1000));
+  s.solver.newton.max_iterations =
+      static_cast<int>(newton.integer("max_iterations", s.solver.newton.max_iterations, 1, 1000));
   newton.finish();
   Params steady = sim.object("steady");
   s.solver.steady.method = steady.choice("method", {"pseudo_transient", "newton"}, s.solver.steady.method);
-  s.solver.steady.initial_pseudo_step = steady.positive("initial_pseudo_step", s.solver.steady.initial_pseudo_step);
-  s.solver.steady.max_pseudo_steps = static_cast<int>(steady.integer("max_pseudo_steps", s.solver.steady.max_pseudo_steps, 1, 100000));
+  s.solver.steady.initial_pseudo_step =
+      steady.positive("initial_pseudo_step", s.solver.steady.initial_pseudo_step);
+  s.solver.steady.max_pseudo_steps =
+      static_cast<int>(steady.integer("max_pseudo_steps", s.solver.steady.max_pseudo_steps, 1, 100000));
   steady.finish();
   sim.finish();
   if (s.dt > s.duration) root.diagnostics().add("/simulation/dt", "expected dt <= duration");
@@ -68,8 +73,8 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
     const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
     std::string what = e.what();
     const auto pos = what.find("syntax error");
-    throw InputError(label + ": " + line_and_column(text, at) + ": malformed JSON: " +
-                     (pos == std::string::npos ? what : what.substr(pos)));
+    throw InputError(label + ": " + line_and_column(text, at) +
+                     ": malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
   }
   Diagnostics diag(label);
   Params root(t.source, "", diag);

@@ -14,10 +14,10 @@
 namespace cablenet {
 
 struct OutputSettings {
-  std::string directory;              ///< results folder
-  double shape_interval = 10.0;       ///< [s] between cable-shape snapshots (0: start and end only)
-  std::vector<double> shape_times;    ///< extra snapshot times [s]
-  int history_every = 1;              ///< write every n-th step to the CSV histories
+  std::string directory;            ///< results folder
+  double shape_interval = 10.0;     ///< [s] between cable-shape snapshots (0: start and end only)
+  std::vector<double> shape_times;  ///< extra snapshot times [s]
+  int history_every = 1;            ///< write every n-th step to the CSV histories
 };
 
 struct RunSettings {
@@ -28,10 +28,10 @@ struct RunSettings {
 };
 
 struct Topology {
-  std::string file;          ///< path as given
+  std::string file;  ///< path as given
   std::string name;
-  Json source;               ///< the parsed file
-  std::string source_text;   ///< its bytes (for the input hash)
+  Json source;              ///< the parsed file
+  std::string source_text;  ///< its bytes (for the input hash)
   std::unique_ptr<Model> model;
   RunSettings settings;
 };

@@ -42,9 +42,7 @@ struct CatenaryResult {
   /// Inclination of the tangent below the horizontal [rad] (model.md 1.2 phi, theta = az. e_h).
   double inclination(double s) const { return std::atan2(-vertical(s), H); }
   /// Tension vector T t [N], inertial components (z down).
-  std::array<double, 3> tension_vector(double s) const {
-    return {H * e_h[0], H * e_h[1], -vertical(s)};
-  }
+  std::array<double, 3> tension_vector(double s) const { return {H * e_h[0], H * e_h[1], -vertical(s)}; }
   /// In-plane coordinates (X along e_h, Z down) [m] of arclength s, relative to A.
   std::array<double, 2> in_plane(double s) const {
     const double V = vertical(s);
@@ -70,7 +68,10 @@ inline double solve_sinhc(double rho) {
   if (!(lam > lo && lam < hi)) lam = 0.5 * (lo + hi);
   for (int it = 0; it < 200; ++it) {
     const double fv = f(lam);
-    if (fv > 0.0) hi = lam; else lo = lam;
+    if (fv > 0.0)
+      hi = lam;
+    else
+      lo = lam;
     const double df = 1.0 / std::tanh(lam) - 1.0 / lam;  // d/dlam ln(sinh/lam)
     double next = lam - fv / df;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -121,8 +122,7 @@ inline CatenaryResult solve_catenary(double L, double w, double EA, std::array<d
     const double H = c.H, VA = c.VA, VB = c.vertical(L);
     const double TA = c.tension(0.0), TB = c.tension(L);
     // Analytic Jacobian of (X(L), Z(L)) w.r.t. (H, VA).
-    const double dXdH = L / EA + (std::asinh(VB / H) - std::asinh(VA / H)) / w -
-                        (VB / TB - VA / TA) / w;
+    const double dXdH = L / EA + (std::asinh(VB / H) - std::asinh(VA / H)) / w - (VB / TB - VA / TA) / w;
     const double dXdV = (H / w) * (1.0 / TB - 1.0 / TA);
     const double dZdH = -(H / TB - H / TA) / w;
     const double dZdV = -L / EA - (VB / TB - VA / TA) / w;

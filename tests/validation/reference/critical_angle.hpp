@@ -36,8 +36,7 @@ inline CriticalRoots critical_roots(double r) {
 /// (q = 1/2 rho d Cn V0^2), i.e. cos phi_c = (-r + sqrt(r^2+4))/2 with
 /// r = w / (q * stretch). `stretch` = sqrt(1 + e T) (1 for an inextensible cable).
 /// w may be zero (phi_c = 0) or negative (buoyant cable: phi_c < 0, the cable rises).
-inline double critical_angle(double w, double rho, double d, double Cn, double V0,
-                             double stretch = 1.0) {
+inline double critical_angle(double w, double rho, double d, double Cn, double V0, double stretch = 1.0) {
   const double q = normal_drag_scale(rho, d, Cn, V0) * stretch;
   if (!(q > 0.0)) throw std::invalid_argument("critical_angle: needs rho d Cn V0^2 > 0");
   const double r = std::fabs(w) / q;
@@ -47,8 +46,8 @@ inline double critical_angle(double w, double rho, double d, double Cn, double V
 
 /// Tension gradient dT/ds [N/m] along a cable lying at the critical angle (model.md 6):
 /// T' = -(w s_phc + 1/2 rho pi d Ct V0^2 c_phc^2 sqrt(1+eT)).
-inline double critical_tension_gradient(double w, double rho, double d, double Ct, double Cn,
-                                        double V0, double stretch = 1.0) {
+inline double critical_tension_gradient(double w, double rho, double d, double Ct, double Cn, double V0,
+                                        double stretch = 1.0) {
   const double phi = critical_angle(w, rho, d, Cn, V0, stretch);
   const double c = std::cos(phi);
   return -(w * std::sin(phi) + tangential_drag_scale(rho, d, Ct, V0) * c * c * stretch);
@@ -60,8 +59,8 @@ inline double critical_tension_gradient(double w, double rho, double d, double C
 /// Derivation: T' = -w s_ph and T phi' = -w c_ph + q s_ph^2, so
 /// d ln T / d c = -r / ((c - c1)(c - c2)). Valid for 0 <= phi < pi/2 and w > 0; phi and
 /// phi_N lie on the same side of the critical angle (it is a fixed point).
-inline double log_tension_ratio_no_tangential_drag(double w, double rho, double d, double Cn,
-                                                   double V0, double phi_N, double phi) {
+inline double log_tension_ratio_no_tangential_drag(double w, double rho, double d, double Cn, double V0,
+                                                   double phi_N, double phi) {
   const double r = w / normal_drag_scale(rho, d, Cn, V0);
   const CriticalRoots k = critical_roots(r);
   auto f = [&](double angle) {

@@ -71,11 +71,9 @@ class SteadyTowOde {
 };
 
 /// One classical RK4 step of size h (may be negative) for the steady-tow ODE.
-inline std::array<double, 4> rk4_step(const SteadyTowOde& f, const std::array<double, 4>& y,
-                                      double h) {
+inline std::array<double, 4> rk4_step(const SteadyTowOde& f, const std::array<double, 4>& y, double h) {
   auto axpy = [](const std::array<double, 4>& a, double k, const std::array<double, 4>& b) {
-    return std::array<double, 4>{a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2],
-                                 a[3] + k * b[3]};
+    return std::array<double, 4>{a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2], a[3] + k * b[3]};
   };
   const auto k1 = f(y);
   const auto k2 = f(axpy(y, 0.5 * h, k1));
@@ -91,9 +89,8 @@ inline std::array<double, 4> rk4_step(const SteadyTowOde& f, const std::array<do
 /// n_steps = RK4 steps over the whole length. If sample_s is empty, the result holds every
 /// RK4 node; otherwise exactly the given s values (each in [0, L], any order) in ascending
 /// order, hit exactly (the step grid is split at them).
-inline RefCableResult integrate_cable_up(const RefCable& cable, const RefEnv& env, double V0,
-                                         double Fx_end, double Fz_end, int n_steps,
-                                         std::vector<double> sample_s = {}) {
+inline RefCableResult integrate_cable_up(const RefCable& cable, const RefEnv& env, double V0, double Fx_end,
+                                         double Fz_end, int n_steps, std::vector<double> sample_s = {}) {
   const double L = cable.length;
   const double TN = std::hypot(Fx_end, Fz_end);
   if (!(TN > 0.0)) throw std::invalid_argument("integrate_cable_up: zero end tension");
@@ -115,7 +112,7 @@ inline RefCableResult integrate_cable_up(const RefCable& cable, const RefEnv& en
   }
 
   std::array<double, 4> y{TN, std::atan2(Fz_end, Fx_end), 0.0, 0.0};  // x, z relative to s = L
-  std::vector<std::array<double, 5>> rec;  // (s, T, phi, x, z), descending s
+  std::vector<std::array<double, 5>> rec;                             // (s, T, phi, x, z), descending s
   auto record = [&](double s) { rec.push_back({s, y[0], y[1], y[2], y[3]}); };
   if (every_node || sample_s.back() == L) record(L);
   std::size_t next_sample = sample_s.size();  // samples consumed from the back
@@ -198,8 +195,8 @@ struct RefSingleTow {
   double T0, phi0, TN, phiN, depth, layback;
   RefCableResult cable;
 };
-inline RefSingleTow single_tow(const RefCable& cable, const RefEnv& env, double V0,
-                               const RefBall& body, int n_steps = 20000) {
+inline RefSingleTow single_tow(const RefCable& cable, const RefEnv& env, double V0, const RefBall& body,
+                               int n_steps = 20000) {
   const auto F = ball_force(body, env, V0);
   RefSingleTow out;
   out.cable = integrate_cable_up(cable, env, V0, F[0], F[1], n_steps);
@@ -228,13 +225,11 @@ struct RefTwoPartTow {
 /// T_PN t_PN = T_D0 t_D0 + T_S0 t_S0.
 inline RefTwoPartTow two_part_tow(const RefCable& primary, const RefCable& depressor_cable,
                                   const RefCable& secondary, const RefEnv& env, double V0,
-                                  const RefBall& ball, double vehicle_axial_drag_Xuu,
-                                  int n_steps = 20000) {
+                                  const RefBall& ball, double vehicle_axial_drag_Xuu, int n_steps = 20000) {
   RefTwoPartTow o;
   const auto Fb = ball_force(ball, env, V0);
   o.depressor = integrate_cable_up(depressor_cable, env, V0, Fb[0], Fb[1], n_steps);
-  o.secondary =
-      integrate_cable_up(secondary, env, V0, vehicle_axial_drag_Xuu * V0 * V0, 0.0, n_steps);
+  o.secondary = integrate_cable_up(secondary, env, V0, vehicle_axial_drag_Xuu * V0 * V0, 0.0, n_steps);
   const auto& D = o.depressor;
   const auto& S = o.secondary;
   const double Fx = D.T0 * std::cos(D.phi0) + S.T0 * std::cos(S.phi0);
@@ -256,14 +251,12 @@ inline RefTwoPartTow two_part_tow(const RefCable& primary, const RefCable& depre
 /// Primary length [m] that puts the vehicle tow point at target_depth [m] (paper Fig. 12),
 /// by bisection on [L_lo, L_hi] (vehicle depth grows monotonically with the primary length).
 inline double primary_length_for_vehicle_depth(RefCable primary, const RefCable& depressor_cable,
-                                               const RefCable& secondary, const RefEnv& env,
-                                               double V0, const RefBall& ball, double Xuu,
-                                               double target_depth, double L_lo, double L_hi,
-                                               int n_steps = 4000) {
+                                               const RefCable& secondary, const RefEnv& env, double V0,
+                                               const RefBall& ball, double Xuu, double target_depth,
+                                               double L_lo, double L_hi, int n_steps = 4000) {
   auto depth = [&](double L) {
     primary.length = L;
-    return two_part_tow(primary, depressor_cable, secondary, env, V0, ball, Xuu, n_steps)
-               .vehicle_depth -
+    return two_part_tow(primary, depressor_cable, secondary, env, V0, ball, Xuu, n_steps).vehicle_depth -
            target_depth;
   };
   double f_lo = depth(L_lo);
