@@ -1,5 +1,6 @@
 #include "solver/jacobian_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cablenet {
@@ -78,24 +79,42 @@ JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& bloc
   out.finite = r0.allFinite() && jad.allFinite();
   const auto& scales = ev.dofs().unknown_scales();
   const auto& eq_scales = ev.dofs().equation_scales();
-  for (int c = 0; c < x.size(); ++c) {
-    const double step = h * scales[c];
+  auto central = [&](int c, double step) {
     Eigen::VectorXd xp = x, xm = x;
     xp[c] += step;
     xm[c] -= step;
-    const Eigen::VectorXd col =
-        (ev.residual(time, env, xp, x_old) - ev.residual(time, env, xm, x_old)) / (2 * step);
-    if (!col.allFinite()) out.finite = false;
-    for (int i = 0; i < col.size(); ++i) {
-      // Error relative to the entry, floored by the natural size of an entry of this row
-      // and column so that round-off in near-zero entries does not count.
-      const double floor = 1e-6 * eq_scales[i] / scales[c];
-      const double err = std::abs(jad(i, c) - col[i]) / (std::abs(col[i]) + floor);
-      if (!(err <= out.max_error)) {
-        out.max_error = err;
-        out.worst = ev.dofs().describe_equation(blocks, i) + " / " + ev.dofs().describe_unknown(blocks, c);
+    return Eigen::VectorXd((ev.residual(time, env, xp, x_old) - ev.residual(time, env, xm, x_old)) /
+                           (2 * step));
+  };
+  // Steps h/100 .. 10 h: an entry passes with the best of them, so neither round-off (small
+  // steps) nor curvature (large steps) nor a nearby kink makes an exact derivative fail,
+  // while a wrong derivative fails at every step.
+  const double factors[] = {0.01, 0.1, 1.0, 10.0};
+  Eigen::VectorXd best_err;
+  for (int c = 0; c < x.size(); ++c) {
+    best_err = Eigen::VectorXd::Constant(x.size() > 0 ? jad.rows() : 0, INFINITY);
+    for (double f : factors) {
+      const double step = f * h * scales[c];
+      const Eigen::VectorXd col = central(c, step);
+      // Drag terms such as v|v| are C1 but not C2 at v = 0, where central differences are
+      // only first-order accurate; the linear extrapolation (4 D(h/4) - D(h))/3 removes that
+      // error exactly and keeps smooth entries second-order.
+      const Eigen::VectorXd quarter = central(c, 0.25 * step);
+      if (!col.allFinite() || !quarter.allFinite()) out.finite = false;
+      for (int i = 0; i < col.size(); ++i) {
+        // Error relative to the entry, floored by the natural size of an entry of this row
+        // and column so that round-off in near-zero entries does not count.
+        const double floor = 1e-6 * eq_scales[i] / scales[c];
+        const double extrapolated = (4.0 * quarter[i] - col[i]) / 3.0;
+        const double diff = std::min(std::abs(jad(i, c) - col[i]), std::abs(jad(i, c) - extrapolated));
+        best_err[i] = std::min(best_err[i], diff / (std::abs(col[i]) + floor));
       }
     }
+    for (int i = 0; i < best_err.size(); ++i)
+      if (!(best_err[i] <= out.max_error)) {
+        out.max_error = best_err[i];
+        out.worst = ev.dofs().describe_equation(blocks, i) + " / " + ev.dofs().describe_unknown(blocks, c);
+      }
   }
   return out;
 }
