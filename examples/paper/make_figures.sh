@@ -11,8 +11,8 @@
 #   CABLENET     the simulator binary
 #   RESULTS_DIR  where the two results folders go (default: results/paper under the repo root)
 #   DURATION, DT simulated time and time step [s] (default 600 and 0.3, the paper's)
-#   ALPHA        off-centring weight passed as --alpha (default 0.51, see below; ALPHA= with an
-#                empty value uses the topology's own simulation.alpha)
+#   ALPHA        off-centring weight passed as --alpha (default: the topology's own
+#                simulation.alpha, 0.51 for the shipped two-part tow; docs/model.md section 8)
 #   PYTHON       a python3 with numpy and matplotlib (default: Debian's /usr/bin/python3)
 set -euo pipefail
 
@@ -72,10 +72,9 @@ if a != b:
 EOF
 
 # --- the two runs -----------------------------------------------------------------------------
-# For now the runs use alpha = 0.51: at the paper's alpha = 0.5 (the centred box scheme) the head-sea
-# run rings step to step from about 300 s and fails to converge at t = 369 s (under investigation).
-# Up to 300 s the two agree to about 2% in heave amplitude.
-alpha="${ALPHA-0.51}"
+# The topology's alpha (0.51) is used unless ALPHA is set: at the paper's 0.5 the head-sea run rings
+# step to step from about 300 s and fails to converge at t = 369 s (docs/model.md section 8).
+alpha="${ALPHA-}"
 run_args=(--duration "$duration" --dt "$dt")
 [[ -n "$alpha" ]] && run_args+=(--alpha "$alpha")
 mkdir -p "$results" "$outdir"
