@@ -32,7 +32,7 @@ SteadyReport Simulation::solve_steady() {
   const double t0 = time_;
   const SpanningForest forest = build_forest(*model_);
   x_.setZero();
-  guess_steady_state(*model_, forest, assembler_.dofs(), t0, x_);
+  guess_steady_state(*model_, forest, assembler_.dofs(), x_);
   place_nodes(*model_, forest, view(), t0);
   for (int l : forest.closing_links) {
     const CableLink& link = model_->links[l];

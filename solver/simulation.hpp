@@ -64,7 +64,7 @@ class Simulation {
   const NewtonTimers& newton_timers() const { return newton_.timers(); }
   int last_iterations() const { return last_iterations_; }
   double last_residual() const { return last_residual_; }
-  /// Where the steady tow's reference velocity comes from, for the guess.
+  /// "cable 'primary' segment 12, normal momentum": the equation at a global row.
   std::string describe_row(int row) const { return assembler_.dofs().describe_equation(model_->blocks, row); }
 
  private:

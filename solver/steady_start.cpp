@@ -4,9 +4,8 @@
 
 namespace cablenet {
 
-void guess_steady_state(const Model& model, const SpanningForest& forest, const DofMap& dofs, double t0,
+void guess_steady_state(const Model& model, const SpanningForest& forest, const DofMap& dofs,
                         Eigen::VectorXd& x) {
-  (void)t0;
   const int n = static_cast<int>(model.nodes.size());
   const auto& offsets = dofs.unknown_offsets();
   std::vector<Eigen::Vector3d> child_pull(n, Eigen::Vector3d::Zero());

@@ -10,8 +10,8 @@
 
 namespace cablenet {
 
-/// Writes a first guess of every unknown into x for the steady state at time t0.
-void guess_steady_state(const Model& model, const SpanningForest& forest, const DofMap& dofs, double t0,
+/// Writes a first guess of every unknown into x for the steady tow of each root's velocity.
+void guess_steady_state(const Model& model, const SpanningForest& forest, const DofMap& dofs,
                         Eigen::VectorXd& x);
 
 /// Places every node from its root's position along the forest's cables.
