@@ -15,27 +15,12 @@
 #include "elements/point_body/point_body.hpp"
 #include "elements/prescribed/prescribed_node.hpp"
 #include "solver/jacobian_check.hpp"
+#include "tests/support/fake_cable_ends.hpp"
 
 namespace cablenet {
 namespace {
 
-/// Owns k blocks of cable-end unknowns (T, vt, vn, vb, theta, phi) and no equations.
-class FakeEnds : public Element {
- public:
-  explicit FakeEnds(int k) : Element("ends", "/test/ends"), k_(k) {}
-  std::string_view type() const override { return "fake_ends"; }
-  void declare(BlockRegistry& blocks) override {
-    for (int i = 0; i < k_; ++i)
-      nodes.push_back(blocks.add_unknowns(*this, "end " + std::to_string(i),
-                                          {"T", "vt", "vn", "vb", "theta", "phi"},
-                                          {1e4, 1.0, 1.0, 1.0, 1.0, 1.0}));
-  }
-  void evaluate(const EvalContext&, ResidualSink&) const override {}
-  std::vector<UnknownBlock> nodes;
-
- private:
-  int k_;
-};
+using FakeEnds = testing::FakeCableEnds;
 
 /// A stand-in cable for closure paths: chord = sum_j L (1 + e T_j) [C] t_j over its nodes,
 /// nonlinear in every unknown it reads, like a real cable's trapezoidal chord. e is far

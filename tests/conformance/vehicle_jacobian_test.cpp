@@ -8,6 +8,7 @@
 #include "core/autodiff.hpp"
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "solver/jacobian_check.hpp"
+#include "tests/support/fake_cable_ends.hpp"
 
 namespace cablenet {
 namespace {
@@ -17,17 +18,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 /// difference of its small T-derivative is not lost in round-off.
 constexpr double kStretch = 1e-4;
 
-/// Stand-in for a cable's end node: owns the 6 unknowns (T, vt, vn, vb, theta, phi).
-class FakeEnd final : public Element {
- public:
-  FakeEnd() : Element("fake end", "") {}
-  std::string_view type() const override { return "fake_end"; }
-  void declare(BlockRegistry& b) override {
-    node = b.add_unknowns(*this, "node", {"T", "vt", "vn", "vb", "theta", "phi"}, {1000, 1, 1, 1, 1, 1});
-  }
-  void evaluate(const EvalContext&, ResidualSink&) const override {}
-  UnknownBlock node;
-};
+using FakeEnd = testing::FakeCableEnds;
 
 /// A two-node "cable" whose chord is L (1+eT) (t0 + t1)/2 in its angle frame, enough to
 /// drive a steady closure through the vehicle's coupling block.
@@ -99,7 +90,7 @@ struct Rig {
     fake.declare(blocks);
     CablePort port;
     port.end = end;
-    port.node = fake.node;
+    port.node = fake.nodes[0];
     port.frame = frame;
     vehicle.attach(port);
     vehicle.declare(blocks);
@@ -109,10 +100,10 @@ struct Rig {
   double* state(Eigen::VectorXd& x) {
     return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id];
   }
-  double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.node.id]; }
+  double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.nodes[0].id]; }
 
   BlockRegistry blocks;
-  FakeEnd fake;
+  FakeEnd fake{1, 1000.0};
   Vehicle6Dof vehicle;
   std::unique_ptr<DenseEvaluator> ev;
 };

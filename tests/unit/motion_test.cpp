@@ -13,6 +13,7 @@
 #include "core/registry.hpp"
 #include "elements/prescribed/prescribed_node.hpp"
 #include "solver/jacobian_check.hpp"
+#include "tests/support/fake_cable_ends.hpp"
 
 namespace cablenet {
 namespace {
@@ -119,19 +120,11 @@ TEST_CASE("ship: path-consistent tow-point velocity reproduces the path", "[unit
   REQUIRE(diag.ok());
 
   // One fake cable end: frame [C] a rotation, fixed tension and angles.
-  struct Ends : Element {
-    Ends() : Element("ends", "/") {}
-    std::string_view type() const override { return "ends"; }
-    void declare(BlockRegistry& b) override {
-      node = b.add_unknowns(*this, "end", {"T", "vt", "vn", "vb", "theta", "phi"}, {1e4, 1, 1, 1, 1, 1});
-    }
-    void evaluate(const EvalContext&, ResidualSink&) const override {}
-    UnknownBlock node;
-  } ends;
+  testing::FakeCableEnds ends;
   BlockRegistry blocks;
   ends.declare(blocks);
   CablePort port;
-  port.node = ends.node;
+  port.node = ends.nodes[0];
   port.frame = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, 1.0, -0.2).normalized()).toRotationMatrix();
   ship->attach(port);
   ship->declare(blocks);

@@ -12,25 +12,12 @@
 
 #include "core/registry.hpp"
 #include "solver/jacobian_check.hpp"
+#include "tests/support/fake_cable_ends.hpp"
 
 namespace cablenet {
 namespace {
 
-class Ends : public Element {
- public:
-  explicit Ends(int k) : Element("ends", "/test"), k_(k) {}
-  std::string_view type() const override { return "ends"; }
-  void declare(BlockRegistry& b) override {
-    for (int i = 0; i < k_; ++i)
-      nodes.push_back(b.add_unknowns(*this, "end " + std::to_string(i),
-                                     {"T", "vt", "vn", "vb", "theta", "phi"}, {1e4, 1, 1, 1, 1, 1}));
-  }
-  void evaluate(const EvalContext&, ResidualSink&) const override {}
-  std::vector<UnknownBlock> nodes;
-
- private:
-  int k_;
-};
+using Ends = testing::FakeCableEnds;
 
 std::unique_ptr<NodeElement> build(const Json& j, Diagnostics& diag) {
   ElementRegistry registry;

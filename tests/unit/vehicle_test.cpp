@@ -9,6 +9,7 @@
 #include "core/registry.hpp"
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "solver/jacobian_check.hpp"
+#include "tests/support/fake_cable_ends.hpp"
 
 namespace cablenet {
 
@@ -18,23 +19,14 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-class FakeEnd final : public Element {
- public:
-  FakeEnd() : Element("fake end", "") {}
-  std::string_view type() const override { return "fake_end"; }
-  void declare(BlockRegistry& b) override {
-    node = b.add_unknowns(*this, "node", {"T", "vt", "vn", "vb", "theta", "phi"}, {1000, 1, 1, 1, 1, 1});
-  }
-  void evaluate(const EvalContext&, ResidualSink&) const override {}
-  UnknownBlock node;
-};
+using FakeEnd = testing::FakeCableEnds;
 
 struct Rig {
   explicit Rig(const VehicleParams& p) : vehicle("vehicle", "/nodes/0", p) {
     fake.declare(blocks);
     CablePort port;
     port.end = CableEnd::kEnd;
-    port.node = fake.node;
+    port.node = fake.nodes[0];
     vehicle.attach(port);
     vehicle.declare(blocks);
     ev = std::make_unique<DenseEvaluator>(blocks, std::vector<const Element*>{&fake, &vehicle});
@@ -43,11 +35,11 @@ struct Rig {
   double* state(Eigen::VectorXd& x) {
     return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id];
   }
-  double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.node.id]; }
+  double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.nodes[0].id]; }
   int row(EquationBlock e, int k) const { return ev->dofs().equation_offsets()[e.id] + k; }
 
   BlockRegistry blocks;
-  FakeEnd fake;
+  FakeEnd fake{1, 1000.0};
   Vehicle6Dof vehicle;
   std::unique_ptr<DenseEvaluator> ev;
 };
