@@ -8,7 +8,7 @@
 #include "core/autodiff.hpp"
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "solver/jacobian_check.hpp"
-#include "tests/support/fake_cable_ends.hpp"
+#include "tests/support/vehicle_rig.hpp"
 
 namespace cablenet {
 namespace {
@@ -17,8 +17,6 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 /// Compliance e [1/N] of the fake cable: larger than a real one's so that the central
 /// difference of its small T-derivative is not lost in round-off.
 constexpr double kStretch = 1e-4;
-
-using FakeEnd = testing::FakeCableEnds;
 
 /// A two-node "cable" whose chord is L (1+eT) (t0 + t1)/2 in its angle frame, enough to
 /// drive a steady closure through the vehicle's coupling block.
@@ -82,31 +80,7 @@ VehicleParams offset_params(bool munk) {
   return p;
 }
 
-/// A vehicle wired to a fake cable end, plus a dense evaluator over both.
-struct Rig {
-  explicit Rig(const VehicleParams& p, CableEnd end = CableEnd::kEnd,
-               const Eigen::Matrix3d& frame = Eigen::Matrix3d::Identity())
-      : vehicle("vehicle", "/nodes/0", p) {
-    fake.declare(blocks);
-    CablePort port;
-    port.end = end;
-    port.node = fake.nodes[0];
-    port.frame = frame;
-    vehicle.attach(port);
-    vehicle.declare(blocks);
-    ev = std::make_unique<DenseEvaluator>(blocks, std::vector<const Element*>{&fake, &vehicle});
-  }
-  int n() const { return ev->dofs().unknowns(); }
-  double* state(Eigen::VectorXd& x) {
-    return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id];
-  }
-  double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.nodes[0].id]; }
-
-  BlockRegistry blocks;
-  FakeEnd fake{1, 1000.0};
-  Vehicle6Dof vehicle;
-  std::unique_ptr<DenseEvaluator> ev;
-};
+using Rig = testing::VehicleRig;
 
 /// Central-difference Jacobian of the whole evaluator.
 Eigen::MatrixXd fd_jacobian(const DenseEvaluator& ev, const TimeLevels& t, const Eigen::VectorXd& x,

@@ -9,7 +9,7 @@
 #include "core/registry.hpp"
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "solver/jacobian_check.hpp"
-#include "tests/support/fake_cable_ends.hpp"
+#include "tests/support/vehicle_rig.hpp"
 
 namespace cablenet {
 
@@ -19,30 +19,7 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-using FakeEnd = testing::FakeCableEnds;
-
-struct Rig {
-  explicit Rig(const VehicleParams& p) : vehicle("vehicle", "/nodes/0", p) {
-    fake.declare(blocks);
-    CablePort port;
-    port.end = CableEnd::kEnd;
-    port.node = fake.nodes[0];
-    vehicle.attach(port);
-    vehicle.declare(blocks);
-    ev = std::make_unique<DenseEvaluator>(blocks, std::vector<const Element*>{&fake, &vehicle});
-  }
-  int n() const { return ev->dofs().unknowns(); }
-  double* state(Eigen::VectorXd& x) {
-    return x.data() + ev->dofs().unknown_offsets()[vehicle.state_block().id];
-  }
-  double* node(Eigen::VectorXd& x) { return x.data() + ev->dofs().unknown_offsets()[fake.nodes[0].id]; }
-  int row(EquationBlock e, int k) const { return ev->dofs().equation_offsets()[e.id] + k; }
-
-  BlockRegistry blocks;
-  FakeEnd fake{1, 1000.0};
-  Vehicle6Dof vehicle;
-  std::unique_ptr<DenseEvaluator> ev;
-};
+using Rig = testing::VehicleRig;
 
 VehicleParams defaults() { return VehicleParams::defaults(2.0, 0.3, Environment{}); }
 
