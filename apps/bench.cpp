@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "apps/options.hpp"
 #include "core/registry.hpp"
 #include "topologies/loader/topology.hpp"
 
@@ -26,12 +27,7 @@ std::vector<long> parse_list(const std::string& s) {
   std::vector<long> out;
   std::stringstream in(s);
   for (std::string item; std::getline(in, item, ',');) {
-    try {
-      out.push_back(std::stol(item));
-    } catch (const std::exception&) {
-      throw UsageError("--segments expects a comma-separated list of integers, got '" + s + "'");
-    }
-    if (out.back() < 1) throw UsageError("--segments must be positive");
+    out.push_back(parse_count("--segments", item));
   }
   return out;
 }
@@ -45,10 +41,7 @@ int command_bench(const std::vector<std::string>& args) {
   double dt = 0.3;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(a + " expects a value");
-      return args[++i];
-    };
+    auto value = [&] { return option_value(args, i); };
     if (a == "--help" || a == "-h") {
       std::fputs(kBenchHelp, stdout);
       return 0;
@@ -57,9 +50,10 @@ int command_bench(const std::vector<std::string>& args) {
     } else if (a == "--segments") {
       segments = parse_list(value());
     } else if (a == "--steps") {
-      steps = std::stol(value());
+      steps = parse_count(a, value());
     } else if (a == "--dt") {
-      dt = std::stod(value());
+      dt = parse_number(a, value());
+      if (!(dt > 0)) throw UsageError("--dt must be > 0");
     } else {
       throw UsageError("unknown option " + a);
     }

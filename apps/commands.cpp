@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "apps/options.hpp"
 #include "apps/progress.hpp"
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
@@ -49,17 +50,6 @@ const char* kValidateHelp =
     "unknowns) and reports every problem with the file, the JSON pointer and what was expected.\n"
     "Exit code 0 when all files are valid, 2 otherwise.\n";
 
-double parse_number(const std::string& opt, const std::string& v) {
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(v, &used);
-    if (used != v.size() || !std::isfinite(d)) throw std::invalid_argument(v);
-    return d;
-  } catch (const std::exception&) {
-    throw UsageError(opt + " expects a number, got '" + v + "'");
-  }
-}
-
 std::string join(const std::vector<std::string>& args) {
   std::string s = "cablenet";
   for (const auto& a : args) s += " " + a;
@@ -74,10 +64,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   double duration = -1, dt = -1, alpha = -1;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(a + " expects a value");
-      return args[++i];
-    };
+    auto value = [&] { return option_value(args, i); };
     if (a == "--help" || a == "-h") {
       std::fputs(steady_only ? kSteadyHelp : kRunHelp, stdout);
       return 0;

@@ -26,6 +26,9 @@ TEST_CASE("help names every command and each command has its own help", "[cli]")
     CHECK(h.output.find("usage: cablenet " + std::string(c)) != std::string::npos);
   }
   CHECK(run_cablenet("frobnicate").exit_code == 1);
+  const auto bad_option = run_cablenet("bench --steps x");
+  CHECK(bad_option.exit_code == 1);
+  CHECK(bad_option.output.find("--steps expects a number, got 'x'") != std::string::npos);
   CHECK(run_cablenet("run").exit_code == 1);
 }
 
