@@ -156,7 +156,6 @@ bool ResultsWriter::shape_due(double t) const {
 
 void ResultsWriter::record_step(double dt) {
   ++steps_;
-  last_dt_ = dt;
   const double t = sim_->time();
   solver_ << t;
   put(solver_, dt, "dt");

@@ -56,7 +56,7 @@ class ResultsWriter {
   Eigen::VectorXd steady_state_;
   std::vector<Eigen::Vector3d> steady_positions_;
   long steps_ = 0;
-  double next_shape_ = 0.0, last_dt_ = 0.0;
+  double next_shape_ = 0.0;
   std::vector<double> shape_times_;
   std::size_t next_shape_time_ = 0;
   int shapes_written_ = 0;

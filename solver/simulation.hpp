@@ -56,7 +56,6 @@ class Simulation {
 
   double time() const { return time_; }
   const Eigen::VectorXd& state() const { return x_; }
-  Eigen::VectorXd& state_mutable() { return x_; }
   StateView view() const { return StateView(assembler_.dofs().unknown_offsets(), x_.data(), x_.data()); }
   const SolverStats& stats() const { return stats_; }
   int klu_full_factorisations() const { return newton_.klu().full_factorisations(); }
