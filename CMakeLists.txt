@@ -28,6 +28,27 @@ endif()
 
 set(CABLENET_WARNINGS -Wall -Wextra)
 
+# Sanitizer and fuzzing builds (docs/reliability.md). Both instrument every target, so the
+# library, the CLI and the tests are checked alike; both keep assert() on (-UNDEBUG), since a
+# failed assertion is a bug the sanitizers should stop at too.
+option(CABLENET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (-O1)" OFF)
+option(CABLENET_FUZZ "Build the libFuzzer target cablenet_fuzz_loader (clang only; implies ASan/UBSan)" OFF)
+if(CABLENET_SANITIZE OR CABLENET_FUZZ)
+  add_compile_options(-O1 -g -UNDEBUG -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # g++ 12 with -fsanitize reports false "may be used uninitialized" inside libstdc++ (<regex>).
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+if(CABLENET_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CABLENET_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 file(GLOB_RECURSE CABLENET_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/core/*.cpp ${CMAKE_SOURCE_DIR}/solver/*.cpp
      ${CMAKE_SOURCE_DIR}/elements/*.cpp ${CMAKE_SOURCE_DIR}/topologies/*.cpp
@@ -46,17 +67,35 @@ file(GLOB_RECURSE CABLENET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app
 add_executable(cablenet ${CABLENET_APP_SOURCES})
 target_link_libraries(cablenet PRIVATE cablenet_lib)
 target_compile_options(cablenet PRIVATE ${CABLENET_WARNINGS})
+target_compile_definitions(cablenet PRIVATE CABLENET_BUILD_TYPE="${CMAKE_BUILD_TYPE}")  # cablenet bench
+
+# Google Benchmark micro-benchmarks, only when find_package(benchmark) succeeds.
+add_subdirectory(bench)
 
 enable_testing()
 file(GLOB_RECURSE CABLENET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+list(FILTER CABLENET_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets, below
+if(CABLENET_SANITIZE OR CABLENET_FUZZ)
+  # Its counting malloc replaces the one ASan must own; the normal build checks allocations.
+  list(FILTER CABLENET_TEST_SOURCES EXCLUDE REGEX "/tests/unit/no_allocation_test\\.cpp$")
+endif()
 add_executable(cablenet_tests ${CABLENET_TEST_SOURCES})
 target_link_libraries(cablenet_tests PRIVATE cablenet_lib Catch2::Catch2)
 target_compile_options(cablenet_tests PRIVATE ${CABLENET_WARNINGS})
 target_compile_definitions(cablenet_tests PRIVATE CABLENET_BINARY="$<TARGET_FILE:cablenet>")
 add_dependencies(cablenet_tests cablenet)
 
+if(CABLENET_FUZZ)
+  add_executable(cablenet_fuzz_loader ${CMAKE_SOURCE_DIR}/tests/fuzz/loader_fuzz.cpp)
+  target_link_libraries(cablenet_fuzz_loader PRIVATE cablenet_lib)
+  target_compile_options(cablenet_fuzz_loader PRIVATE ${CABLENET_WARNINGS})
+  target_link_options(cablenet_fuzz_loader PRIVATE -fsanitize=fuzzer)
+endif()
+
 # Test groups, so that a failure names its group and each stays small.
 foreach(group unit conformance validation cli reliability)
   add_test(NAME ${group} COMMAND cablenet_tests "[${group}]")
   set_tests_properties(${group} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 4)
 endforeach()
+# The topology JSON Schema against the shipped files and the broken-topology table (Debian's python3-jsonschema).
+add_test(NAME schema COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/reliability/schema_check.py ${CMAKE_SOURCE_DIR})

@@ -12,7 +12,9 @@
 #include "apps/progress.hpp"
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
+#include "io/checkpoint.hpp"
 #include "io/results.hpp"
+#include "io/run_metadata.hpp"
 #include "topologies/loader/topology.hpp"
 
 namespace cablenet {
@@ -24,6 +26,7 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 
 const char* kRunHelp =
     "usage: cablenet run FILE.json [--out DIR] [--duration S] [--dt S] [--alpha A] [--quiet]\n"
+    "       cablenet run --resume DIR [--quiet]\n"
     "\n"
     "Loads the topology, solves its steady state (pseudo-transient continuation by default),\n"
     "steps it in time with the box scheme and writes the results folder (docs/outputs.md):\n"
@@ -34,9 +37,15 @@ const char* kRunHelp =
     "  --dt S          time step [s] (default: simulation.dt)\n"
     "  --alpha A       off-centring weight of the new time level, 0.5..1 (default 0.5)\n"
     "  --quiet         no progress and no report on the terminal\n"
+    "  --resume DIR    continue the interrupted run whose results are in DIR from its last\n"
+    "                  checkpoint (DIR/checkpoint.bin, written every output.checkpoint_interval\n"
+    "                  seconds of simulated time, 60 by default): same topology file (refused\n"
+    "                  if it changed) and settings; the files are cut back to the checkpoint and\n"
+    "                  continued, giving the histories of an uninterrupted run\n"
     "\n"
-    "Exit codes: 0 done, 1 usage, 2 bad input, 3 solver failure, 128+N interrupted by signal N\n"
-    "(the results up to the last step are kept, and summary.json says \"completed\": false).\n";
+    "Exit codes: 0 done, 1 usage, 2 bad input (also: a missing, damaged or mismatched checkpoint),\n"
+    "3 solver failure, 128+N interrupted by signal N (the results up to the last step are kept,\n"
+    "and summary.json says \"completed\": false).\n";
 
 const char* kSteadyHelp =
     "usage: cablenet steady FILE.json [--out DIR] [--quiet]\n"
@@ -56,10 +65,166 @@ std::string join(const std::vector<std::string>& args) {
   return s;
 }
 
+using Clock = std::chrono::steady_clock;
+
+/// The time loop of a fresh and of a resumed run: steps to the duration, records every
+/// step, writes DIR/checkpoint.bin every output.checkpoint_interval seconds of simulated
+/// time, and stops cleanly on SIGINT/SIGTERM. On a signal the checkpoint on disk stays the
+/// last one written on schedule: the Jacobian a modified-Newton step reuses is dropped at
+/// every scheduled checkpoint, in this run and in a run resumed from it, so resuming from
+/// one repeats the uninterrupted run bit for bit; from the moment of a signal it could not.
+class TimeLoop {
+ public:
+  TimeLoop(Topology& topo, Simulation& sim, ResultsWriter& writer, std::string command, bool quiet,
+           bool steady_only, double earlier_wall, Clock::time_point wall0)
+      : topo_(topo),
+        sim_(sim),
+        writer_(writer),
+        command_(std::move(command)),
+        quiet_(quiet),
+        steady_only_(steady_only),
+        earlier_wall_(earlier_wall),
+        wall0_(wall0) {}
+
+  /// Runs from requested step `first_step`; the next checkpoint is due at `next_checkpoint`
+  /// [s]; `on_disk` [s] is the time of the checkpoint already in the folder (< 0: none).
+  int run(long first_step, double next_checkpoint, double on_disk = -1.0) {
+    const RunSettings& rs = topo_.settings;
+    next_checkpoint_ = next_checkpoint;
+    checkpoint_time_ = on_disk;
+    checkpoint_if_due(first_step);
+    Progress progress(quiet_, isatty(STDERR_FILENO) != 0, sim_.time(), rs.duration);
+    const long n_steps = steady_only_ ? 0 : static_cast<long>(std::ceil(rs.duration / rs.dt - 1e-9));
+    for (long k = first_step; k < n_steps; ++k) {
+      if (g_signal) {
+        progress.done();
+        const int sig = g_signal;
+        writer_.finish(false, "interrupted by signal " + std::to_string(sig), wall(), command_);
+        std::fprintf(stderr, "cablenet: interrupted at t = %.3f s; results so far are in %s\n", sim_.time(),
+                     writer_.directory().c_str());
+        if (checkpoint_time_ >= 0.0)
+          std::fprintf(stderr, "cablenet: 'cablenet run --resume %s' continues from the checkpoint at t = %.3f s\n",
+                       writer_.directory().c_str(), checkpoint_time_);
+        return 128 + sig;
+      }
+      const double step = std::min(rs.dt, rs.duration - sim_.time());
+      try {
+        sim_.step(step);
+      } catch (const SolverError& e) {
+        progress.done();
+        writer_.finish(false, e.what(), wall(), command_);
+        throw SolverError(std::string(e.what()) + " Results up to t = " + std::to_string(sim_.time()) +
+                          " s are in " + writer_.directory());
+      }
+      writer_.record_step(step);
+      checkpoint_if_due(k + 1);
+      progress.update(sim_.time());
+    }
+    progress.done();
+    writer_.finish(true, "", wall(), command_);
+    if (!quiet_) {
+      const SolverStats& st = sim_.stats();
+      std::fprintf(stderr, "%s: %ld steps to t = %.1f s in %.2f s wall; Newton iterations mean %.2f, max %d",
+                   topo_.name.c_str(), st.steps, sim_.time(), wall(),
+                   st.steps ? double(st.newton_iterations) / st.steps : 0.0, st.max_iterations);
+      if (st.retries) std::fprintf(stderr, "; %ld step retries", st.retries);
+      std::fprintf(stderr, "\nresults: %s\n", writer_.directory().c_str());
+    }
+    return 0;
+  }
+
+ private:
+  /// Wall time of this process [s] (the writer adds the earlier processes' own).
+  double wall() const { return std::chrono::duration<double>(Clock::now() - wall0_).count(); }
+
+  void checkpoint_if_due(long outer_step) {
+    const double interval = topo_.settings.output.checkpoint_interval;
+    const double t = sim_.time();
+    const double eps = 1e-9 * std::max(1.0, std::abs(t));
+    if (steady_only_ || !(interval > 0.0) || t < next_checkpoint_ - eps) return;
+    while (next_checkpoint_ <= t + eps) next_checkpoint_ += interval;
+    RunCheckpoint c;
+    c.version = CABLENET_VERSION;
+    c.commit = CABLENET_COMMIT;
+    c.topology_file = std::filesystem::absolute(topo_.file).string();
+    c.topology_label = topo_.file;
+    c.topology_hash = fnv1a64_hex(topo_.source_text);
+    c.settings = checkpoint_settings(topo_.settings);
+    c.command = command_;
+    c.duration = topo_.settings.duration;
+    c.dt = topo_.settings.dt;
+    c.alpha = topo_.settings.solver.alpha;
+    c.outer_step = outer_step;
+    c.next_checkpoint = next_checkpoint_;
+    c.wall_seconds = earlier_wall_ + wall();
+    c.sim = sim_.save_checkpoint();  // also drops the reused Jacobian (see the class comment)
+    c.results = writer_.checkpoint();
+    write_checkpoint(std::filesystem::path(writer_.directory()) / kCheckpointFile, c);
+    checkpoint_time_ = t;
+  }
+
+  Topology& topo_;
+  Simulation& sim_;
+  ResultsWriter& writer_;
+  std::string command_;
+  bool quiet_, steady_only_;
+  double earlier_wall_;
+  Clock::time_point wall0_;
+  double next_checkpoint_ = 0.0;
+  double checkpoint_time_ = -1.0;  ///< [s] of the checkpoint on disk; < 0: none yet
+};
+
+/// `cablenet run --resume DIR`: everything is checked before any file is touched.
+int resume_run(const std::string& dir, bool quiet) {
+  const std::filesystem::path file = std::filesystem::path(dir) / kCheckpointFile;
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such results folder to resume");
+  const RunCheckpoint cp = read_checkpoint(file);
+  if (!std::filesystem::exists(cp.topology_file))
+    throw InputError(file.string() + ": the run's topology file " + cp.topology_file + " is missing");
+  ElementRegistry registry;
+  register_builtin_elements(registry);
+  Topology topo = load_topology(cp.topology_file, registry);
+  const std::string hash = fnv1a64_hex(topo.source_text);
+  if (hash != cp.topology_hash)
+    throw InputError(cp.topology_file + ": changed since the run in " + dir + " started (FNV-1a 64 " + hash +
+                     ", the checkpoint recorded " + cp.topology_hash +
+                     "); resuming would join two different models. Start a new run instead.");
+  topo.file = cp.topology_label;
+  RunSettings& rs = topo.settings;
+  rs.duration = cp.duration;
+  rs.dt = cp.dt;
+  rs.solver.alpha = cp.alpha;
+  rs.output.directory = dir;
+  if (checkpoint_settings(rs) != cp.settings)
+    throw InputError(file.string() + ": this cablenet reads the topology's settings differently from the one " +
+                     "that wrote the checkpoint (" + cp.version + ", " + cp.commit + "); start a new run");
+  if (!quiet && cp.commit != CABLENET_COMMIT)
+    std::fprintf(stderr, "cablenet: warning: the checkpoint was written by cablenet %s (%s), this is %s (%s)\n",
+                 cp.version.c_str(), cp.commit.c_str(), CABLENET_VERSION, CABLENET_COMMIT);
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const Clock::time_point wall0 = Clock::now();
+  Simulation sim(*topo.model, rs.solver);
+  ResultsWriter writer(topo, sim, dir);
+  try {
+    sim.restore_checkpoint(cp.sim);
+    writer.resume(cp.results);
+  } catch (const InputError& e) {
+    throw InputError(file.string() + ": " + e.what() + "; cannot resume from it");
+  }
+  writer.set_earlier_wall_time(cp.wall_seconds);
+  if (!quiet)
+    std::fprintf(stderr, "%s: resuming from the checkpoint at t = %.3f s in %s\n", topo.name.c_str(), sim.time(),
+                 dir.c_str());
+  TimeLoop loop(topo, sim, writer, cp.command, quiet, false, cp.wall_seconds, wall0);
+  return loop.run(cp.outer_step, cp.next_checkpoint, sim.time());
+}
+
 }  // namespace
 
 int command_run(const std::vector<std::string>& args, bool steady_only) {
-  std::string file, out;
+  std::string file, out, resume;
   bool quiet = false;
   double duration = -1, dt = -1, alpha = -1;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -81,6 +246,8 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
     } else if (!steady_only && a == "--alpha") {
       alpha = parse_number(a, value());
       if (alpha < 0.5 || alpha > 1.0) throw UsageError("--alpha must be from 0.5 to 1");
+    } else if (!steady_only && a == "--resume") {
+      resume = value();
     } else if (!a.empty() && a[0] == '-') {
       throw UsageError("unknown option " + a);
     } else if (file.empty()) {
@@ -88,6 +255,11 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
     } else {
       throw UsageError("one topology file at a time (got '" + file + "' and '" + a + "')");
     }
+  }
+  if (!resume.empty()) {
+    if (!file.empty() || !out.empty() || duration > 0 || dt > 0 || alpha > 0)
+      throw UsageError("--resume DIR continues a run with its own topology file and settings; only --quiet goes with it");
+    return resume_run(resume, quiet);
   }
   if (file.empty()) throw UsageError("missing the topology file");
 
@@ -103,51 +275,19 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
-
+  const Clock::time_point wall0 = Clock::now();  // the wall time includes the steady solve
   Simulation sim(*topo.model, rs.solver);
   const SteadyReport steady = sim.solve_steady();
   ResultsWriter writer(topo, sim, rs.output.directory);
   writer.begin(steady);
+  // A checkpoint left by an earlier run in this folder no longer matches its files.
+  std::filesystem::remove(std::filesystem::path(writer.directory()) / kCheckpointFile);
   if (!quiet)
     std::fprintf(stderr, "steady state: %d pseudo-time steps, %d Newton iterations, scaled residual %.2e\n",
                  steady.pseudo_steps, steady.newton_iterations, steady.residual);
 
-  Progress progress(quiet, isatty(STDERR_FILENO) != 0, sim.time(), rs.duration);
-  const long n_steps = steady_only ? 0 : static_cast<long>(std::ceil(rs.duration / rs.dt - 1e-9));
-  for (long k = 0; k < n_steps; ++k) {
-    if (g_signal) {
-      progress.done();
-      const int sig = g_signal;
-      writer.finish(false, "interrupted by signal " + std::to_string(sig), wall(), join(args));
-      std::fprintf(stderr, "cablenet: interrupted at t = %.3f s; results so far are in %s\n", sim.time(),
-                   writer.directory().c_str());
-      return 128 + sig;
-    }
-    const double step = std::min(rs.dt, rs.duration - sim.time());
-    try {
-      sim.step(step);
-    } catch (const SolverError& e) {
-      progress.done();
-      writer.finish(false, e.what(), wall(), join(args));
-      throw SolverError(std::string(e.what()) + " Results up to t = " + std::to_string(sim.time()) +
-                        " s are in " + writer.directory());
-    }
-    writer.record_step(step);
-    progress.update(sim.time());
-  }
-  progress.done();
-  writer.finish(true, "", wall(), join(args));
-  if (!quiet) {
-    const SolverStats& st = sim.stats();
-    std::fprintf(stderr, "%s: %ld steps to t = %.1f s in %.2f s wall; Newton iterations mean %.2f, max %d",
-                 topo.name.c_str(), st.steps, sim.time(), wall(),
-                 st.steps ? double(st.newton_iterations) / st.steps : 0.0, st.max_iterations);
-    if (st.retries) std::fprintf(stderr, "; %ld step retries", st.retries);
-    std::fprintf(stderr, "\nresults: %s\n", writer.directory().c_str());
-  }
-  return 0;
+  TimeLoop loop(topo, sim, writer, join(args), quiet, steady_only, 0.0, wall0);
+  return loop.run(0, sim.time());
 }
 
 int command_validate(const std::vector<std::string>& args) {

@@ -18,13 +18,38 @@ namespace cablenet {
 inline constexpr int kMaxBlockRows = 16;
 inline constexpr int kMaxKernelBlocks = 8;
 
+/// Adds rows r (values and exact derivatives with respect to the concatenated blocks)
+/// into the sink: the scatter half of add_autodiff, for elements that build their
+/// Dual rows themselves (e.g. from per-node parts, elements/cable).
+template <int W>
+void add_dual_rows(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
+                   std::initializer_list<UnknownBlock> blocks, const Dual<W>* r) {
+  const int rows = ctx.size(eq);
+  double* res = sink.residual(eq);
+  double* values = sink.values();
+  int col0 = 0;
+  for (UnknownBlock b : blocks) {
+    const int n = ctx.size(b);
+    const int* slots = sink.slots(eq, b);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < n; ++j) values[slots[i * n + j]] += r[i].d[col0 + j];
+    col0 += n;
+  }
+  assert(col0 == W);
+  for (int i = 0; i < rows; ++i) res[i] += r[i].v;
+}
+
+/// Adds residual rows without derivatives (a sink that does not want the Jacobian).
+inline void add_rows(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, const double* r) {
+  double* res = sink.residual(eq);
+  for (int i = 0, n = ctx.size(eq); i < n; ++i) res[i] += r[i];
+}
+
 template <int W, class Kernel>
 void add_autodiff(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
                   std::initializer_list<UnknownBlock> blocks, Kernel&& kernel) {
-  const int rows = ctx.size(eq);
-  assert(rows <= kMaxBlockRows);
+  assert(ctx.size(eq) <= kMaxBlockRows);
   assert(static_cast<int>(blocks.size()) <= kMaxKernelBlocks);
-  double* res = sink.residual(eq);
 
   if (!sink.wants_jacobian()) {
     std::array<double, W> x{};
@@ -36,7 +61,7 @@ void add_autodiff(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
     assert(k == W);
     std::array<double, kMaxBlockRows> r{};
     kernel(x.data(), r.data());
-    for (int i = 0; i < rows; ++i) res[i] += r[i];
+    add_rows(ctx, sink, eq, r.data());
     return;
   }
 
@@ -49,17 +74,7 @@ void add_autodiff(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq,
   assert(k == W);
   std::array<Dual<W>, kMaxBlockRows> r;
   kernel(x.data(), r.data());
-
-  double* values = sink.values();
-  int col0 = 0;
-  for (UnknownBlock b : blocks) {
-    const int n = ctx.size(b);
-    const int* slots = sink.slots(eq, b);
-    for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < n; ++j) values[slots[i * n + j]] += r[i].d[col0 + j];
-    col0 += n;
-  }
-  for (int i = 0; i < rows; ++i) res[i] += r[i].v;
+  add_dual_rows<W>(ctx, sink, eq, blocks, r.data());
 }
 
 /// Adds a residual that reads no unknowns (a pure function of time or of the old level).

@@ -5,12 +5,34 @@
 
 namespace cablenet {
 
+namespace {
+/// Control characters of the input (a key "\u0000" echoed in a message) written as \u00XX:
+/// one line per problem, and a NUL no longer cuts the report short where it is printed as a
+/// C string (found with tests/reliability/fuzz_regressions/unicode_keys.invalid.json).
+std::string printable(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+      continue;
+    }
+    static const char* kHex = "0123456789abcdef";
+    out += "\\u00";
+    out += kHex[u >> 4];
+    out += kHex[u & 15];
+  }
+  return out;
+}
+}  // namespace
+
 std::string Diagnostics::format() const {
   std::ostringstream out;
   for (std::size_t i = 0; i < problems_.size(); ++i) {
     if (i) out << '\n';
     if (!file_.empty()) out << file_ << ": ";
-    out << (problems_[i].pointer.empty() ? "/" : problems_[i].pointer) << ": " << problems_[i].message;
+    out << (problems_[i].pointer.empty() ? "/" : printable(problems_[i].pointer)) << ": "
+        << printable(problems_[i].message);
   }
   return out.str();
 }

@@ -10,11 +10,15 @@ namespace cablenet {
 
 template <int W>
 struct Dual {
-  double v = 0.0;             ///< value
-  std::array<double, W> d{};  ///< derivatives with respect to the seeded inputs
+  double v;                 ///< value
+  std::array<double, W> d;  ///< derivatives with respect to the seeded inputs
 
-  Dual() = default;
-  Dual(double value) : v(value) {}  // NOLINT: implicit from constants is the point
+  /// Tag for results whose every member is written next (skips zeroing W doubles).
+  struct Uninitialized {};
+
+  Dual() : v(0.0), d{} {}
+  Dual(double value) : v(value), d{} {}  // NOLINT: implicit from constants is the point
+  explicit Dual(Uninitialized) {}
   static Dual variable(double value, int index) {
     Dual x(value);
     x.d[index] = 1.0;
@@ -31,35 +35,35 @@ double value_of(const Dual<W>& x) {
 
 template <int W>
 Dual<W> operator-(const Dual<W>& a) {
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = -a.v;
   for (int i = 0; i < W; ++i) r.d[i] = -a.d[i];
   return r;
 }
 template <int W>
 Dual<W> operator+(const Dual<W>& a, const Dual<W>& b) {
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = a.v + b.v;
   for (int i = 0; i < W; ++i) r.d[i] = a.d[i] + b.d[i];
   return r;
 }
 template <int W>
 Dual<W> operator-(const Dual<W>& a, const Dual<W>& b) {
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = a.v - b.v;
   for (int i = 0; i < W; ++i) r.d[i] = a.d[i] - b.d[i];
   return r;
 }
 template <int W>
 Dual<W> operator*(const Dual<W>& a, const Dual<W>& b) {
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = a.v * b.v;
   for (int i = 0; i < W; ++i) r.d[i] = a.d[i] * b.v + a.v * b.d[i];
   return r;
 }
 template <int W>
 Dual<W> operator/(const Dual<W>& a, const Dual<W>& b) {
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   const double inv = 1.0 / b.v;
   r.v = a.v * inv;
   for (int i = 0; i < W; ++i) r.d[i] = (a.d[i] - r.v * b.d[i]) * inv;
@@ -89,7 +93,7 @@ Dual<W> operator-(double a, const Dual<W>& b) {
 }
 template <int W>
 Dual<W> operator*(const Dual<W>& a, double b) {
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = a.v * b;
   for (int i = 0; i < W; ++i) r.d[i] = a.d[i] * b;
   return r;
@@ -151,7 +155,7 @@ namespace detail {
 // Applies the chain rule for a unary function with value f and derivative df at a.v.
 template <int W>
 Dual<W> chain(const Dual<W>& a, double f, double df) {
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = f;
   for (int i = 0; i < W; ++i) r.d[i] = df * a.d[i];
   return r;
@@ -194,7 +198,7 @@ Dual<W> abs(const Dual<W>& a) {
 template <int W>
 Dual<W> atan2(const Dual<W>& y, const Dual<W>& x) {
   const double r2 = x.v * x.v + y.v * y.v;
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = std::atan2(y.v, x.v);
   for (int i = 0; i < W; ++i) r.d[i] = (x.v * y.d[i] - y.v * x.d[i]) / r2;
   return r;
@@ -214,10 +218,12 @@ inline double hypot_safe(double a, double b) { return std::sqrt(a * a + b * b); 
 template <int W>
 Dual<W> hypot_safe(const Dual<W>& a, const Dual<W>& b) {
   const double n = std::sqrt(a.v * a.v + b.v * b.v);
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = n;
   if (n > 0.0) {
     for (int i = 0; i < W; ++i) r.d[i] = (a.v * a.d[i] + b.v * b.d[i]) / n;
+  } else {
+    r.d.fill(0.0);
   }
   return r;
 }
@@ -226,10 +232,12 @@ inline double norm3_safe(double a, double b, double c) { return std::sqrt(a * a 
 template <int W>
 Dual<W> norm3_safe(const Dual<W>& a, const Dual<W>& b, const Dual<W>& c) {
   const double n = std::sqrt(a.v * a.v + b.v * b.v + c.v * c.v);
-  Dual<W> r;
+  Dual<W> r{typename Dual<W>::Uninitialized{}};
   r.v = n;
   if (n > 0.0) {
     for (int i = 0; i < W; ++i) r.d[i] = (a.v * a.d[i] + b.v * b.d[i] + c.v * c.d[i]) / n;
+  } else {
+    r.d.fill(0.0);
   }
   return r;
 }

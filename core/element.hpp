@@ -3,6 +3,7 @@
 // equations into a sink, and reports its outputs. Topology nodes (ship, anchor,
 // junction, bodies) derive from NodeElement and are wired to cables through ports.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,11 @@ class Element {
   /// Called once a step (or the steady solve) is accepted: update states kept outside
   /// the Newton unknowns, such as integrated positions.
   virtual void accept(const EvalContext& /*ctx*/) {}
+  /// Checkpoints (docs/outputs.md): appends every state accept() changes (anything kept
+  /// outside the Newton unknowns), bit for bit. The count must not depend on the values.
+  virtual void save_state(std::vector<double>& /*out*/) const {}
+  /// Reads back exactly what save_state() wrote, in order, advancing `in`.
+  virtual void load_state(const double*& /*in*/) {}
 
  private:
   std::string id_;
@@ -94,7 +100,20 @@ class CableBase : public Element {
   /// Guess for a cable hanging between two known points at rest (a catenary).
   virtual void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                              const std::vector<int>& offsets) const = 0;
+  /// Slack check after a converged step (docs/reliability.md, "Slack cables"): T <= 0 makes
+  /// the cable rows singular (T multiplies the angle derivatives, model.md 2.3). Describes the
+  /// first mesh node whose tension is at or below `slack_tension` [N] (or not finite) as
+  /// "cable 'ID' mesh node J (s = S m of L m) has tension T N", or nullopt when none is.
+  virtual std::optional<std::string> slack_report(const StateView& /*state*/,
+                                                  double /*slack_tension*/) const {
+    return std::nullopt;
+  }
 };
+
+/// Tension [N] at or below which a cable node counts as slack: 1 mN, far below any working
+/// tension, 100x above Newton's resolution of T (tolerance 1e-8 x a tension scale of at least
+/// 1000 N), and positive so that a node sitting at exactly zero counts (docs/reliability.md).
+inline constexpr double kSlackTension = 1e-3;
 
 /// A topology node: ship, anchor, junction, depressor, drogue, vehicle.
 class NodeElement : public Element {
@@ -138,6 +157,14 @@ class NodeElement : public Element {
 
   /// Integrates the position trapezoidally with the scheme's weights (model.md 2.4).
   void accept(const EvalContext& ctx) override;
+  /// The integrated position (3 values); bodies with more state extend both.
+  void save_state(std::vector<double>& out) const override {
+    out.insert(out.end(), position_.data(), position_.data() + 3);
+  }
+  void load_state(const double*& in) override {
+    position_ = Eigen::Vector3d(in[0], in[1], in[2]);
+    in += 3;
+  }
 
  protected:
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();

@@ -26,7 +26,9 @@ class Params {
   /// Marks a key as understood without reading it (read elsewhere).
   void accept(const std::string& key) { used_.insert(key); }
 
-  /// Finite number; `def` when absent. Required when no default is given.
+  /// Finite number of magnitude <= 1e20 (so products stay finite), and 0 or >= 1e-20 (so
+  /// reciprocals do); `def` when absent.
+  /// Required when no default is given. vec3() and numbers() check their elements alike.
   double number(const std::string& key, std::optional<double> def = std::nullopt);
   /// Number > 0.
   double positive(const std::string& key, std::optional<double> def = std::nullopt);

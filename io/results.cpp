@@ -1,5 +1,6 @@
 #include "io/results.hpp"
 
+#include <charconv>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "core/diagnostics.hpp"
+#include "io/harmonic_fit.hpp"
 #include "io/run_metadata.hpp"
 #include "solver/steady_start.hpp"
 
@@ -49,7 +51,34 @@ std::string safe_name(const std::string& id) {
 void put(std::ostream& out, double v, const char* what) {
   if (!std::isfinite(v))
     throw SolverError(std::string("a non-finite value reached the output (") + what + ")");
-  out << ',' << v;
+  // to_chars: the same text as the stream's setprecision(10) general format, several
+  // times faster (the histories are written every step).
+  char buf[32];
+  buf[0] = ',';
+  const auto end = std::to_chars(buf + 1, buf + sizeof buf, v, std::chars_format::general, 10).ptr;
+  out.write(buf, end - buf);
+}
+
+/// What in the current state would put a non-finite number into the outputs ("" when
+/// nothing would): checked before any byte of a step is written, so that a step is written
+/// whole or not at all (docs/reliability.md, "Solver faults"). Shapes, tensions and position
+/// gaps are functions of the solver state and the node positions checked here.
+std::string non_finite_output(const Model& m, const Simulation& sim, double dt) {
+  if (!std::isfinite(dt)) return "time step";
+  if (!std::isfinite(sim.time())) return "time";
+  if (!std::isfinite(sim.last_residual())) return "scaled residual";
+  if (!sim.state().allFinite()) return "solver state";
+  const StateView state = sim.view();
+  std::vector<double> extra;
+  for (const auto& n : m.nodes) {
+    if (!n->position().allFinite()) return "position of node '" + n->id() + "'";
+    if (!n->velocity(state).allFinite()) return "velocity of node '" + n->id() + "'";
+    extra.clear();
+    n->extra_values(state, extra);
+    for (double e : extra)
+      if (!std::isfinite(e)) return "state of node '" + n->id() + "'";
+  }
+  return "";
 }
 
 std::ofstream open_csv(const fs::path& p) {
@@ -73,6 +102,8 @@ Json stats(const std::vector<double>& v) {
 Json vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 }  // namespace
+
+std::string safe_file_name(const std::string& id) { return safe_name(id); }
 
 ResultsWriter::ResultsWriter(const Topology& topology, Simulation& sim, std::string directory)
     : topology_(&topology), sim_(&sim), dir_(std::move(directory)), forest_(build_forest(*topology.model)) {
@@ -155,6 +186,14 @@ bool ResultsWriter::shape_due(double t) const {
 }
 
 void ResultsWriter::record_step(double dt) {
+  // No NaN or Inf in any output: a step that would write one is not written at all, and the
+  // run stops as a solver failure (exit 3) with the files ending at the last good step.
+  if (const std::string bad = non_finite_output(*topology_->model, *sim_, dt); !bad.empty()) {
+    std::ostringstream m;
+    m << "the step to t = " << sim_->time() << " s gave a non-finite " << bad
+      << "; it is not written, and the results end at the previous step";
+    throw SolverError(m.str());
+  }
   ++steps_;
   const double t = sim_->time();
   solver_ << t;
@@ -246,7 +285,9 @@ void ResultsWriter::write_shapes(double t) {
 
 void ResultsWriter::finish(bool completed, const std::string& stop_reason, double wall_seconds,
                            const std::string& command_line) {
-  if (shapes_written_ > 0 && !shape_due(sim_->time())) write_shapes(sim_->time());
+  if (shapes_written_ > 0 && !shape_due(sim_->time()) &&
+      non_finite_output(*topology_->model, *sim_, 0.0).empty())
+    write_shapes(sim_->time());  // the final shape, unless the state is not finite
   const Model& m = *topology_->model;
   const RunSettings& rs = topology_->settings;
   const SolverStats& st = sim_->stats();
@@ -259,6 +300,9 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
   summary["completed"] = completed;
   if (!stop_reason.empty()) summary["stop_reason"] = stop_reason;
   summary["time_reached"] = sim_->time();
+  if (checkpoint_time_ >= 0.0) summary["checkpoint"] = {{"file", "checkpoint.bin"}, {"time [s]", checkpoint_time_}};
+  if (!resumed_at_.empty()) summary["resumed_from [s]"] = resumed_at_;
+  wall_seconds += earlier_wall_;  // a resumed run reports the whole run's wall time
   summary["settings"] = settings_json(rs);
   summary["model"] = {{"unknowns", sim_->assembler().dofs().unknowns()},
                       {"nonzeros", sim_->assembler().pattern().nonzeros()},
@@ -281,7 +325,10 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
   summary["steady_state"] = steady;
 
   // Time-history statistics. Heave amplitude: half the peak-to-peak of the detrended
-  // vertical displacement over the second half of the run (docs/outputs.md).
+  // vertical displacement over the second half of the run (docs/outputs.md). Its part at
+  // the wave encounter frequency: the amplitude of a least-squares sinusoid (io/harmonic_fit).
+  const std::optional<double> wave_omega = wave_excitation_frequency(m);
+  summary["wave_excitation_frequency [rad/s]"] = wave_omega ? Json(*wave_omega) : Json(nullptr);
   Json nodes = Json::object();
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     const NodeTrack& tr = nodes_[i];
@@ -296,9 +343,13 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
         wy.push_back(tr.y[k]);
       }
     Json depth = stats(tr.z);
+    const std::optional<HarmonicFit> wave_heave =
+        wave_omega ? fit_harmonic(wt, wz, *wave_omega) : std::nullopt;
     nodes[m.nodes[i]->id()] = {{"type", std::string(m.nodes[i]->type())},
                                {"depth [m]", depth},
                                {"heave_amplitude [m]", detrended_half_range(wt, wz)},
+                               {"heave_amplitude_wave_frequency [m]",
+                                wave_heave ? Json(wave_heave->amplitude()) : Json(nullptr)},
                                {"surge_amplitude [m]", detrended_half_range(wt, wx)},
                                {"sway_amplitude [m]", detrended_half_range(wt, wy)},
                                {"statistics_window [s]", Json::array({t_from, t_end})},

@@ -3,6 +3,7 @@
 // cable shapes at chosen times, solver statistics, and summary.json written to a
 // temporary file and renamed, so a reader never sees a half-written file.
 #include <Eigen/Core>
+#include <cstdint>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -13,6 +14,36 @@
 #include "topologies/loader/topology.hpp"
 
 namespace cablenet {
+
+/// What a ResultsWriter has accumulated up to a checkpoint (io/results_resume.cpp): the
+/// summary's inputs and the length of every file it appends to.
+struct ResultsCheckpoint {
+  struct NodeTrack {
+    std::vector<double> t, z, x, y;  ///< [s], [m]: every step, for the summary statistics
+    double max_gap = 0.0;            ///< [m]
+  };
+  struct CableTrack {
+    std::vector<double> t, t_start, t_end;  ///< [s], [N]
+  };
+  struct File {
+    std::string path;         ///< relative to the results folder
+    std::uint64_t bytes = 0;  ///< its length at the checkpoint
+  };
+  SteadyReport steady;
+  Eigen::VectorXd steady_state;
+  std::vector<Eigen::Vector3d> steady_positions;
+  long steps = 0;
+  double next_shape = 0.0;
+  std::uint64_t next_shape_time = 0;
+  int shapes_written = 0;
+  std::vector<double> resumed_at;  ///< [s] checkpoint times earlier resumes started from
+  std::vector<NodeTrack> nodes;
+  std::vector<CableTrack> cables;
+  std::vector<File> files;
+};
+
+/// An id made safe as a file name (nodes/<id>.csv, cables/<id>.csv).
+std::string safe_file_name(const std::string& id);
 
 /// Half the peak-to-peak of a signal after removing its least-squares linear trend.
 double detrended_half_range(const std::vector<double>& t, const std::vector<double>& v);
@@ -29,6 +60,16 @@ class ResultsWriter {
   void finish(bool completed, const std::string& stop_reason, double wall_seconds,
               const std::string& command_line);
   const std::string& directory() const { return dir_; }
+
+  /// Flushes every file and returns what a resumed run needs (io/results_resume.cpp); the
+  /// summary then names the checkpoint's time.
+  ResultsCheckpoint checkpoint();
+  /// Instead of begin(): cuts every file back to its length at the checkpoint, reopens it
+  /// for appending and restores the accumulators. InputError when a file is missing or
+  /// shorter than it was.
+  void resume(const ResultsCheckpoint& c);
+  /// Wall time of the processes before a resume [s], added to the summary's.
+  void set_earlier_wall_time(double seconds) { earlier_wall_ = seconds; }
 
  private:
   struct NodeTrack {
@@ -60,6 +101,9 @@ class ResultsWriter {
   std::vector<double> shape_times_;
   std::size_t next_shape_time_ = 0;
   int shapes_written_ = 0;
+  double checkpoint_time_ = -1.0;  ///< [s] of the last checkpoint; < 0: none
+  std::vector<double> resumed_at_;
+  double earlier_wall_ = 0.0;
 };
 
 }  // namespace cablenet

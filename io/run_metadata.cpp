@@ -35,7 +35,8 @@ Json settings_json(const RunSettings& s) {
        {{"directory", s.output.directory},
         {"shape_interval [s]", s.output.shape_interval},
         {"shape_times [s]", s.output.shape_times},
-        {"history_every", s.output.history_every}}}};
+        {"history_every", s.output.history_every},
+        {"checkpoint_interval [s]", s.output.checkpoint_interval}}}};
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {

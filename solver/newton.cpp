@@ -1,6 +1,7 @@
 #include "solver/newton.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 namespace cablenet {
@@ -48,62 +49,127 @@ double NewtonSolver::scaled_residual(const TimeLevels& time, const Eigen::Vector
   return residual_norm(row);
 }
 
+void NewtonSolver::assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                            bool jacobian) {
+  const auto t0 = Clock::now();
+  assembler_->assemble(time, x, x_old, jacobian);
+  timers_.assemble += seconds_since(t0);
+}
+
+bool NewtonSolver::factor_matches(const TimeLevels& time) const {
+  // The Jacobian depends on the step through 1/dt and the weights; the state moves it
+  // only slowly, which the contraction test watches.
+  return factor_valid_ && time.mode == factor_time_.mode && time.inv_dt == factor_time_.inv_dt &&
+         time.w_new == factor_time_.w_new;
+}
+
+double NewtonSolver::line_search(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                                 double before, bool jacobian, NewtonResult& out) {
+  // Ordinary Newton steps are taken whole; a step that makes the scaled residual worse
+  // by a large factor is halved.
+  double step = 1.0;
+  for (int b = 0;; ++b) {
+    x_trial_ = x + step * dx_;
+    assemble(time, x_trial_, x_old, jacobian);
+    out.residual = residual_norm(&out.worst_row);
+    if ((std::isfinite(out.residual) && out.residual < 10.0 * before + settings_.tolerance) ||
+        b >= settings_.max_backtracks)
+      return step;
+    step *= 0.5;
+  }
+}
+
 NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, const Eigen::VectorXd& x_old) {
   NewtonResult out;
   const double tol = settings_.tolerance;
-  auto t0 = Clock::now();
-  assembler_->assemble(time, x, x_old, true);
-  timers_.assemble += seconds_since(t0);
+  const double contraction = settings_.reuse_contraction;
+  if (!settings_.reuse_jacobian || !factor_matches(time)) factor_valid_ = false;
+  // `values_fresh`: the assembler holds the Jacobian at the current x, not yet factorised.
+  bool values_fresh = !factor_valid_;
+  assemble(time, x, x_old, values_fresh);
   out.residual = residual_norm(&out.worst_row);
   out.update = INFINITY;
+  // Estimated distance to the solution after the last update: with the update
+  // contraction theta, |x_k - x*| <= theta/(1-theta) |dx_k| (Hairer & Wanner IV.8); never
+  // larger than the update itself, which is the plain test.
+  double error = INFINITY, previous_update = INFINITY;
   for (;;) {
     if (!std::isfinite(out.residual)) {
+      factor_valid_ = false;
       out.failure = "the residual is not finite";
       return out;
     }
-    if (out.residual < tol && out.update < tol) {
+    if (out.residual < tol && error < tol) {
       out.converged = true;
       return out;
     }
     if (out.iterations >= settings_.max_iterations) {
+      factor_valid_ = false;
       out.failure = "no convergence in " + std::to_string(settings_.max_iterations) + " iterations";
       return out;
     }
-    t0 = Clock::now();
-    const bool factored = klu_.factor(assembler_->values().data());
-    timers_.factor += seconds_since(t0);
-    if (!factored) {
-      out.failure = "the Jacobian is singular";
-      return out;
+    const bool fresh = !factor_valid_;
+    if (fresh) {
+      if (!values_fresh) assemble(time, x, x_old, true);
+      const auto t0 = Clock::now();
+      factor_valid_ = klu_.factor(assembler_->values().data());
+      timers_.factor += seconds_since(t0);
+      factor_time_ = time;
+      ++out.jacobians;
+      if (!factor_valid_) {
+        out.failure = "the Jacobian is singular";
+        return out;
+      }
     }
     dx_ = -assembler_->residual();
-    t0 = Clock::now();
+    const auto t0 = Clock::now();
     const bool solved = klu_.solve(dx_.data());
     timers_.solve += seconds_since(t0);
     if (!solved || !dx_.allFinite()) {
+      factor_valid_ = false;
       out.failure = "the linear solve failed";
       return out;
     }
     ++out.iterations;
     out.update = (dx_.cwiseAbs().cwiseProduct(inv_unknown_scale_)).maxCoeff();
-
-    // Backtrack while a full step makes the scaled residual worse by a large factor;
-    // ordinary Newton steps are taken whole.
-    double step = 1.0;
+    const double theta = out.update / previous_update;
+    error = theta < 1.0 ? std::min(out.update, out.update * theta / (1.0 - theta)) : out.update;
+    previous_update = out.update;
     const double before = out.residual;
-    for (int b = 0;; ++b) {
-      x_trial_ = x + step * dx_;
-      t0 = Clock::now();
-      assembler_->assemble(time, x_trial_, x_old, true);
-      timers_.assemble += seconds_since(t0);
-      out.residual = residual_norm(&out.worst_row);
-      if ((std::isfinite(out.residual) && out.residual < 10.0 * before + tol) ||
-          b >= settings_.max_backtracks)
-        break;
-      step *= 0.5;
+    const int worst_before = out.worst_row;
+
+    if (fresh) {
+      // A Newton step with the exact Jacobian. Exact Newton evaluates the next Jacobian
+      // with the trial residual; modified Newton only the residual.
+      const bool exact = !settings_.reuse_jacobian;
+      const double step = line_search(time, x, x_old, before, exact, out);
+      if (step < 1.0) error = previous_update = INFINITY;
+      out.update *= step;
+      x = x_trial_;
+      values_fresh = exact;
+      if (exact || !(out.residual < contraction * before)) factor_valid_ = false;
+      continue;
     }
-    x = x_trial_;
-    out.update *= step;
+    // A step with a reused Jacobian: kept when it contracts well; otherwise the Jacobian
+    // is refreshed, at the trial point when it still made progress, else where we were.
+    x_trial_ = x + dx_;
+    assemble(time, x_trial_, x_old, false);
+    out.residual = residual_norm(&out.worst_row);
+    values_fresh = false;
+    if (out.residual < contraction * before) {
+      x = x_trial_;
+      continue;
+    }
+    factor_valid_ = false;
+    if (std::isfinite(out.residual) && out.residual < before) {
+      x = x_trial_;
+    } else {
+      out.residual = before;
+      out.worst_row = worst_before;
+      out.update = error = previous_update = INFINITY;
+      assemble(time, x, x_old, true);  // the refresh below reuses these values
+      values_fresh = true;
+    }
   }
 }
 

@@ -1,6 +1,10 @@
 #pragma once
 // Newton's method on the assembled system with KLU, and the scaled convergence test
 // of model.md 3.3: both the scaled update and the scaled residual below tolerance.
+// By default the factorised Jacobian is kept across iterations and time steps while
+// the residual contracts fast (modified Newton, docs/performance.md); it is refreshed
+// the moment convergence slows, the step size changes, or a step fails. Exact Newton
+// (a fresh Jacobian every iteration) is the option "jacobian": "exact".
 #include <Eigen/Core>
 #include <string>
 
@@ -12,12 +16,17 @@ namespace cablenet {
 struct NewtonSettings {
   double tolerance = 1e-8;  ///< on max |dx_k|/scale_k and max |F_i|/scale_i
   int max_iterations = 25;
-  int max_backtracks = 6;  ///< halvings of a step that increases the scaled residual
+  int max_backtracks = 6;     ///< halvings of a step that increases the scaled residual
+  bool reuse_jacobian = true;  ///< modified Newton; false = exact Newton
+  /// With a reused Jacobian, a step must shrink the scaled residual by this factor or
+  /// the Jacobian is refreshed at the current iterate.
+  double reuse_contraction = 0.05;
 };
 
 struct NewtonResult {
   bool converged = false;
   int iterations = 0;     ///< linear solves
+  int jacobians = 0;      ///< Jacobian evaluations and factorisations
   double residual = 0.0;  ///< final scaled max residual
   double update = 0.0;    ///< last scaled max update
   int worst_row = -1;     ///< equation with the largest scaled residual
@@ -39,6 +48,8 @@ class NewtonSolver {
   /// Scaled max residual at x (assembles without the Jacobian); worst row in *row.
   double scaled_residual(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                          int* row = nullptr);
+  /// Drops any factorisation kept for reuse (modified Newton); the next solve refactors.
+  void forget_jacobian() { factor_valid_ = false; }
   const NewtonSettings& settings() const { return settings_; }
   NewtonSettings& settings() { return settings_; }
   const KluSolver& klu() const { return klu_; }
@@ -46,11 +57,19 @@ class NewtonSolver {
 
  private:
   double residual_norm(int* row) const;
+  void assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old, bool jacobian);
+  bool factor_matches(const TimeLevels& time) const;
+  /// Exact-Newton step from x along dx_, halving while the residual grows badly; leaves
+  /// the trial point in x_trial_ and the residual there in the assembler.
+  double line_search(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                     double before, bool jacobian, NewtonResult& out);
   Assembler* assembler_;
   NewtonSettings settings_;
   KluSolver klu_;
   NewtonTimers timers_;
   Eigen::VectorXd dx_, x_trial_, inv_eq_scale_, inv_unknown_scale_;
+  bool factor_valid_ = false;  ///< klu_ holds a factorisation usable for the current solve
+  TimeLevels factor_time_{};   ///< the time levels the factorised Jacobian was evaluated for
 };
 
 }  // namespace cablenet

@@ -84,6 +84,12 @@ SteadyReport Simulation::solve_steady() {
     }
     report.residual = r_prev;
   }
+  // slack check (docs/reliability.md): a steady state with a slack cable cannot be stepped.
+  for (const auto& c : model_->cables)
+    if (const std::optional<std::string> slack = c->slack_report(view(), kSlackTension))
+      throw SolverError("slack cable in the steady state: " + *slack +
+                        ". This cable model cannot represent slack (T multiplies the angle derivatives and "
+                        "there is no regularisation).");
   accept_all(pure, x_);
   place_nodes(*model_, forest, view(), t0);
   x_old_ = x_prev_ = x_;
@@ -99,6 +105,21 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
     x_guess_ = x_;
   result = newton_.solve(tl, x_guess_, x_);
   if (!result.converged) return false;
+  // slack check (docs/reliability.md): a converged state with a non-finite value or a slack
+  // cable (T <= 0 makes its rows singular, model.md 2.3) is not accepted; the run stops with
+  // its results ending at the last good step.
+  if (!x_guess_.allFinite())
+    throw SolverError("Newton returned a non-finite state at t = " + std::to_string(tl.t_new) +
+                      " s; the step is not accepted.");
+  const StateView new_state(assembler_.dofs().unknown_offsets(), x_guess_.data(), x_.data());
+  for (const auto& c : model_->cables)
+    if (const std::optional<std::string> slack = c->slack_report(new_state, kSlackTension)) {
+      std::ostringstream m;
+      m << "slack cable at t = " << tl.t_new << " s (step from " << time_ << " s): " << *slack
+        << ". This cable model cannot continue through slack (T multiplies the angle derivatives and"
+           " there is no regularisation), so the run stops at the last taut step.";
+      throw SolverError(m.str());
+    }
   x_prev_ = x_;
   x_ = x_guess_;
   accept_all(tl, x_prev_);

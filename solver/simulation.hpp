@@ -34,6 +34,8 @@ struct SteadyReport {
   double residual = 0.0;  ///< scaled max residual of the steady equations
 };
 
+struct SimulationCheckpoint;  // solver/simulation_checkpoint.hpp
+
 struct SolverStats {
   long steps = 0;
   long newton_iterations = 0;
@@ -53,13 +55,24 @@ class Simulation {
   SteadyReport solve_steady();
   /// Advances by dt (halving on failure; throws SolverError when it cannot).
   void step(double dt);
+  /// Drops any factorisation kept for reuse, so the next step starts from a fresh exact
+  /// Jacobian. Checkpoints call it, so that a resumed run repeats the uninterrupted one.
+  void forget_jacobian() { newton_.forget_jacobian(); }
+  /// Checkpoints (solver/simulation_checkpoint.cpp): copies out everything the next step
+  /// depends on, then forgets the Jacobian, so this run continues exactly as one resumed
+  /// from the checkpoint does.
+  SimulationCheckpoint save_checkpoint();
+  /// Restores a checkpoint of this model (InputError naming any mismatch), then forgets the
+  /// Jacobian.
+  void restore_checkpoint(const SimulationCheckpoint& c);
 
   double time() const { return time_; }
   const Eigen::VectorXd& state() const { return x_; }
   StateView view() const { return StateView(assembler_.dofs().unknown_offsets(), x_.data(), x_.data()); }
   const SolverStats& stats() const { return stats_; }
-  int klu_full_factorisations() const { return newton_.klu().full_factorisations(); }
-  int klu_refactorisations() const { return newton_.klu().refactorisations(); }
+  /// KLU counts of the whole run (including the processes before a restored checkpoint).
+  int klu_full_factorisations() const { return newton_.klu().full_factorisations() + klu_offset_[0]; }
+  int klu_refactorisations() const { return newton_.klu().refactorisations() + klu_offset_[1]; }
   const NewtonTimers& newton_timers() const { return newton_.timers(); }
   int last_iterations() const { return last_iterations_; }
   double last_residual() const { return last_residual_; }
@@ -81,6 +94,7 @@ class Simulation {
   SolverStats stats_;
   int last_iterations_ = 0;
   double last_residual_ = 0.0;
+  int klu_offset_[2] = {0, 0};  ///< full, re-factorisations before a restored checkpoint
 };
 
 }  // namespace cablenet

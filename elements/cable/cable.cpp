@@ -56,11 +56,10 @@ NodeTerms<S> node_terms(const Coefficients& c, const S* y) {
 }
 
 /// Rows 1, 5, 6 of N(y) applied to dy (model.md 2.3, with the two flags).
+/// `f` is the node's frame (its n_z = cos phi and t_z = sin phi, model.md 1.2).
 template <class A, class S>
-void n_apply(const Coefficients& c, const A* y, const S* dy, S* out) {
-  using std::cos;
-  using std::sin;
-  const A cp = cos(y[kPhi]), sp = sin(y[kPhi]);
+void n_apply(const Coefficients& c, const A* y, const CableFrame<A>& f, const S* dy, S* out) {
+  const A cp = f.n.z, sp = f.t.z;
   const A vt = y[kVt], vn = y[kVn], vb = y[kVb];
   // Momentum form (default): d/dt(m V + rho A V_N); the normal-acceleration form puts
   // the added mass on the normal acceleration only (model.md 2.3), changing 4 entries.
@@ -81,68 +80,118 @@ void n_apply(const Coefficients& c, const A* y, const S* dy, S* out) {
   }
 }
 
-/// Steady-state part of one time level of the momentum rows: Mbar dY - dS Qbar
-/// (rows 1, 5, 6 of model.md 2.3; Mbar, Qbar averaged over the two nodes).
-template <class A, class B, class S>
-void momentum_level(const A* y0, const A* y1, const NodeTerms<B>& a, const NodeTerms<B>& b, double ds,
-                    S* out) {
-  out[0] = (y1[kTension] - y0[kTension]) - (0.5 * ds) * (a.q[0] + b.q[0]);
-  out[1] = -0.5 * (y0[kTension] * a.f.n.z + y1[kTension] * b.f.n.z) * (y1[kTheta] - y0[kTheta]) -
-           (0.5 * ds) * (a.q[1] + b.q[1]);
-  out[2] = 0.5 * (y0[kTension] + y1[kTension]) * (y1[kPhi] - y0[kPhi]) - (0.5 * ds) * (a.q[2] + b.q[2]);
+/// What one node contributes to the rows of its two adjacent segments (model.md 2.3, 3
+/// and 3.1): everything that depends on that node's unknowns alone, so that it is
+/// computed once per node (and differentiated in Dual<6>) instead of once per segment end.
+template <class S>
+struct NodeContribution {
+  S tension, theta, phi;
+  S tension_nz;  ///< T n_z: the binormal row's coefficient of the theta difference
+  V3<S> q;       ///< rows 1, 5, 6 of Q (tangential, binormal, normal) [N/m]
+  V3<S> v;       ///< velocity in the angle frame [m/s]
+  V3<S> dg;      ///< (1+eT) t at the new level minus the old level (inertial compatibility)
+  V3<S> nd;      ///< Nbar (Y_new - Y_old), Nbar = w_new N(Y_new) + w_old N(Y_old)
+};
+
+/// The old-level values a node contributes (doubles; no derivatives).
+struct OldNode {
+  NodeTerms<double> terms;
+  const double* y = nullptr;
+};
+
+template <class S>
+NodeContribution<S> node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y,
+                                      const OldNode& old) {
+  const NodeTerms<S> t = node_terms(c, y);
+  NodeContribution<S> out;
+  out.tension = y[kTension];
+  out.theta = y[kTheta];
+  out.phi = y[kPhi];
+  out.tension_nz = y[kTension] * t.f.n.z;
+  out.q = {t.q[0], t.q[1], t.q[2]};
+  out.v = t.v;
+  if (tl.inv_dt != 0.0) {
+    S d[kCableUnknowns];
+    for (int i = 0; i < kCableUnknowns; ++i) d[i] = y[i] - old.y[i];
+    S n_new[3];
+    n_apply(c, y, t.f, d, n_new);
+    out.nd = {tl.w_new * n_new[0], tl.w_new * n_new[1], tl.w_new * n_new[2]};
+    if (tl.w_old != 0.0) {
+      S n_old[3];
+      n_apply(c, old.y, old.terms.f, d, n_old);
+      out.nd = out.nd + V3<S>{tl.w_old * n_old[0], tl.w_old * n_old[1], tl.w_old * n_old[2]};
+    }
+    out.dg = t.g - old.terms.g;
+  }
+  return out;
 }
 
-/// Residual of one segment (model.md 3 and 3.1), rows in the order declared:
-/// tangential momentum, compatibility x, y, z (angle frame), binormal, normal momentum.
+/// Steady-state part of one time level of the momentum rows: Mbar dY - dS Qbar
+/// (rows 1, 5, 6 of model.md 2.3; Mbar, Qbar averaged over the two nodes).
 template <class S>
-void segment_residual(const Coefficients& c, const TimeLevels& tl, double ds, const S* y0, const S* y1,
-                      const double* o0, const double* o1, S* r) {
-  const bool use_old = tl.w_old != 0.0;
-  const bool use_rate = tl.inv_dt != 0.0;
-  const NodeTerms<S> a = node_terms(c, y0), b = node_terms(c, y1);
-  S mom[3];
-  momentum_level(y0, y1, a, b, ds, mom);
-  for (S& x : mom) x = tl.w_new * x;
+V3<S> momentum_level(const NodeContribution<S>& a, const NodeContribution<S>& b, double ds) {
+  const double h = 0.5 * ds;
+  return {(b.tension - a.tension) - h * (a.q.x + b.q.x),
+          -0.5 * (a.tension_nz + b.tension_nz) * (b.theta - a.theta) - h * (a.q.y + b.q.y),
+          0.5 * (a.tension + b.tension) * (b.phi - a.phi) - h * (a.q.z + b.q.z)};
+}
+
+NodeContribution<double> old_contribution(const OldNode& o) {
+  NodeContribution<double> out;
+  out.tension = o.y[kTension];
+  out.theta = o.y[kTheta];
+  out.phi = o.y[kPhi];
+  out.tension_nz = o.y[kTension] * o.terms.f.n.z;
+  out.q = {o.terms.q[0], o.terms.q[1], o.terms.q[2]};
+  out.v = o.terms.v;
+  return out;
+}
+
+/// Residual of one segment (model.md 3 and 3.1) from its end nodes' contributions, rows
+/// in the order declared: tangential momentum, compatibility x, y, z (angle frame),
+/// binormal, normal momentum.
+template <class S>
+void segment_residual(const TimeLevels& tl, double ds, const NodeContribution<S>& a,
+                      const NodeContribution<S>& b, const OldNode& ao, const OldNode& bo, S* r) {
+  V3<S> mom = tl.w_new * momentum_level(a, b, ds);
   V3<S> comp = tl.w_new * (b.v - a.v);
-  if (use_old || use_rate) {
-    const NodeTerms<double> ao = node_terms(c, o0), bo = node_terms(c, o1);
-    if (use_old) {
-      double mom_old[3];
-      momentum_level(o0, o1, ao, bo, ds, mom_old);
-      for (int i = 0; i < 3; ++i) mom[i] += tl.w_old * mom_old[i];
-      comp = comp + tl.w_old * (bo.v - ao.v);
-    }
-    if (use_rate) {
-      // - dS/(2 dt) [Nbar_{j+1} (Y_{j+1}^new - Y_{j+1}^old) + Nbar_j (Y_j^new - Y_j^old)],
-      // Nbar_k = w_new N(Y_k^new) + w_old N(Y_k^old).
-      S d0[kCableUnknowns], d1[kCableUnknowns];
-      for (int i = 0; i < kCableUnknowns; ++i) {
-        d0[i] = y0[i] - o0[i];
-        d1[i] = y1[i] - o1[i];
-      }
-      S n[3], sum[3] = {S(0.0), S(0.0), S(0.0)};
-      n_apply(c, y0, d0, n);
-      for (int i = 0; i < 3; ++i) sum[i] += tl.w_new * n[i];
-      n_apply(c, y1, d1, n);
-      for (int i = 0; i < 3; ++i) sum[i] += tl.w_new * n[i];
-      if (use_old) {
-        n_apply(c, o0, d0, n);
-        for (int i = 0; i < 3; ++i) sum[i] += tl.w_old * n[i];
-        n_apply(c, o1, d1, n);
-        for (int i = 0; i < 3; ++i) sum[i] += tl.w_old * n[i];
-      }
-      const double k = 0.5 * ds * tl.inv_dt;
-      for (int i = 0; i < 3; ++i) mom[i] -= k * sum[i];
-      // Inertial-form compatibility (model.md 3.1): the time difference of (1+eT) t.
-      comp = comp - k * ((b.g - bo.g) + (a.g - ao.g));
-    }
+  if (tl.w_old != 0.0) {
+    const NodeContribution<double> oa = old_contribution(ao), ob = old_contribution(bo);
+    mom = mom + tl.w_old * momentum_level(oa, ob, ds);
+    comp = comp + tl.w_old * (ob.v - oa.v);
   }
-  r[0] = mom[0];
+  if (tl.inv_dt != 0.0) {
+    // - dS/(2 dt) [Nbar_{j+1} (Y_{j+1}^new - Y_{j+1}^old) + Nbar_j (Y_j^new - Y_j^old)], and
+    // the inertial-form compatibility: the time difference of (1+eT) t (model.md 3.1).
+    const double k = 0.5 * ds * tl.inv_dt;
+    mom = mom - k * (a.nd + b.nd);
+    comp = comp - k * (a.dg + b.dg);
+  }
+  r[0] = mom.x;
   r[1] = comp.x;
   r[2] = comp.y;
   r[3] = comp.z;
-  r[4] = mom[1];
-  r[5] = mom[2];
+  r[4] = mom.y;
+  r[5] = mom.z;
+}
+
+/// A node contribution differentiated with respect to its own node, placed into the
+/// derivative slots [offset, offset + 6) of a segment's 12 unknowns.
+using NodeDual = Dual<kCableUnknowns>;
+using SegmentDual = Dual<2 * kCableUnknowns>;
+
+SegmentDual lift(const NodeDual& x, int offset) {
+  SegmentDual r;
+  r.v = x.v;
+  for (int i = 0; i < kCableUnknowns; ++i) r.d[offset + i] = x.d[i];
+  return r;
+}
+V3<SegmentDual> lift(const V3<NodeDual>& x, int offset) {
+  return {lift(x.x, offset), lift(x.y, offset), lift(x.z, offset)};
+}
+NodeContribution<SegmentDual> lift(const NodeContribution<NodeDual>& x, int offset) {
+  return {lift(x.tension, offset), lift(x.theta, offset), lift(x.phi, offset), lift(x.tension_nz, offset),
+          lift(x.q, offset),       lift(x.v, offset),     lift(x.dg, offset),  lift(x.nd, offset)};
 }
 
 Coefficients make_coefficients(const CableProperties& p, const CableOptions& o, double rho, double w) {
@@ -219,18 +268,48 @@ void Cable::declare(BlockRegistry& blocks) {
 }
 
 void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
+  // One pass along the cable with a two-node window: each node's contribution is
+  // computed once and shared by the segments on either side of it.
   const Coefficients c = make_coefficients(props_, opts_, rho_, w_);
   const TimeLevels& tl = ctx.time;
+  const bool need_old = tl.w_old != 0.0 || tl.inv_dt != 0.0;
+  auto old_node = [&](int k) {
+    OldNode o;
+    if (need_old) {
+      o.y = ctx.state.old(nodes_[k]);
+      o.terms = node_terms(c, o.y);
+    }
+    return o;
+  };
+  OldNode old_a = old_node(0);
+  if (!sink.wants_jacobian()) {
+    NodeContribution<double> a = node_contribution(c, tl, ctx.state.cur(nodes_[0]), old_a);
+    for (int j = 0; j < segments(); ++j) {
+      const OldNode old_b = old_node(j + 1);
+      const NodeContribution<double> b = node_contribution(c, tl, ctx.state.cur(nodes_[j + 1]), old_b);
+      double r[kCableUnknowns];
+      segment_residual(tl, segment_lengths_[j], a, b, old_a, old_b, r);
+      add_rows(ctx, sink, segment_eqs_[j], r);
+      a = b;
+      old_a = old_b;
+    }
+    return;
+  }
+  auto contribution = [&](int k, const OldNode& o) {
+    const double* v = ctx.state.cur(nodes_[k]);
+    NodeDual y[kCableUnknowns];
+    for (int i = 0; i < kCableUnknowns; ++i) y[i] = NodeDual::variable(v[i], i);
+    return node_contribution(c, tl, y, o);
+  };
+  NodeContribution<NodeDual> a = contribution(0, old_a);
   for (int j = 0; j < segments(); ++j) {
-    const double ds = segment_lengths_[j];
-    const UnknownBlock n0 = nodes_[j], n1 = nodes_[j + 1];
-    const bool need_old = tl.w_old != 0.0 || tl.inv_dt != 0.0;
-    const double* o0 = need_old ? ctx.state.old(n0) : nullptr;
-    const double* o1 = need_old ? ctx.state.old(n1) : nullptr;
-    add_autodiff<2 * kCableUnknowns>(ctx, sink, segment_eqs_[j], {n0, n1}, [&](const auto* x, auto* r) {
-      using S = std::decay_t<decltype(x[0])>;
-      segment_residual<S>(c, tl, ds, x, x + kCableUnknowns, o0, o1, r);
-    });
+    const OldNode old_b = old_node(j + 1);
+    const NodeContribution<NodeDual> b = contribution(j + 1, old_b);
+    SegmentDual r[kCableUnknowns];
+    segment_residual(tl, segment_lengths_[j], lift(a, 0), lift(b, kCableUnknowns), old_a, old_b, r);
+    add_dual_rows<2 * kCableUnknowns>(ctx, sink, segment_eqs_[j], {nodes_[j], nodes_[j + 1]}, r);
+    a = b;
+    old_a = old_b;
   }
 }
 

@@ -33,6 +33,12 @@ double WavePathMotion::ramp_rate(double t) const {
   return 0.5 * kPi / p_.ramp_time * std::sin(kPi * t / p_.ramp_time);
 }
 
+std::optional<double> WavePathMotion::excitation_frequency() const {
+  const bool waves = p_.wave_amplitude != 0.0 && (p_.surge_ratio != 0.0 || p_.heave_ratio != 0.0);
+  if (!waves || !(p_.encounter_frequency > 0.0)) return std::nullopt;
+  return p_.encounter_frequency;
+}
+
 Eigen::Vector3d WavePathMotion::position(double t) const {
   const double a = ramp(t) * p_.wave_amplitude;
   const double we = p_.encounter_frequency;

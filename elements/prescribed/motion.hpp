@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +31,10 @@ class MotionLaw {
   /// the trapezoidal track follows it exactly (model.md 4.1); for a velocity with kinks
   /// inside a step that recursion would ring at the Nyquist frequency instead.
   virtual bool imposes_velocity() const { return false; }
+  /// Angular frequency [rad/s] of the path's wave-frequency motion, when it has one: the
+  /// encounter frequency of a wave path with waves (model.md 7). The results summary fits
+  /// every body's heave at it (docs/outputs.md). None for paths without waves.
+  virtual std::optional<double> excitation_frequency() const { return std::nullopt; }
 };
 
 /// r(t) = 0 (anchors).
@@ -86,6 +91,9 @@ class WavePathMotion : public MotionLaw {
   Eigen::Vector3d position(double t) const override;
   Eigen::Vector3d velocity(double t) const override;
   std::string_view name() const override { return "wave_path"; }
+  /// omega_e when the path has a wave part (eta0 != 0, rs or rh != 0, omega_e > 0); the
+  /// sway of period T_y is a manoeuvre, not a wave, and does not count.
+  std::optional<double> excitation_frequency() const override;
   const WavePathParams& params() const { return p_; }
   /// The ramp rho(t) and its derivative [1/s].
   double ramp(double t) const;

@@ -5,6 +5,7 @@
 // closure that replaces it (model.md 6).
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +35,8 @@ class PrescribedNode : public NodeElement {
   Eigen::Vector3d steady_velocity() const override;
 
   const MotionLaw& motion() const { return *motion_; }
+  /// The motion law's wave-frequency excitation [rad/s], if any (MotionLaw).
+  std::optional<double> excitation_frequency() const { return motion_->excitation_frequency(); }
   const Eigen::Vector3d& base() const { return base_; }
   /// Equation block "port a velocity" (valid after declare()).
   EquationBlock port_equation(int a) const { return eqs_.at(a); }

@@ -237,6 +237,17 @@ void Vehicle6Dof::accept(const EvalContext& ctx) {
   angles_ = {x[kRoll], x[kPitch], x[kYaw]};
 }
 
+void Vehicle6Dof::save_state(std::vector<double>& out) const {
+  NodeElement::save_state(out);
+  out.insert(out.end(), angles_.data(), angles_.data() + 3);
+}
+
+void Vehicle6Dof::load_state(const double*& in) {
+  NodeElement::load_state(in);
+  angles_ = Eigen::Vector3d(in[0], in[1], in[2]);
+  in += 3;
+}
+
 Eigen::Vector3d Vehicle6Dof::velocity(const StateView& state) const {
   const double* x = state.cur(state_);
   return to_eigen(body_to_inertial(x[kRoll], x[kPitch], x[kYaw], V3<double>{x[kU], x[kV], x[kW]}));

@@ -102,6 +102,9 @@ class Vehicle6Dof final : public NodeElement {
   /// Caches the Euler angles; in transient mode integrates the centre position
   /// trapezoidally, dR/dt = [E]^T (u, v, w) (model.md 2.4, 5.4).
   void accept(const EvalContext& ctx) override;
+  /// Checkpoints: the integrated position, then the cached attitude (6 values).
+  void save_state(std::vector<double>& out) const override;
+  void load_state(const double*& in) override;
 
   /// Inertial velocity of the centre, [E]^T (u, v, w) [m/s].
   Eigen::Vector3d velocity(const StateView& state) const override;

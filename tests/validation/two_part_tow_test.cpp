@@ -4,8 +4,15 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 
+#include "elements/vehicle6dof/vehicle6dof.hpp"
+#include "io/harmonic_fit.hpp"
+#include "io/results.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/process.hpp"
 
 namespace {
 
@@ -16,9 +23,11 @@ using cablenet::testing::Run;
 constexpr double kPi = 3.14159265358979323846;
 
 struct History {
-  std::vector<double> t, vehicle_z, depressor_z, vehicle_y, pitch, yaw, t_p0, t_dn, t_sn;
+  std::vector<double> t, vehicle_z, depressor_z, vehicle_y, tow_point_z, pitch, yaw, t_p0, t_dn, t_sn;
   double max_vehicle_gap = 0.0;
   cablenet::SolverStats stats;
+  cablenet::VehicleParams vehicle;
+  Json summary;  ///< summary.json of the same run, when run_history was asked to write it
 };
 
 int column(const cablenet::NodeElement& n, const std::string& name) {
@@ -28,16 +37,26 @@ int column(const cablenet::NodeElement& n, const std::string& name) {
 
 /// Runs the topology and records what the paper plots, plus the gap between the vehicle's
 /// integrated tow point and the tow point rebuilt from the ship along primary + secondary.
-History run_history(const Json& topology, double duration, double dt) {
+/// With `summary`, the run also goes through the results writer, as `cablenet run` does, and
+/// its summary.json is kept.
+History run_history(const Json& topology, double duration, double dt, bool summary = false) {
   Run run(topology);
   History h;
   auto& vehicle = run.node("vehicle");
+  h.vehicle = dynamic_cast<const cablenet::Vehicle6Dof&>(vehicle).params();
+  cablenet::testing::TempDir dir;
+  std::unique_ptr<cablenet::ResultsWriter> writer;
+  if (summary) {
+    writer = std::make_unique<cablenet::ResultsWriter>(run.topology, *run.sim, dir.path.string());
+    writer->begin(cablenet::SteadyReport{});
+  }
   const int pitch_col = column(vehicle, "pitch [deg]"), yaw_col = column(vehicle, "yaw [deg]");
   std::vector<double> extra;
   auto record = [&] {
     h.t.push_back(run.sim->time());
     h.vehicle_z.push_back(vehicle.position().z());
     h.vehicle_y.push_back(vehicle.position().y());
+    h.tow_point_z.push_back(vehicle.port_position(0).z());
     h.depressor_z.push_back(run.node("depressor").position().z());
     extra.clear();
     vehicle.extra_values(run.sim->view(), extra);
@@ -56,8 +75,14 @@ History run_history(const Json& topology, double duration, double dt) {
   for (long k = 0; k < steps; ++k) {
     run.sim->step(dt);
     record();
+    if (writer) writer->record_step(dt);
   }
   h.stats = run.sim->stats();
+  if (writer) {
+    writer->finish(true, "", 0.0, "two_part_tow_test");
+    std::ifstream in(dir.path / "summary.json");
+    h.summary = Json::parse(in);
+  }
   return h;
 }
 
@@ -109,8 +134,18 @@ double max_abs(const std::vector<double>& v) {
 Json shipped() { return cablenet::testing::read_json_file("topologies/two_part_tow.json"); }
 
 const History& head_sea() {
-  static const History h = run_history(shipped(), 600.0, 0.3);
+  static const History h = run_history(shipped(), 600.0, 0.3, /*summary=*/true);
   return h;
+}
+
+constexpr double kHeadSeaOmega = 1.749;  // encounter frequency, model.md 7 [rad/s]
+
+/// Samples of v at t >= t0.
+std::vector<double> from(const History& h, const std::vector<double>& v, double t0) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < h.t.size(); ++i)
+    if (h.t[i] >= t0) out.push_back(v[i]);
+  return out;
 }
 
 }  // namespace
@@ -134,10 +169,13 @@ TEST_CASE("two-part tow, head sea: heave ratio, attitude, tensions and solver ef
     }
   INFO("max |pitch| over 300-600 s " << max_abs(pitch_late) << " deg, max |yaw| " << max_abs(yaw_late)
                                      << " deg");
-  // The paper reports |pitch| <= 1 deg with its own (unpublished) vehicle coefficients; with
-  // the documented defaults of model.md 5.5 we get about 1.06 deg (docs/validation.md), so
-  // the bound here is the paper's order of magnitude, not its figure.
-  CHECK(max_abs(pitch_late) <= 1.5);
+  // The paper reports |pitch| <= 1 deg with its own (unpublished) vehicle coefficients. With
+  // the documented defaults of model.md 5.5 we get 1.06 deg at dt = 0.3 s (1.20 deg with dt
+  // and segments refined): 1.01 deg at the wave frequency, the vehicle's rigid-body response
+  // to its tow point's heave (next test case), plus a mean of -0.13 deg and harmonics. No
+  // physically justified default brings it to 1 deg (docs/validation.md, "Pitch"), so the
+  // bound guards our figure, not the paper's.
+  CHECK(max_abs(pitch_late) <= 1.1);
   CHECK(max_abs(pitch_late) > 0.01);
   CHECK(max_abs(yaw_late) > 0.01);
 
@@ -150,6 +188,83 @@ TEST_CASE("two-part tow, head sea: heave ratio, attitude, tensions and solver ef
   INFO("Newton iterations per step: mean " << mean_iterations << ", max " << h.stats.max_iterations);
   CHECK(mean_iterations <= 6.0);
   CHECK(h.stats.retries == 0);
+}
+
+TEST_CASE("two-part tow, head sea: the pitch is the rigid-body response to the tow point's heave",
+          "[validation]") {
+  // Linearised about the steady tow (u = -V0, tow point at x_T = -a on the axis, no drag):
+  // heave (m - Z_wdot) w' + m V0 q = F_z, pitch (Iy - M_qdot) q' = a F_z, and the tow point
+  // moves with z_T' = w + V0 theta + a theta' (model.md 5.1, 4.4, 5.4). Eliminating the cable
+  // force F_z gives theta / z_T = a M3 w^2 / |-(I5 + a^2 M3) w^2 + i a (M3 - m) V0 w|, with
+  // M3 = m - Z_wdot and I5 = Iy - M_qdot: 0.447 rad/m for the default vehicle. The pitch is
+  // set by the inertia and the added mass (the cross-flow drag adds about 2%), so it can only
+  // be smaller if the tow point heaves less.
+  const History& h = head_sea();
+  const cablenet::VehicleParams& v = h.vehicle;
+  const double a = -v.tow_point.x(), w = kHeadSeaOmega, v0 = 6.28;
+  const double m3 = v.mass - v.added_mass[2], i5 = v.inertia.y() - v.added_mass[4];
+  const double gain = a * m3 * w * w / std::hypot(-(i5 + a * a * m3) * w * w, a * (m3 - v.mass) * v0 * w);
+  const std::vector<double> t = from(h, h.t, 300), pitch = from(h, h.pitch, 300);
+  const double z_tow = fitted_amplitude(t, from(h, h.tow_point_z, 300), w, 300, 600);
+  const double pitch_wave = fitted_amplitude(t, pitch, w, 300, 600) * kPi / 180.0;
+  INFO("tow point heave at the wave frequency " << z_tow << " m, pitch " << pitch_wave * 180 / kPi
+                                                << " deg, ratio " << pitch_wave / z_tow << " rad/m against "
+                                                << gain << " rad/m");
+  CHECK(pitch_wave / z_tow == Approx(gain).epsilon(0.05));
+  // The wave-frequency part is most of the pitch; the 150 s sway adds little to it.
+  CHECK(pitch_wave * 180 / kPi > 0.9 * amplitude(t, pitch, 300, 600));
+  CHECK(fitted_amplitude(t, pitch, 2 * 2 * kPi / 150.0, 300, 600) < 0.1 * pitch_wave * 180 / kPi);
+}
+
+TEST_CASE("two-part tow, head sea: the summary reports both heave amplitudes", "[validation]") {
+  // The run of the first test case, written through the results writer as `cablenet run`
+  // writes it; the summary's fits (io/harmonic_fit) against this file's own.
+  const History& h = head_sea();
+  const Json& s = h.summary;
+  REQUIRE(s.contains("nodes"));
+  CHECK(s["wave_excitation_frequency [rad/s]"].get<double>() == Approx(kHeadSeaOmega).margin(5e-4));
+  const double w = s["wave_excitation_frequency [rad/s]"].get<double>();
+  const Json& window = s["nodes"]["vehicle"]["statistics_window [s]"];
+  CHECK(window[0].get<double>() == Approx(300.0));
+  CHECK(window[1].get<double>() == Approx(600.0));
+  auto wave = [&](const char* id) { return s["nodes"][id]["heave_amplitude_wave_frequency [m]"].get<double>(); };
+  auto total = [&](const char* id) { return s["nodes"][id]["heave_amplitude [m]"].get<double>(); };
+  // The summary's window is the second half, up to the last step's time (600 s plus round-off).
+  const std::vector<double> t = from(h, h.t, 300);
+  const double t1 = h.t.back();
+  INFO("vehicle heave: total " << total("vehicle") << " m, wave frequency " << wave("vehicle")
+                               << " m; depressor: total " << total("depressor") << " m, wave frequency "
+                               << wave("depressor") << " m");
+  // The same numbers as this file's fits of the same run.
+  CHECK(wave("vehicle") == Approx(fitted_amplitude(t, from(h, h.vehicle_z, 300), w, 300, t1)).epsilon(1e-6));
+  CHECK(wave("depressor") ==
+        Approx(fitted_amplitude(t, from(h, h.depressor_z, 300), w, 300, t1)).epsilon(1e-6));
+  CHECK(total("vehicle") == Approx(amplitude(h.t, h.vehicle_z, 300, t1)).epsilon(1e-9));
+  // The ship's heave is the path's exact sinusoid, eta0 rh = 0.9 m (model.md 7).
+  CHECK(wave("ship") == Approx(0.9).epsilon(1e-6));
+  // The vehicle's heave is mostly the slow part driven by the 150 s sway: at the wave
+  // frequency alone it moves far less (issue 3, model.md 11.6). The depressor moves mostly
+  // at the wave frequency.
+  CHECK(wave("vehicle") > 0.0);
+  CHECK(wave("vehicle") < 0.5 * total("vehicle"));
+  CHECK(wave("depressor") > 0.7 * total("depressor"));
+  CHECK(wave("depressor") < total("depressor"));
+  // The paper's ratio is of the total motion; the wave-frequency parts filter more.
+  CHECK(wave("vehicle") / wave("depressor") < total("vehicle") / total("depressor"));
+  // Mean depth and min/mean/max tension at every cable end.
+  for (const char* id : {"vehicle", "depressor", "junction"}) {
+    const Json& d = s["nodes"][id]["depth [m]"];
+    CHECK(d["min"].get<double>() <= d["mean"].get<double>());
+    CHECK(d["mean"].get<double>() <= d["max"].get<double>());
+  }
+  for (const char* id : {"primary", "depressor_cable", "secondary"})
+    for (const char* end : {"tension_start [N]", "tension_end [N]"}) {
+      const Json& c = s["cables"][id][end];
+      CHECK(c["min"].get<double>() > 0.0);
+      CHECK(c["min"].get<double>() <= c["mean"].get<double>());
+      CHECK(c["mean"].get<double>() <= c["max"].get<double>());
+    }
+  CHECK(s["cables"]["primary"]["tension_start [N]"]["max"].get<double>() == Approx(max_abs(h.t_p0)));
 }
 
 TEST_CASE("two-part tow: the vehicle's integrated tow point stays on the cables", "[validation]") {

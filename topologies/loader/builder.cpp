@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/network.hpp"
+#include "topologies/loader/memory_estimate.hpp"
 
 namespace cablenet {
 
@@ -40,6 +41,7 @@ std::map<std::string, CableType> read_cable_types(Params& root, double root_env_
       if (p.has("mass_per_length"))
         p.diagnostics().add(p.pointer("mass_per_length"),
                             "give either mass_per_length or neutrally_buoyant, not both");
+      p.accept("mass_per_length");  // reported above, not also as an unknown key
       t.mass_per_length = root_env_density * 3.14159265358979323846 * 0.25 * t.diameter * t.diameter;
     } else {
       t.mass_per_length = p.positive("mass_per_length");
@@ -120,8 +122,11 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
     }
   }
 
+  // Memory estimate: a problem too large for the machine is refused here, before any
+  // cable allocates its mesh (memory_estimate.hpp, docs/reliability.md "Memory").
+  const bool fits = check_memory(root);
   // Cables and the links they make.
-  if (const Json* cables = read_array(root, "cables")) {
+  if (const Json* cables = fits ? read_array(root, "cables") : nullptr) {
     for (std::size_t i = 0; i < cables->size(); ++i) {
       Params p((*cables)[i], "/cables/" + std::to_string(i), diag);
       const std::string id = claim_id(p, "cable");

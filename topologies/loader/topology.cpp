@@ -23,16 +23,75 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 
 namespace {
 
+/// SAX pass that tracks the JSON pointer of the value being parsed, so that a number the DOM
+/// parser refuses (1e400 overflows a double: nlohmann's out_of_range 406, which carries no
+/// position) can be reported as "FILE: /pointer: ..." with its line and column.
+class PointerTracker : public nlohmann::json_sax<Json> {
+ public:
+  std::string pointer, token;
+  std::size_t position = 0;
+  bool failed = false;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return push(false); }
+  bool start_array(std::size_t) override { return push(true); }
+  bool key(string_t& k) override {
+    stack_.back().key = k;
+    return true;
+  }
+  bool end_object() override { return pop(); }
+  bool end_array() override { return pop(); }
+  bool parse_error(std::size_t pos, const std::string& last_token,
+                   const nlohmann::detail::exception&) override {
+    for (const Frame& f : stack_) {
+      pointer += '/';
+      pointer += f.array ? std::to_string(f.index) : pointer_escape(f.key);
+    }
+    position = pos;
+    token = last_token;
+    failed = true;
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+  };
+  std::vector<Frame> stack_;
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return true;
+  }
+  bool push(bool array) {
+    stack_.push_back({array, 0, ""});
+    return true;
+  }
+  bool pop() {
+    stack_.pop_back();
+    return value();
+  }
+};
+
 RunSettings read_settings(Params& root, const std::string& name) {
   RunSettings s;
   Params sim = root.object("simulation");
   s.duration = sim.positive("duration", s.duration);
   s.dt = sim.positive("dt", s.dt);
   s.solver.alpha = sim.number("alpha", s.solver.alpha);
-  if (s.solver.alpha < 0.5 || s.solver.alpha > 1.0)
-    sim.diagnostics().add(sim.pointer("alpha"),
-                          "expected a number from 0.5 (the paper's centred scheme) to 1 "
-                          "(backward Euler)");
+  if (s.solver.alpha < 0.5 || s.solver.alpha > 1.0) {
+    std::ostringstream m;
+    m << "expected a number from 0.5 (the paper's centred scheme) to 1 (backward Euler), got "
+      << s.solver.alpha;
+    sim.diagnostics().add(sim.pointer("alpha"), m.str());
+  }
   s.solver.max_step_halvings =
       static_cast<int>(sim.integer("max_step_halvings", s.solver.max_step_halvings, 0, 30));
   s.solver.extrapolate = sim.boolean("extrapolate", s.solver.extrapolate);
@@ -40,6 +99,8 @@ RunSettings read_settings(Params& root, const std::string& name) {
   s.solver.newton.tolerance = newton.positive("tolerance", s.solver.newton.tolerance);
   s.solver.newton.max_iterations =
       static_cast<int>(newton.integer("max_iterations", s.solver.newton.max_iterations, 1, 1000));
+  s.solver.newton.reuse_jacobian =
+      newton.choice("jacobian", {"reuse", "exact"}, s.solver.newton.reuse_jacobian ? "reuse" : "exact") == "reuse";
   newton.finish();
   Params steady = sim.object("steady");
   s.solver.steady.method = steady.choice("method", {"pseudo_transient", "newton"}, s.solver.steady.method);
@@ -56,6 +117,7 @@ RunSettings read_settings(Params& root, const std::string& name) {
   s.output.shape_interval = out.non_negative("shape_interval", s.output.shape_interval);
   if (out.has("shape_times")) s.output.shape_times = out.numbers("shape_times");
   s.output.history_every = static_cast<int>(out.integer("history_every", s.output.history_every, 1, 1000000));
+  s.output.checkpoint_interval = out.non_negative("checkpoint_interval", s.output.checkpoint_interval);
   out.finish();
   return s;
 }
@@ -75,6 +137,18 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
     const auto pos = what.find("syntax error");
     throw InputError(label + ": " + line_and_column(text, at) +
                      ": malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const Json::exception& e) {
+    // Valid JSON syntax the parser still refuses: a number out of the double range.
+    PointerTracker where;
+    Json::sax_parse(text, &where);
+    if (!where.failed) throw InputError(label + ": " + e.what());
+    const std::size_t at = where.position >= where.token.size() ? where.position - where.token.size() : 0;
+    // Through Diagnostics, which escapes control characters: a key "\u0000" on the pointer
+    // cut the message short (tests/reliability/fuzz_regressions/nul_key_number_overflow).
+    Diagnostics d(label);
+    d.add(where.pointer, "the number " + where.token + " does not fit in a double (" + line_and_column(text, at) +
+                             "); expected a finite number");
+    throw InputError(d);
   }
   Diagnostics diag(label);
   Params root(t.source, "", diag);

@@ -18,6 +18,8 @@ struct OutputSettings {
   double shape_interval = 10.0;     ///< [s] between cable-shape snapshots (0: start and end only)
   std::vector<double> shape_times;  ///< extra snapshot times [s]
   int history_every = 1;            ///< write every n-th step to the CSV histories
+  /// [s] of simulated time between checkpoints (DIR/checkpoint.bin, `run --resume`); 0: none
+  double checkpoint_interval = 60.0;
 };
 
 struct RunSettings {

@@ -1,0 +1,319 @@
+#include "io/checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/diagnostics.hpp"
+#include "io/run_metadata.hpp"
+
+namespace cablenet {
+
+namespace {
+
+constexpr char kMagic[8] = {'C', 'B', 'L', 'N', 'C', 'K', 'P', 'T'};
+constexpr std::size_t kHeader = 8 + 4 + 8;  // magic, version, payload length
+constexpr std::size_t kChecksum = 16;       // hex digits of FNV-1a 64
+
+/// Little-endian encoding, independent of the host's byte order.
+class Encoder {
+ public:
+  void raw(std::uint64_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
+  }
+  void put(std::uint64_t v) { raw(v, 8); }
+  void put(long v) { put(static_cast<std::uint64_t>(v)); }
+  void put(int v) { put(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
+  void put(bool v) { put(std::uint64_t{v ? 1u : 0u}); }
+  void put(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    put(bits);
+  }
+  void put(const std::string& s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    out_ += s;
+  }
+  void put(const std::vector<double>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (double d : v) put(d);
+  }
+  void put(const Eigen::VectorXd& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (Eigen::Index i = 0; i < v.size(); ++i) put(v[i]);
+  }
+  void put(const Eigen::Vector3d& v) {
+    for (int i = 0; i < 3; ++i) put(v[i]);
+  }
+  std::string& bytes() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+struct Truncated {};
+
+/// Reads what Encoder wrote; throws Truncated on reading past the end or on a count that
+/// cannot fit in what is left (so a corrupt count never allocates a huge vector).
+class Decoder {
+ public:
+  Decoder(const std::string& bytes, std::size_t begin, std::size_t end) : s_(bytes), at_(begin), end_(end) {}
+  std::uint64_t raw(int bytes) {
+    if (end_ - at_ < static_cast<std::size_t>(bytes)) throw Truncated{};
+    std::uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) v |= std::uint64_t(static_cast<unsigned char>(s_[at_ + i])) << (8 * i);
+    at_ += bytes;
+    return v;
+  }
+  std::uint64_t u64() { return raw(8); }
+  long i64() { return static_cast<long>(static_cast<std::int64_t>(u64())); }
+  int i32() { return static_cast<int>(i64()); }
+  bool boolean() { return u64() != 0; }
+  double f64() {
+    const std::uint64_t bits = u64();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+  std::size_t count(std::size_t element_bytes) {
+    const std::uint64_t n = u64();
+    if (n > (end_ - at_) / element_bytes) throw Truncated{};
+    return static_cast<std::size_t>(n);
+  }
+  std::string str() {
+    const std::size_t n = count(1);
+    std::string v = s_.substr(at_, n);
+    at_ += n;
+    return v;
+  }
+  std::vector<double> reals() {
+    std::vector<double> v(count(8));
+    for (double& d : v) d = f64();
+    return v;
+  }
+  Eigen::VectorXd vector() {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(count(8)));
+    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = f64();
+    return v;
+  }
+  Eigen::Vector3d vec3() {
+    const double x = f64(), y = f64(), z = f64();
+    return {x, y, z};
+  }
+  bool done() const { return at_ == end_; }
+
+ private:
+  const std::string& s_;
+  std::size_t at_, end_;
+};
+
+void encode_sim(Encoder& e, const SimulationCheckpoint& s) {
+  e.put(s.time);
+  e.put(s.last_dt);
+  e.put(s.have_prev);
+  e.put(s.stats.steps);
+  e.put(s.stats.newton_iterations);
+  e.put(s.stats.max_iterations);
+  e.put(s.stats.retries);
+  e.put(s.stats.worst_residual);
+  e.put(s.last_iterations);
+  e.put(s.last_residual);
+  e.put(s.klu_full_factorisations);
+  e.put(s.klu_refactorisations);
+  e.put(s.x);
+  e.put(s.x_old);
+  e.put(s.x_prev);
+  e.put(s.x_guess);
+  e.put(static_cast<std::uint64_t>(s.elements.size()));
+  for (const auto& el : s.elements) {
+    e.put(el.id);
+    e.put(el.type);
+    e.put(el.values);
+  }
+}
+
+SimulationCheckpoint decode_sim(Decoder& d) {
+  SimulationCheckpoint s;
+  s.time = d.f64();
+  s.last_dt = d.f64();
+  s.have_prev = d.boolean();
+  s.stats.steps = d.i64();
+  s.stats.newton_iterations = d.i64();
+  s.stats.max_iterations = d.i32();
+  s.stats.retries = d.i64();
+  s.stats.worst_residual = d.f64();
+  s.last_iterations = d.i32();
+  s.last_residual = d.f64();
+  s.klu_full_factorisations = d.i32();
+  s.klu_refactorisations = d.i32();
+  s.x = d.vector();
+  s.x_old = d.vector();
+  s.x_prev = d.vector();
+  s.x_guess = d.vector();
+  s.elements.resize(d.count(24));  // each has at least three counts
+  for (auto& el : s.elements) {
+    el.id = d.str();
+    el.type = d.str();
+    el.values = d.reals();
+  }
+  return s;
+}
+
+void encode_results(Encoder& e, const ResultsCheckpoint& r) {
+  e.put(r.steady.pseudo_steps);
+  e.put(r.steady.newton_iterations);
+  e.put(r.steady.residual);
+  e.put(r.steady_state);
+  e.put(static_cast<std::uint64_t>(r.steady_positions.size()));
+  for (const auto& p : r.steady_positions) e.put(p);
+  e.put(r.steps);
+  e.put(r.next_shape);
+  e.put(r.next_shape_time);
+  e.put(r.shapes_written);
+  e.put(r.resumed_at);
+  e.put(static_cast<std::uint64_t>(r.nodes.size()));
+  for (const auto& n : r.nodes) {
+    e.put(n.t);
+    e.put(n.z);
+    e.put(n.x);
+    e.put(n.y);
+    e.put(n.max_gap);
+  }
+  e.put(static_cast<std::uint64_t>(r.cables.size()));
+  for (const auto& c : r.cables) {
+    e.put(c.t);
+    e.put(c.t_start);
+    e.put(c.t_end);
+  }
+  e.put(static_cast<std::uint64_t>(r.files.size()));
+  for (const auto& f : r.files) {
+    e.put(f.path);
+    e.put(f.bytes);
+  }
+}
+
+ResultsCheckpoint decode_results(Decoder& d) {
+  ResultsCheckpoint r;
+  r.steady.pseudo_steps = d.i32();
+  r.steady.newton_iterations = d.i32();
+  r.steady.residual = d.f64();
+  r.steady_state = d.vector();
+  r.steady_positions.resize(d.count(24));
+  for (auto& p : r.steady_positions) p = d.vec3();
+  r.steps = d.i64();
+  r.next_shape = d.f64();
+  r.next_shape_time = d.u64();
+  r.shapes_written = d.i32();
+  r.resumed_at = d.reals();
+  r.nodes.resize(d.count(40));
+  for (auto& n : r.nodes) {
+    n.t = d.reals();
+    n.z = d.reals();
+    n.x = d.reals();
+    n.y = d.reals();
+    n.max_gap = d.f64();
+  }
+  r.cables.resize(d.count(24));
+  for (auto& c : r.cables) {
+    c.t = d.reals();
+    c.t_start = d.reals();
+    c.t_end = d.reals();
+  }
+  r.files.resize(d.count(16));
+  for (auto& f : r.files) {
+    f.path = d.str();
+    f.bytes = d.u64();
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string checkpoint_settings(const RunSettings& s) {
+  Json j = settings_json(s);
+  j["output"].erase("directory");
+  return j.dump();
+}
+
+std::string encode_checkpoint(const RunCheckpoint& c) {
+  Encoder p;
+  p.put(c.version);
+  p.put(c.commit);
+  p.put(c.topology_file);
+  p.put(c.topology_label);
+  p.put(c.topology_hash);
+  p.put(c.settings);
+  p.put(c.command);
+  p.put(c.duration);
+  p.put(c.dt);
+  p.put(c.alpha);
+  p.put(c.outer_step);
+  p.put(c.next_checkpoint);
+  p.put(c.wall_seconds);
+  encode_sim(p, c.sim);
+  encode_results(p, c.results);
+  Encoder file;
+  file.bytes().append(kMagic, sizeof kMagic);
+  file.raw(kCheckpointVersion, 4);
+  file.put(static_cast<std::uint64_t>(p.bytes().size()));
+  file.bytes() += p.bytes();
+  file.bytes() += fnv1a64_hex(p.bytes());
+  return file.bytes();
+}
+
+RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& label) {
+  auto refuse = [&](const std::string& why) { return InputError(label + ": " + why + "; cannot resume from it"); };
+  if (bytes.size() < kHeader || bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
+    throw refuse("not a cablenet checkpoint");
+  Decoder head(bytes, sizeof kMagic, kHeader);
+  const std::uint64_t version = head.raw(4);
+  if (version != kCheckpointVersion)
+    throw refuse("checkpoint format version " + std::to_string(version) + ", this cablenet reads version " +
+                 std::to_string(kCheckpointVersion));
+  const std::uint64_t length = head.u64();
+  if (bytes.size() - kHeader < kChecksum || length != bytes.size() - kHeader - kChecksum)
+    throw refuse("truncated or damaged (" + std::to_string(bytes.size()) + " bytes, the header announces " +
+                 std::to_string(length + kHeader + kChecksum) + ")");
+  const std::string payload = bytes.substr(kHeader, length);
+  if (fnv1a64_hex(payload) != bytes.substr(kHeader + length))
+    throw refuse("corrupt (its checksum does not match its contents)");
+  RunCheckpoint c;
+  try {
+    Decoder d(bytes, kHeader, kHeader + length);
+    c.version = d.str();
+    c.commit = d.str();
+    c.topology_file = d.str();
+    c.topology_label = d.str();
+    c.topology_hash = d.str();
+    c.settings = d.str();
+    c.command = d.str();
+    c.duration = d.f64();
+    c.dt = d.f64();
+    c.alpha = d.f64();
+    c.outer_step = d.i64();
+    c.next_checkpoint = d.f64();
+    c.wall_seconds = d.f64();
+    c.sim = decode_sim(d);
+    c.results = decode_results(d);
+    if (!d.done()) throw Truncated{};
+  } catch (const Truncated&) {
+    throw refuse("its contents do not have the expected layout");
+  }
+  return c;
+}
+
+void write_checkpoint(const std::filesystem::path& file, const RunCheckpoint& c) {
+  write_file_atomically(file, encode_checkpoint(c));
+}
+
+RunCheckpoint read_checkpoint(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(file.string() +
+                     ": missing; a run writes it every output.checkpoint_interval seconds of simulated time");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return decode_checkpoint(buf.str(), file.string());
+}
+
+}  // namespace cablenet

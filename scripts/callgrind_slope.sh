@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Instructions per time step of the single tow at several segment counts, counted by
+# valgrind's callgrind (repeatable on a noisy machine, unlike time), and the fitted log-log
+# slope of instructions per step against unknowns (issue 4: at most 1.2 from 300 to 30 000).
+#
+# Only the stepping loop is counted: `cablenet bench` brackets it with callgrind client
+# requests (CALLGRIND_START/STOP_INSTRUMENTATION) and valgrind runs with
+# --instr-atstart=no, so loading and the steady start are neither counted nor slowed down
+# much. Each size runs STEPS steps (the same for all, so that every size sees the same
+# stretch of the wave case) in one process (--no-fork).
+#
+# usage: scripts/callgrind_slope.sh [BUILD_DIR] [--segments 300,3000,30000] [--steps 10]
+#                                   [--json FILE] [--jacobian reuse|exact]
+#   BUILD_DIR  a Release build with the cablenet binary (default: build)
+#   --json     also write the counts machine-readably (scripts/plot_bench.py --callgrind)
+# Prints one line per size and the slope. Takes about two minutes on a 2-core machine.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build"
+segments="300,3000,30000"
+steps=10
+json=""
+extra=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --segments) segments="$2"; shift 2 ;;
+    --steps) steps="$2"; shift 2 ;;
+    --json) json="$2"; shift 2 ;;
+    --jacobian) extra+=(--jacobian "$2"); shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -*) echo "callgrind_slope.sh: unknown option $1" >&2; exit 1 ;;
+    *) build="$(cd "$1" && pwd)"; shift ;;
+  esac
+done
+bin="$build/cablenet"
+[[ -x "$bin" ]] || { echo "callgrind_slope.sh: no $bin (build Release first: scripts/build.sh)" >&2; exit 1; }
+command -v valgrind >/dev/null || { echo "callgrind_slope.sh: valgrind is not installed" >&2; exit 1; }
+[[ "$steps" =~ ^[1-9][0-9]*$ ]] || { echo "callgrind_slope.sh: --steps expects a positive whole number" >&2; exit 1; }
+
+work="$(mktemp -d /tmp/cablenet-callgrind-XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+results="$work/results.tsv"
+: >"$results"
+IFS=',' read -r -a sizes <<<"$segments"
+for n in "${sizes[@]}"; do
+  [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "callgrind_slope.sh: bad segment count '$n'" >&2; exit 1; }
+  valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$work/cg.$n" \
+    "$bin" bench --only single --segments "$n" --steps "$steps" --no-fork "${extra[@]}" \
+    --json "$work/bench.$n.json" >"$work/bench.$n.txt" 2>"$work/valgrind.$n.txt" || {
+    echo "callgrind_slope.sh: the run with $n segments failed:" >&2
+    tail -20 "$work/valgrind.$n.txt" >&2
+    exit 1
+  }
+  # "totals:" is the collected count ("summary:" reads 0 with --instr-atstart=no).
+  ir="$(sed -n 's/^totals: *\([0-9]*\).*/\1/p' "$work/cg.$n" | head -1)"
+  [[ "${ir:-0}" -gt 0 ]] || { echo "callgrind_slope.sh: no instructions counted for $n segments" >&2; exit 1; }
+  /usr/bin/python3 - "$work/bench.$n.json" "$ir" "$n" >>"$results" <<'EOF'
+import json, sys
+c = json.load(open(sys.argv[1]))["single"]["cases"][0]
+ir = int(sys.argv[2])
+print(f"{sys.argv[3]}\t{c['unknowns']}\t{c['steps']}\t{c['newton_iterations']:.0f}\t{c['jacobians']}\t{ir}")
+EOF
+done
+
+/usr/bin/python3 - "$results" "$json" "$("$bin" --version)" "$steps" <<'EOF'
+import json, math, sys
+rows = [line.split("\t") for line in open(sys.argv[1]) if line.strip()]
+cases = []
+print(f"# callgrind instruction counts of the stepping loop, single tow, {sys.argv[4]} steps per size ({sys.argv[3]})")
+print(f"{'segments':>9} {'unknowns':>9} {'steps':>6} {'iters':>6} {'jac':>5} {'instructions':>14} {'per step':>13} {'per step/unk':>13}")
+for seg, unk, steps, its, jac, ir in rows:
+    seg, unk, steps, its, jac, ir = int(seg), int(unk), int(steps), int(its), int(jac), int(ir)
+    per = ir / steps
+    cases.append({"segments": seg, "unknowns": unk, "steps": steps, "newton_iterations": its,
+                  "jacobians": jac, "instructions": ir, "instructions_per_step": per})
+    print(f"{seg:9d} {unk:9d} {steps:6d} {its:6d} {jac:5d} {ir:14d} {per:13.4g} {per / unk:13.1f}")
+slope = float("nan")
+if len(cases) >= 2:
+    lx = [math.log(c["unknowns"]) for c in cases]
+    ly = [math.log(c["instructions_per_step"]) for c in cases]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    slope = sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+    print(f"# fitted slope of log(instructions per step) against log(unknowns): {slope:.3f} (1 = linear)")
+if sys.argv[2]:
+    with open(sys.argv[2], "w") as f:
+        json.dump({"tool": "valgrind --tool=callgrind --instr-atstart=no", "version": sys.argv[3],
+                   "cases": cases, "slope": slope}, f, indent=2)
+    print(f"# written to {sys.argv[2]}")
+EOF

@@ -1,0 +1,236 @@
+#include "topologies/loader/memory_estimate.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace cablenet {
+
+namespace {
+
+// Calibration (docs/reliability.md, "Memory"). Peak resident memory of
+// `cablenet run --duration 3` on examples/single_tow.json with N segments (Release, g++ 12,
+// glibc, checkpoints on): N = 30: 5.6 MB, 300: 6.9 MB, 3000: 20.9 MB, 30000: 134 MB, i.e.
+// about 4.1 kB per segment over a 5 MB process; topologies/two_part_tow.json with 4003
+// segments: 27.0 MB. KLU on the same Jacobians (N = 300, 3000, 30000 alike: a chain is block
+// tridiagonal): 72.0 nonzeros per segment, L + U = 84.0 entries per segment (fill 1.17; 1.25
+// for the two-part tow), KLU's own memory peak during klu_factor 2103 bytes per segment (25
+// bytes per L+U entry: value, row index, column arrays and the factorisation's workspace).
+// The constants below are those measurements rounded up, with margins for what moves with
+// the allocator and the build; the estimate is 1.2-1.5x the measured peaks.
+
+/// The process before any model: code, shared libraries, stdio and stream buffers [bytes].
+constexpr double kBaseBytes = 8e6;
+/// Per cable mesh node: the node's unknown block and the segment's equation block in the
+/// BlockRegistry (names of every component and row, scales, reads), the cable's own arrays,
+/// ports, and the Jacobian's per-coupling slot-table headers [bytes].
+constexpr double kBytesPerCableNode = 1400.0;
+/// Unknown-sized double vectors alive at the peak: state x, x_old, x_prev, x_guess; the
+/// residual; Newton's dx, x_trial and two inverse scales; DofMap's two scale vectors; the
+/// writer's steady copy; a checkpoint's three state copies and their encoding. Rounded up
+/// to 24 [doubles per unknown].
+constexpr double kVectorsPerUnknown = 24.0;
+/// Per unknown beyond those vectors: column pointers, counts, offsets [bytes].
+constexpr double kIndexBytesPerUnknown = 12.0;
+/// Per Jacobian nonzero: row index (4), slot (4), value (8) [bytes].
+constexpr double kBytesPerNonzero = 16.0;
+/// Jacobian nonzeros of one cable segment: 6 rows x (6 + 6) unknowns (cable.cpp declare()).
+constexpr double kNonzerosPerSegment = 72.0;
+/// Nodes: at most 9 own unknowns (vehicle6dof); at most 256 nonzeros of their own rows plus
+/// 64 per cable end bound to them (a vehicle with one cable: 162; a 64-end junction: 3420).
+constexpr double kUnknownsPerVehicle = 9.0;
+constexpr double kNonzerosPerNode = 256.0;
+constexpr double kNonzerosPerCableEnd = 64.0;
+/// A steady closure (a cable closing a loop) reads every node of its path: 3 rows x 6.
+constexpr double kClosureNonzerosPerCableNode = 18.0;
+/// L + U entries per Jacobian nonzero: measured 1.17, with a margin for networks.
+constexpr double kFillRatio = 1.25;
+/// KLU's peak bytes per L + U entry during a factorisation (measured 25).
+constexpr double kBytesPerLuEntry = 26.0;
+/// Parsed JSON and the file text per element of a "segment_lengths" array [bytes].
+constexpr double kBytesPerListedSegment = 64.0;
+/// The writer keeps t, x, y, z per node and t, T_start, T_end per cable at every step;
+/// vector growth (capacity up to 2x, old + new while it reallocates) and a checkpoint's
+/// copy make it up to 4x that [bytes per value].
+constexpr double kBytesPerStepValue = 4.0 * 8.0;
+/// One open results file: the ofstream and its buffer [bytes].
+constexpr double kBytesPerOpenFile = 16384.0;
+
+/// A number from the JSON if it is one, else `fallback` (the loader reports it).
+double number_or(const Json* j, const char* key, double fallback) {
+  if (!j || !j->is_object()) return fallback;
+  const auto it = j->find(key);
+  if (it == j->end() || !it->is_number()) return fallback;
+  const double v = it->get<double>();
+  return std::isfinite(v) ? v : fallback;
+}
+
+/// Segment count of one cable read leniently, and the key it came from.
+double cable_segments(const Json& cable, std::string& key) {
+  key = "segments";
+  if (!cable.is_object()) return 1.0;
+  if (const auto it = cable.find("segments"); it != cable.end() && it->is_number())
+    return std::max(1.0, number_or(&cable, "segments", 1.0));
+  if (const auto it = cable.find("segment_lengths"); it != cable.end() && it->is_array()) {
+    key = "segment_lengths";
+    return std::max<double>(1.0, static_cast<double>(it->size()));
+  }
+  if (const auto it = cable.find("grading"); it != cable.end() && it->is_object()) {
+    key = "grading/segments";
+    return std::max(1.0, number_or(&*it, "segments", 1.0));
+  }
+  return 1.0;
+}
+
+bool is_prescribed(const Json& node) {
+  if (!node.is_object()) return false;
+  const auto it = node.find("type");
+  return it != node.end() && it->is_string() && (*it == "ship" || *it == "anchor");
+}
+
+bool is_vehicle(const Json& node) {
+  if (!node.is_object()) return false;
+  const auto it = node.find("type");
+  return it != node.end() && it->is_string() && *it == "vehicle6dof";
+}
+
+std::string count(double v) {
+  std::ostringstream s;
+  if (v < 1e15)
+    s << std::fixed << std::setprecision(0) << v;
+  else
+    s << std::setprecision(3) << v;
+  return s.str();
+}
+
+}  // namespace
+
+MemoryEstimate estimate_memory(const Json* nodes, const Json* cables, const Json* simulation) {
+  MemoryEstimate e;
+  double n_nodes = 0.0, n_prescribed = 0.0, n_vehicles = 0.0, n_cables = 0.0, listed = 0.0;
+  if (nodes && nodes->is_array()) {
+    for (const Json& n : *nodes) {
+      n_nodes += 1.0;
+      n_prescribed += is_prescribed(n) ? 1.0 : 0.0;
+      n_vehicles += is_vehicle(n) ? 1.0 : 0.0;
+    }
+  }
+  double largest = 0.0;
+  if (cables && cables->is_array()) {
+    for (std::size_t i = 0; i < cables->size(); ++i) {
+      std::string key;
+      const double s = cable_segments((*cables)[i], key);
+      n_cables += 1.0;
+      e.segments += s;
+      if (key == "segment_lengths") listed += s;
+      if (s > largest) {
+        largest = s;
+        e.pointer = "/cables/" + std::to_string(i) + "/" + key;
+      }
+    }
+  }
+  e.cable_nodes = e.segments + n_cables;
+  e.unknowns = 6.0 * e.cable_nodes + kUnknownsPerVehicle * n_vehicles;
+  // Every node but the prescribed ones has one parent cable in the spanning forest; the
+  // other cables close loops, each with a closure reading (at most) every cable node.
+  const double closures = std::max(0.0, n_cables - (n_nodes - n_prescribed));
+  e.nonzeros = kNonzerosPerSegment * e.segments + kNonzerosPerNode * n_nodes +
+               kNonzerosPerCableEnd * 2.0 * n_cables +
+               closures * kClosureNonzerosPerCableNode * e.cable_nodes;
+  e.lu_entries = kFillRatio * e.nonzeros;
+
+  double duration = number_or(simulation, "duration", 600.0), dt = number_or(simulation, "dt", 0.3);
+  if (!(duration > 0.0)) duration = 600.0;
+  if (!(dt > 0.0)) dt = 0.3;
+  e.steps = std::ceil(duration / dt) + 1.0;
+
+  e.base_bytes = kBaseBytes;
+  e.model_bytes = kBytesPerCableNode * e.cable_nodes + kBytesPerListedSegment * listed;
+  e.vector_bytes = (8.0 * kVectorsPerUnknown + kIndexBytesPerUnknown) * e.unknowns;
+  e.jacobian_bytes = kBytesPerNonzero * e.nonzeros;
+  e.factor_bytes = kBytesPerLuEntry * e.lu_entries;
+  e.results_bytes = kBytesPerStepValue * e.steps * (4.0 * n_nodes + 3.0 * n_cables) +
+                    kBytesPerOpenFile * (n_nodes + n_cables + 2.0);
+  e.bytes =
+      e.base_bytes + e.model_bytes + e.vector_bytes + e.jacobian_bytes + e.factor_bytes + e.results_bytes;
+  if (e.results_bytes > e.bytes - e.results_bytes || e.pointer.empty())
+    e.pointer = simulation && simulation->is_object() && simulation->contains("duration")
+                    ? "/simulation/duration"
+                    : "/simulation";
+  return e;
+}
+
+MemoryEstimate estimate_memory(const Json& topology) {
+  auto section = [&](const char* key) -> const Json* {
+    if (!topology.is_object()) return nullptr;
+    const auto it = topology.find(key);
+    return it == topology.end() ? nullptr : &*it;
+  };
+  return estimate_memory(section("nodes"), section("cables"), section("simulation"));
+}
+
+AvailableMemory available_memory() {
+  if (const char* env = std::getenv("CABLENET_MEMORY_AVAILABLE")) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == '\0' && std::isfinite(v) && v > 0.0) return {v, "CABLENET_MEMORY_AVAILABLE"};
+  }
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string line; std::getline(meminfo, line);) {
+    if (line.rfind("MemAvailable:", 0) != 0) continue;
+    std::istringstream in(line.substr(13));
+    double kb = 0.0;
+    if (in >> kb && kb > 0.0) return {kb * 1024.0, "MemAvailable in /proc/meminfo"};
+  }
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0)
+    return {static_cast<double>(pages) * static_cast<double>(page), "physical memory"};
+  return {INFINITY, "unknown"};
+}
+
+std::string format_gigabytes(double bytes) {
+  const double gb = bytes / 1e9;
+  std::ostringstream s;
+  if (gb >= 1e6)
+    s << std::setprecision(3) << gb;
+  else
+    s << std::fixed << std::setprecision(gb >= 100.0 ? 0 : gb >= 10.0 ? 1 : 2) << gb;
+  return s.str() + " GB";
+}
+
+bool check_memory(Params& root) {
+  const MemoryEstimate e = estimate_memory(root.raw("nodes"), root.raw("cables"), root.raw("simulation"));
+  const AvailableMemory avail = available_memory();
+  std::ostringstream what;
+  what << count(e.segments) << " segments in all make " << count(e.unknowns) << " unknowns, "
+       << count(e.nonzeros) << " Jacobian nonzeros and about " << count(e.lu_entries)
+       << " entries in the sparse LU factors";
+  if (e.pointer.rfind("/simulation", 0) == 0)
+    what << ", and " << count(e.steps) << " time steps of statistics";
+  if (e.bytes > avail.bytes) {
+    root.diagnostics().add(e.pointer, "estimated memory " + format_gigabytes(e.bytes) + " exceeds the " +
+                                          format_gigabytes(avail.bytes) + " available (" + avail.source +
+                                          "): " + what.str() +
+                                          "; use fewer segments (CABLENET_MEMORY_AVAILABLE [bytes] overrides "
+                                          "the available memory)");
+    return false;
+  }
+  // KLU and the sparsity pattern index with 32-bit ints (klu_*, not klu_l_*).
+  const double limit = static_cast<double>(INT_MAX);
+  if (e.unknowns > limit || e.nonzeros > limit || e.lu_entries > limit) {
+    root.diagnostics().add(e.pointer, "estimated memory " + format_gigabytes(e.bytes) + " would fit, but " +
+                                          what.str() +
+                                          ", more than the sparse solver's 32-bit indices hold (" +
+                                          count(limit) + "); use fewer segments");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace cablenet

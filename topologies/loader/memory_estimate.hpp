@@ -1,0 +1,59 @@
+#pragma once
+// Peak-memory estimate of a run, from the topology's JSON alone (docs/reliability.md,
+// "Memory"). The loader calls check_memory() before any element is built, so a problem
+// too large for the machine is refused with the estimate in the message instead of being
+// attempted (and killed by the kernel, or ending in std::bad_alloc half way).
+#include <string>
+
+#include "core/params.hpp"
+
+namespace cablenet {
+
+/// What a run needs, in counts and bytes. Counts are doubles: an absurd input (1e12
+/// segments) must be estimated, not overflow an integer.
+struct MemoryEstimate {
+  double segments = 0.0;     ///< of all cables
+  double cable_nodes = 0.0;  ///< segments + 1 per cable
+  double unknowns = 0.0;     ///< 6 per cable node + the nodes' own (9 per vehicle)
+  double nonzeros = 0.0;     ///< of the Jacobian (72 per segment, plus nodes and closures)
+  double lu_entries = 0.0;   ///< of KLU's L + U (measured fill x a margin)
+  double steps = 0.0;        ///< time steps the results writer keeps statistics of
+  // Parts of the estimate [bytes].
+  double base_bytes = 0.0;      ///< the process before any model: code, libraries, buffers
+  double model_bytes = 0.0;     ///< elements, block registry (names of every row), JSON
+  double vector_bytes = 0.0;    ///< state, residual, scale and Newton vectors, offsets
+  double jacobian_bytes = 0.0;  ///< CSC pattern, values, slot tables
+  double factor_bytes = 0.0;    ///< KLU symbolic + numeric at the peak of a factorisation
+  double results_bytes = 0.0;   ///< results writer: per-step statistics, file buffers
+  double bytes = 0.0;           ///< total: the estimated peak resident memory
+
+  /// JSON pointer of the count to reduce: the largest cable's segment count (for example
+  /// "/cables/2/segments"), or "/simulation/duration" when the per-step statistics dominate.
+  std::string pointer;
+};
+
+/// Estimate from the parsed topology (the whole file). Values the loader will refuse
+/// anyway (a negative or non-numeric segment count) count as one segment.
+MemoryEstimate estimate_memory(const Json& topology);
+/// Same, from the file's "nodes", "cables" and "simulation" sections (each may be null).
+MemoryEstimate estimate_memory(const Json* nodes, const Json* cables, const Json* simulation);
+
+/// Memory the run may use [bytes] and where that number came from.
+struct AvailableMemory {
+  double bytes = 0.0;
+  std::string source;  ///< "CABLENET_MEMORY_AVAILABLE", "MemAvailable in /proc/meminfo", ...
+};
+/// CABLENET_MEMORY_AVAILABLE [bytes] when set to a positive number (tests use it), else
+/// MemAvailable from /proc/meminfo, else the physical memory (sysconf).
+AvailableMemory available_memory();
+
+/// "1.23 GB" (GB = 1e9 bytes).
+std::string format_gigabytes(double bytes);
+
+/// The loader's check (topologies/loader/builder.cpp, before any element is built):
+/// records "POINTER: estimated memory X GB exceeds the Y GB available ..." when the run
+/// would not fit, or a problem when the counts exceed the sparse solver's 32-bit indices.
+/// Returns true when the run fits.
+bool check_memory(Params& root);
+
+}  // namespace cablenet
