@@ -103,20 +103,21 @@ class TimeLoop {
         std::fprintf(stderr, "cablenet: interrupted at t = %.3f s; results so far are in %s\n", sim_.time(),
                      writer_.directory().c_str());
         if (checkpoint_time_ >= 0.0)
-          std::fprintf(stderr, "cablenet: 'cablenet run --resume %s' continues from the checkpoint at t = %.3f s\n",
+          std::fprintf(stderr,
+                       "cablenet: 'cablenet run --resume %s' continues from the checkpoint at t = %.3f s\n",
                        writer_.directory().c_str(), checkpoint_time_);
         return 128 + sig;
       }
       const double step = std::min(rs.dt, rs.duration - sim_.time());
       try {
         sim_.step(step);
+        writer_.record_step(step);  // inside: a refused (non-finite) step still gets its summary
       } catch (const SolverError& e) {
         progress.done();
         writer_.finish(false, e.what(), wall(), command_);
         throw SolverError(std::string(e.what()) + " Results up to t = " + std::to_string(sim_.time()) +
                           " s are in " + writer_.directory());
       }
-      writer_.record_step(step);
       checkpoint_if_due(k + 1);
       progress.update(sim_.time());
     }
@@ -196,10 +197,12 @@ int resume_run(const std::string& dir, bool quiet) {
   rs.solver.alpha = cp.alpha;
   rs.output.directory = dir;
   if (checkpoint_settings(rs) != cp.settings)
-    throw InputError(file.string() + ": this cablenet reads the topology's settings differently from the one " +
+    throw InputError(file.string() +
+                     ": this cablenet reads the topology's settings differently from the one " +
                      "that wrote the checkpoint (" + cp.version + ", " + cp.commit + "); start a new run");
   if (!quiet && cp.commit != CABLENET_COMMIT)
-    std::fprintf(stderr, "cablenet: warning: the checkpoint was written by cablenet %s (%s), this is %s (%s)\n",
+    std::fprintf(stderr,
+                 "cablenet: warning: the checkpoint was written by cablenet %s (%s), this is %s (%s)\n",
                  cp.version.c_str(), cp.commit.c_str(), CABLENET_VERSION, CABLENET_COMMIT);
 
   std::signal(SIGINT, on_signal);
@@ -215,8 +218,8 @@ int resume_run(const std::string& dir, bool quiet) {
   }
   writer.set_earlier_wall_time(cp.wall_seconds);
   if (!quiet)
-    std::fprintf(stderr, "%s: resuming from the checkpoint at t = %.3f s in %s\n", topo.name.c_str(), sim.time(),
-                 dir.c_str());
+    std::fprintf(stderr, "%s: resuming from the checkpoint at t = %.3f s in %s\n", topo.name.c_str(),
+                 sim.time(), dir.c_str());
   TimeLoop loop(topo, sim, writer, cp.command, quiet, false, cp.wall_seconds, wall0);
   return loop.run(cp.outer_step, cp.next_checkpoint, sim.time());
 }
@@ -258,7 +261,8 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   }
   if (!resume.empty()) {
     if (!file.empty() || !out.empty() || duration > 0 || dt > 0 || alpha > 0)
-      throw UsageError("--resume DIR continues a run with its own topology file and settings; only --quiet goes with it");
+      throw UsageError(
+          "--resume DIR continues a run with its own topology file and settings; only --quiet goes with it");
     return resume_run(resume, quiet);
   }
   if (file.empty()) throw UsageError("missing the topology file");

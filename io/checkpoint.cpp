@@ -262,7 +262,9 @@ std::string encode_checkpoint(const RunCheckpoint& c) {
 }
 
 RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& label) {
-  auto refuse = [&](const std::string& why) { return InputError(label + ": " + why + "; cannot resume from it"); };
+  auto refuse = [&](const std::string& why) {
+    return InputError(label + ": " + why + "; cannot resume from it");
+  };
   if (bytes.size() < kHeader || bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
     throw refuse("not a cablenet checkpoint");
   Decoder head(bytes, sizeof kMagic, kHeader);

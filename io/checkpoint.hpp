@@ -20,15 +20,15 @@ inline constexpr std::uint32_t kCheckpointVersion = 1;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct RunCheckpoint {
-  std::string version;        ///< cablenet version that wrote it
-  std::string commit;         ///< and its commit
-  std::string topology_file;  ///< absolute path of the topology file
-  std::string topology_label; ///< the path as the command line gave it (the summary's input.file)
-  std::string topology_hash;  ///< fnv1a64_hex of its bytes at the start of the run
-  std::string settings;       ///< settings_json() of the run, output directory left out
-  std::string command;        ///< the command line that started the run
-  double duration = 0.0;      ///< [s] effective, after command-line overrides
-  double dt = 0.0;            ///< [s]
+  std::string version;         ///< cablenet version that wrote it
+  std::string commit;          ///< and its commit
+  std::string topology_file;   ///< absolute path of the topology file
+  std::string topology_label;  ///< the path as the command line gave it (the summary's input.file)
+  std::string topology_hash;   ///< fnv1a64_hex of its bytes at the start of the run
+  std::string settings;        ///< settings_json() of the run, output directory left out
+  std::string command;         ///< the command line that started the run
+  double duration = 0.0;       ///< [s] effective, after command-line overrides
+  double dt = 0.0;             ///< [s]
   double alpha = 0.5;
   long outer_step = 0;           ///< requested steps the run loop has done
   double next_checkpoint = 0.0;  ///< [s] simulated time of the next checkpoint

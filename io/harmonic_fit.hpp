@@ -17,8 +17,8 @@ class Model;
 
 /// The fitted coefficients; t in [s] from the signal's own time origin (t = 0 of the run).
 struct HarmonicFit {
-  double offset = 0.0;  ///< a0 [unit of v]
-  double slope = 0.0;   ///< a1 [unit of v / s]
+  double offset = 0.0;           ///< a0 [unit of v]
+  double slope = 0.0;            ///< a1 [unit of v / s]
   double cos_coefficient = 0.0;  ///< A [unit of v]
   double sin_coefficient = 0.0;  ///< B [unit of v]
   /// sqrt(A^2 + B^2) [unit of v].

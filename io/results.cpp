@@ -300,7 +300,8 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
   summary["completed"] = completed;
   if (!stop_reason.empty()) summary["stop_reason"] = stop_reason;
   summary["time_reached"] = sim_->time();
-  if (checkpoint_time_ >= 0.0) summary["checkpoint"] = {{"file", "checkpoint.bin"}, {"time [s]", checkpoint_time_}};
+  if (checkpoint_time_ >= 0.0)
+    summary["checkpoint"] = {{"file", "checkpoint.bin"}, {"time [s]", checkpoint_time_}};
   if (!resumed_at_.empty()) summary["resumed_from [s]"] = resumed_at_;
   wall_seconds += earlier_wall_;  // a resumed run reports the whole run's wall time
   summary["settings"] = settings_json(rs);

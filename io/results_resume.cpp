@@ -58,14 +58,16 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
 void ResultsWriter::resume(const ResultsCheckpoint& c) {
   const Model& m = *topology_->model;
   const std::vector<std::string> files = appended_files(m);
-  if (c.nodes.size() != m.nodes.size() || c.cables.size() != m.cables.size() || c.files.size() != files.size())
+  if (c.nodes.size() != m.nodes.size() || c.cables.size() != m.cables.size() ||
+      c.files.size() != files.size())
     throw InputError("the checkpoint records " + std::to_string(c.nodes.size()) + " nodes and " +
                      std::to_string(c.cables.size()) + " cables, the topology has " +
                      std::to_string(m.nodes.size()) + " and " + std::to_string(m.cables.size()));
   bool consistent = c.steady_state.size() == sim_->assembler().dofs().unknowns() &&
                     c.steady_positions.size() == m.nodes.size();
   for (const auto& n : c.nodes)
-    consistent = consistent && n.z.size() == n.t.size() && n.x.size() == n.t.size() && n.y.size() == n.t.size();
+    consistent =
+        consistent && n.z.size() == n.t.size() && n.x.size() == n.t.size() && n.y.size() == n.t.size();
   for (const auto& t : c.cables)
     consistent = consistent && t.t_start.size() == t.t.size() && t.t_end.size() == t.t.size();
   if (!consistent) throw InputError("the checkpoint's histories do not fit the topology");

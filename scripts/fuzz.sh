@@ -42,7 +42,9 @@ echo "fuzz.sh: ${seconds} s, seed ${seed}, corpus $corpus ($(ls "$corpus" | wc -
 status=0
 # -timeout: a single input running longer is a hang (reported as a crash);
 # -rss_limit_mb: so is an input that needs more memory; -max_len as in loader_fuzz.cpp.
-ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}" \
+# quarantine_size_mb: a smaller use-after-free window than ASan's 256 MB keeps a long run's
+# RSS (about 1 GB after 10 minutes and 6 600 corpus inputs) well inside -rss_limit_mb.
+ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:quarantine_size_mb=64}" \
 UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
 "$build/cablenet_fuzz_loader" "$corpus" \
   -dict="$dict" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \

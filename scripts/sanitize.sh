@@ -3,17 +3,18 @@
 # -O1, assertions on) in build-asan/ and runs the labelled subset under them, halting on the
 # first error (docs/reliability.md, "Sanitizers").
 #
-#   scripts/sanitize.sh [TAG ...]     default tags: unit conformance reliability
+#   scripts/sanitize.sh [TAG ...]     default: unit conformance reliability validation cli
 #
-# The [reliability] tests start the (sanitized) cablenet binary as a child process, so the CLI's
-# loading, solving, signal handling and writing are checked too. [validation] and [cli] stay out:
-# they are long solves whose code paths [unit]/[conformance] already cover, and the budget is tight.
+# Every group, as they are cheap: measured on the 2-core machine, unit 1.3 s, conformance 2.7 s,
+# validation 6 s, cli 2 s, reliability about 30 s under ASan/UBSan; the build is what costs
+# (docs/reliability.md, "Sanitizers"). The [reliability] and [cli] tests start the sanitized
+# cablenet binary as a child process, so loading, solving, signals and writing are checked too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 build=build-asan
 tags=("$@")
-[ ${#tags[@]} -gt 0 ] || tags=(unit conformance reliability)
+[ ${#tags[@]} -gt 0 ] || tags=(unit conformance reliability validation cli)
 
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCABLENET_SANITIZE=ON >/dev/null

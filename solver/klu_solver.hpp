@@ -25,6 +25,9 @@ class KluSolver {
   double rcond();
   int full_factorisations() const { return full_factorisations_; }
   int refactorisations() const { return refactorisations_; }
+  /// Drops the numeric factorisation and its pivots: the next factor() chooses pivots
+  /// afresh, as a newly started solver would (a resumed run must factor as the original did).
+  void forget_pivots() { free_numeric(); }
 
  private:
   void free_numeric();

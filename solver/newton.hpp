@@ -48,8 +48,12 @@ class NewtonSolver {
   /// Scaled max residual at x (assembles without the Jacobian); worst row in *row.
   double scaled_residual(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                          int* row = nullptr);
-  /// Drops any factorisation kept for reuse (modified Newton); the next solve refactors.
-  void forget_jacobian() { factor_valid_ = false; }
+  /// Drops any factorisation kept for reuse (modified Newton) and KLU's pivots; the next
+  /// solve factors from scratch, exactly as after a restart from a checkpoint.
+  void forget_jacobian() {
+    factor_valid_ = false;
+    klu_.forget_pivots();
+  }
   const NewtonSettings& settings() const { return settings_; }
   NewtonSettings& settings() { return settings_; }
   const KluSolver& klu() const { return klu_; }

@@ -35,9 +35,10 @@ TEST_CASE("harmonic fit recovers trend, amplitude and phase of an exact signal",
   std::vector<double> t, v;
   // 300-600 s at dt = 0.3 s, the summary's window of the shipped run, far from t = 0 so the
   // trend and the sinusoid's absolute phase are both exercised.
-  sample(300.0, 600.0, 0.3,
-         [](double s) { return 86.3 + 1e-3 * s + 0.3 * std::cos(kOmega * s) - 0.4 * std::sin(kOmega * s); }, t,
-         v);
+  sample(
+      300.0, 600.0, 0.3,
+      [](double s) { return 86.3 + 1e-3 * s + 0.3 * std::cos(kOmega * s) - 0.4 * std::sin(kOmega * s); }, t,
+      v);
   const auto f = fit_harmonic(t, v, kOmega);
   REQUIRE(f);
   CHECK(f->amplitude() == Approx(0.5).margin(1e-10));
@@ -54,12 +55,13 @@ TEST_CASE("harmonic fit separates the wave part from a slow sway and a harmonic"
   // at the path's 150 s sway period (twice its frequency in heave) and a second harmonic.
   const double slow = 2.0 * kPi / 75.0;
   std::vector<double> t, v;
-  sample(300.0, 600.0, 0.3,
-         [&](double s) {
-           return 0.031 * std::cos(kOmega * s + 0.7) + 0.042 * std::cos(slow * s + 0.3) +
-                  0.003 * std::sin(2.0 * kOmega * s);
-         },
-         t, v);
+  sample(
+      300.0, 600.0, 0.3,
+      [&](double s) {
+        return 0.031 * std::cos(kOmega * s + 0.7) + 0.042 * std::cos(slow * s + 0.3) +
+               0.003 * std::sin(2.0 * kOmega * s);
+      },
+      t, v);
   const auto f = fit_harmonic(t, v, kOmega);
   REQUIRE(f);
   // Leakage of the other components into the fit is of order amplitude / (omega window).

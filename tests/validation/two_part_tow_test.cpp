@@ -227,7 +227,9 @@ TEST_CASE("two-part tow, head sea: the summary reports both heave amplitudes", "
   const Json& window = s["nodes"]["vehicle"]["statistics_window [s]"];
   CHECK(window[0].get<double>() == Approx(300.0));
   CHECK(window[1].get<double>() == Approx(600.0));
-  auto wave = [&](const char* id) { return s["nodes"][id]["heave_amplitude_wave_frequency [m]"].get<double>(); };
+  auto wave = [&](const char* id) {
+    return s["nodes"][id]["heave_amplitude_wave_frequency [m]"].get<double>();
+  };
   auto total = [&](const char* id) { return s["nodes"][id]["heave_amplitude [m]"].get<double>(); };
   // The summary's window is the second half, up to the last step's time (600 s plus round-off).
   const std::vector<double> t = from(h, h.t, 300);

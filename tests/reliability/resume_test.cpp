@@ -1,0 +1,254 @@
+// Checkpoints and `cablenet run --resume DIR` (docs/outputs.md): a run interrupted by a
+// signal and resumed writes the same bytes as a run that was never interrupted, and a
+// checkpoint that is missing, damaged, or whose topology changed is refused (exit 2)
+// without touching the results.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "io/checkpoint.hpp"
+#include "solver/simulation_checkpoint.hpp"
+#include "tests/support/fixtures.hpp"
+#include "tests/support/process.hpp"
+
+namespace fs = std::filesystem;
+using cablenet::testing::run_cablenet;
+using cablenet::testing::TempDir;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+int count_lines(const fs::path& file) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+/// The two-part tow (junction, ball, 6-DOF vehicle: every kind of element state) with a
+/// checkpoint every 10 steps and shapes every 5 s, written into `dir`.
+std::string two_part_tow_file(const TempDir& dir, double checkpoint_interval) {
+  nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
+  j["output"]["shape_interval"] = 5.0;
+  j["output"]["checkpoint_interval"] = checkpoint_interval;
+  return dir.file("tow.json", j.dump(2));
+}
+
+/// Every file of a results folder except summary.json and the checkpoint, by relative path.
+std::map<std::string, std::string> result_files(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel != "summary.json" && rel != cablenet::kCheckpointFile) out[rel] = slurp(e.path());
+  }
+  return out;
+}
+
+/// summary.json without what legitimately differs between two runs of the same case:
+/// the command line and folder, wall-clock figures, and the record of the resume itself.
+nlohmann::json comparable_summary(const fs::path& dir) {
+  nlohmann::json s = nlohmann::json::parse(slurp(dir / "summary.json"));
+  s.erase("command");
+  s.erase("resumed_from [s]");
+  s["settings"]["output"].erase("directory");
+  s["solver"].erase("wall_time [s]");
+  s["solver"].erase("simulated_per_wall_second");
+  return s;
+}
+
+/// Starts `cablenet run FILE --out OUT --duration 240 --quiet` and sends SIGINT once the
+/// vehicle history has `rows` lines (not after a fixed sleep). 240 s take 800 steps, which
+/// leaves the signal ample time to land before the end.
+int run_and_interrupt(const std::string& file, const std::string& out, int rows) {
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    execl(CABLENET_BINARY, CABLENET_BINARY, "run", file.c_str(), "--out", out.c_str(), "--duration", "240",
+          "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path csv = fs::path(out) / "nodes" / "vehicle.csv";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_lines(csv) < rows && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("a run interrupted by SIGINT and resumed writes the bytes of an uninterrupted run",
+          "[reliability]") {
+  TempDir dir;
+  const std::string topo = two_part_tow_file(dir, 3.0);
+  const fs::path whole = dir.path / "whole", cut = dir.path / "cut";
+  const auto ref = run_cablenet("run " + topo + " --out " + whole.string() + " --duration 240 --quiet");
+  INFO(ref.output);
+  REQUIRE(ref.exit_code == 0);
+
+  // Interrupted after about 18 s of simulated time (60 rows, 0.3 s steps).
+  REQUIRE(run_and_interrupt(topo, cut.string(), 60) == 128 + SIGINT);
+  const auto stopped = nlohmann::json::parse(slurp(cut / "summary.json"));
+  CHECK(stopped["completed"] == false);
+  const double reached = stopped["time_reached"].get<double>();
+  const double checkpoint = stopped["checkpoint"]["time [s]"].get<double>();
+  CHECK(reached < 240.0);
+  // The checkpoint is the last one on schedule (every 3 s): the exact restart point.
+  CHECK(checkpoint <= reached);
+  CHECK(checkpoint > reached - 3.0 - 1e-9);
+  CHECK(std::abs(checkpoint / 3.0 - std::round(checkpoint / 3.0)) < 1e-6);
+  CHECK(checkpoint > 0.0);
+
+  const auto resumed = run_cablenet("run --resume " + cut.string() + " --quiet");
+  INFO(resumed.output);
+  REQUIRE(resumed.exit_code == 0);
+
+  const auto a = result_files(whole), b = result_files(cut);
+  REQUIRE(a.size() == b.size());
+  CHECK(a.size() == 4 + 3 + 2);  // nodes/4, cables/3, shapes.csv, solver.csv
+  for (const auto& [name, bytes] : a) {
+    INFO(name);
+    REQUIRE(b.count(name) == 1);
+    CHECK(b.at(name).size() == bytes.size());
+    CHECK(b.at(name) == bytes);
+  }
+  const nlohmann::json sa = comparable_summary(whole), sb = comparable_summary(cut);
+  CHECK(sb["completed"] == true);
+  CHECK(sb["time_reached"].get<double>() == Approx(240.0));
+  CHECK(sa.dump(1) == sb.dump(1));
+  // The resumed summary names where it continued from and keeps the original command.
+  const auto full = nlohmann::json::parse(slurp(cut / "summary.json"));
+  REQUIRE(full.contains("resumed_from [s]"));
+  CHECK(full["resumed_from [s]"][0].get<double>() == checkpoint);
+  CHECK(full["command"].get<std::string>().find("--out " + cut.string()) != std::string::npos);
+}
+
+TEST_CASE("a missing, damaged or outdated checkpoint is refused with exit 2 and nothing changes",
+          "[reliability]") {
+  TempDir dir;
+  const std::string topo = two_part_tow_file(dir, 1.0);
+  const fs::path out = dir.path / "res";
+  const auto run = run_cablenet("run " + topo + " --out " + out.string() + " --duration 3 --quiet");
+  INFO(run.output);
+  REQUIRE(run.exit_code == 0);
+  const fs::path ck = out / cablenet::kCheckpointFile;
+  REQUIRE(fs::exists(ck));
+  const std::string good = slurp(ck);
+  const auto files = result_files(out);
+  const std::string summary = slurp(out / "summary.json");
+  auto resume_fails_with = [&](const std::string& fragment) {
+    const auto r = run_cablenet("run --resume " + out.string() + " --quiet");
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(fragment) != std::string::npos);
+    CHECK(result_files(out) == files);  // refused before any file was cut
+    CHECK(slurp(out / "summary.json") == summary);
+  };
+
+  SECTION("missing") {
+    fs::remove(ck);
+    resume_fails_with("checkpoint.bin: missing");
+    const auto nowhere = run_cablenet("run --resume " + (dir.path / "nowhere").string());
+    CHECK(nowhere.exit_code == 2);
+    CHECK(nowhere.output.find("no such results folder") != std::string::npos);
+  }
+  SECTION("truncated") {
+    std::ofstream(ck, std::ios::binary | std::ios::trunc) << good.substr(0, good.size() / 2);
+    resume_fails_with("truncated");
+  }
+  SECTION("one flipped bit") {
+    std::string bad = good;
+    bad[bad.size() / 2] ^= 0x10;
+    std::ofstream(ck, std::ios::binary | std::ios::trunc) << bad;
+    resume_fails_with("corrupt");
+  }
+  SECTION("not a checkpoint") {
+    std::ofstream(ck, std::ios::binary | std::ios::trunc) << "{\"completed\": false}\n";
+    resume_fails_with("not a cablenet checkpoint");
+  }
+  SECTION("the topology file changed") {
+    std::ofstream(topo, std::ios::app) << "\n";
+    resume_fails_with("changed since the run");
+  }
+  SECTION("a results file is shorter than at the checkpoint") {
+    fs::resize_file(out / "solver.csv", 10);
+    const auto r = run_cablenet("run --resume " + out.string() + " --quiet");
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("shorter than") != std::string::npos);
+    CHECK(fs::file_size(out / "nodes" / "vehicle.csv") == files.at("nodes/vehicle.csv").size());
+  }
+  SECTION("options that would change the run") {
+    CHECK(run_cablenet("run --resume " + out.string() + " --dt 0.1").exit_code == 1);
+    CHECK(run_cablenet("run " + topo + " --resume " + out.string()).exit_code == 1);
+  }
+  SECTION("a sound checkpoint of a completed run redoes its tail to the same bytes") {
+    const auto r = run_cablenet("run --resume " + out.string() + " --quiet");
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK(result_files(out) == files);
+  }
+}
+
+TEST_CASE("a restored simulation repeats the original bit for bit, element states included",
+          "[reliability]") {
+  // In process, through the file format: step, checkpoint, step on. A second simulation of
+  // the same topology that, like a resumed process, never solved anything, restored from
+  // the decoded bytes, must reproduce every value exactly (so its first factorisation after
+  // the checkpoint must be the original's: both pivot afresh there).
+  const nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
+  cablenet::testing::Run a(j);
+  struct Fresh {
+    cablenet::Topology topology;
+    std::unique_ptr<cablenet::Simulation> sim;
+    cablenet::NodeElement& node(const std::string& id) { return *topology.model->find_node(id); }
+  } b{cablenet::testing::build(j), nullptr};
+  b.sim = std::make_unique<cablenet::Simulation>(*b.topology.model, b.topology.settings.solver);
+  const double dt = a.topology.settings.dt;
+  for (int k = 0; k < 5; ++k) a.sim->step(dt);
+  cablenet::RunCheckpoint rc;
+  rc.sim = a.sim->save_checkpoint();
+  const cablenet::RunCheckpoint back =
+      cablenet::decode_checkpoint(cablenet::encode_checkpoint(rc), "in memory");
+  b.sim->restore_checkpoint(back.sim);
+  CHECK(b.sim->time() == a.sim->time());
+  CHECK(b.sim->stats().steps == a.sim->stats().steps);
+  for (int k = 0; k < 8; ++k) {
+    a.sim->step(dt);
+    b.sim->step(dt);
+  }
+  REQUIRE(a.sim->state().size() == b.sim->state().size());
+  CHECK(std::memcmp(a.sim->state().data(), b.sim->state().data(), sizeof(double) * a.sim->state().size()) ==
+        0);
+  for (const char* id : {"junction", "depressor", "vehicle"}) {
+    INFO(id);
+    CHECK(a.node(id).position() == b.node(id).position());
+  }
+  CHECK(a.node("vehicle").port_position(0) == b.node("vehicle").port_position(0));
+  CHECK(a.sim->stats().newton_iterations == b.sim->stats().newton_iterations);
+  CHECK(a.sim->klu_full_factorisations() == b.sim->klu_full_factorisations());
+  CHECK(a.sim->klu_refactorisations() == b.sim->klu_refactorisations());
+
+  // A checkpoint of another model is refused, naming the mismatch.
+  nlohmann::json other = j;
+  other["cables"][0]["segments"] = 31;
+  cablenet::testing::Run c(other);
+  CHECK_THROWS_WITH(c.sim->restore_checkpoint(back.sim), Catch::Contains("unknowns"));
+}
