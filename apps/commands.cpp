@@ -59,8 +59,9 @@ const char* kValidateHelp =
     "unknowns) and reports every problem with the file, the JSON pointer and what was expected.\n"
     "Exit code 0 when all files are valid, 2 otherwise.\n";
 
-std::string join(const std::vector<std::string>& args) {
-  std::string s = "cablenet";
+/// The command line as a user would retype it.
+std::string join(const char* subcommand, const std::vector<std::string>& args) {
+  std::string s = std::string("cablenet ") + subcommand;
   for (const auto& a : args) s += " " + a;
   return s;
 }
@@ -69,10 +70,9 @@ using Clock = std::chrono::steady_clock;
 
 /// The time loop of a fresh and of a resumed run: steps to the duration, records every
 /// step, writes DIR/checkpoint.bin every output.checkpoint_interval seconds of simulated
-/// time, and stops cleanly on SIGINT/SIGTERM. On a signal the checkpoint on disk stays the
-/// last one written on schedule: the Jacobian a modified-Newton step reuses is dropped at
-/// every scheduled checkpoint, in this run and in a run resumed from it, so resuming from
-/// one repeats the uninterrupted run bit for bit; from the moment of a signal it could not.
+/// time and once more on SIGINT/SIGTERM (at the last finished step), and then stops cleanly.
+/// A checkpoint holds everything the next step depends on, so resuming from any of them
+/// repeats the uninterrupted run bit for bit.
 class TimeLoop {
  public:
   TimeLoop(Topology& topo, Simulation& sim, ResultsWriter& writer, std::string command, bool quiet,
@@ -99,6 +99,7 @@ class TimeLoop {
       if (g_signal) {
         progress.done();
         const int sig = g_signal;
+        if (!steady_only_ && topo_.settings.output.checkpoint_interval > 0.0) checkpoint_now(k);
         writer_.finish(false, "interrupted by signal " + std::to_string(sig), wall(), command_);
         std::fprintf(stderr, "cablenet: interrupted at t = %.3f s; results so far are in %s\n", sim_.time(),
                      writer_.directory().c_str());
@@ -144,6 +145,11 @@ class TimeLoop {
     const double eps = 1e-9 * std::max(1.0, std::abs(t));
     if (steady_only_ || !(interval > 0.0) || t < next_checkpoint_ - eps) return;
     while (next_checkpoint_ <= t + eps) next_checkpoint_ += interval;
+    checkpoint_now(outer_step);
+  }
+
+  void checkpoint_now(long outer_step) {
+    const double t = sim_.time();
     RunCheckpoint c;
     c.version = CABLENET_VERSION;
     c.commit = CABLENET_COMMIT;
@@ -158,7 +164,7 @@ class TimeLoop {
     c.outer_step = outer_step;
     c.next_checkpoint = next_checkpoint_;
     c.wall_seconds = earlier_wall_ + wall();
-    c.sim = sim_.save_checkpoint();  // also drops the reused Jacobian (see the class comment)
+    c.sim = sim_.save_checkpoint();
     c.results = writer_.checkpoint();
     write_checkpoint(std::filesystem::path(writer_.directory()) / kCheckpointFile, c);
     checkpoint_time_ = t;
@@ -290,7 +296,8 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
     std::fprintf(stderr, "steady state: %d pseudo-time steps, %d Newton iterations, scaled residual %.2e\n",
                  steady.pseudo_steps, steady.newton_iterations, steady.residual);
 
-  TimeLoop loop(topo, sim, writer, join(args), quiet, steady_only, 0.0, wall0);
+  TimeLoop loop(topo, sim, writer, join(steady_only ? "steady" : "run", args), quiet, steady_only, 0.0,
+                wall0);
   return loop.run(0, sim.time());
 }
 

@@ -124,6 +124,13 @@ void encode_sim(Encoder& e, const SimulationCheckpoint& s) {
   e.put(s.x_old);
   e.put(s.x_prev);
   e.put(s.x_guess);
+  e.put(s.newton.factor_valid);
+  e.put(static_cast<int>(s.newton.factor_time.mode));
+  for (double v : {s.newton.factor_time.t_old, s.newton.factor_time.t_new, s.newton.factor_time.inv_dt,
+                   s.newton.factor_time.w_new, s.newton.factor_time.w_old})
+    e.put(v);
+  e.put(s.newton.klu.pivot_values);
+  e.put(s.newton.klu.values);
   e.put(static_cast<std::uint64_t>(s.elements.size()));
   for (const auto& el : s.elements) {
     e.put(el.id);
@@ -150,6 +157,13 @@ SimulationCheckpoint decode_sim(Decoder& d) {
   s.x_old = d.vector();
   s.x_prev = d.vector();
   s.x_guess = d.vector();
+  s.newton.factor_valid = d.boolean();
+  s.newton.factor_time.mode = d.i32() == static_cast<int>(Mode::kSteady) ? Mode::kSteady : Mode::kTransient;
+  for (double* v : {&s.newton.factor_time.t_old, &s.newton.factor_time.t_new, &s.newton.factor_time.inv_dt,
+                    &s.newton.factor_time.w_new, &s.newton.factor_time.w_old})
+    *v = d.f64();
+  s.newton.klu.pivot_values = d.reals();
+  s.newton.klu.values = d.reals();
   s.elements.resize(d.count(24));  // each has at least three counts
   for (auto& el : s.elements) {
     el.id = d.str();
@@ -236,7 +250,12 @@ std::string checkpoint_settings(const RunSettings& s) {
 }
 
 std::string encode_checkpoint(const RunCheckpoint& c) {
+  // One buffer: the header (its length patched in at the end), the payload, the checksum;
+  // at 30 000 segments every copy of the payload is tens of megabytes.
   Encoder p;
+  p.bytes().append(kMagic, sizeof kMagic);
+  p.raw(kCheckpointVersion, 4);
+  p.put(std::uint64_t{0});
   p.put(c.version);
   p.put(c.commit);
   p.put(c.topology_file);
@@ -252,13 +271,11 @@ std::string encode_checkpoint(const RunCheckpoint& c) {
   p.put(c.wall_seconds);
   encode_sim(p, c.sim);
   encode_results(p, c.results);
-  Encoder file;
-  file.bytes().append(kMagic, sizeof kMagic);
-  file.raw(kCheckpointVersion, 4);
-  file.put(static_cast<std::uint64_t>(p.bytes().size()));
-  file.bytes() += p.bytes();
-  file.bytes() += fnv1a64_hex(p.bytes());
-  return file.bytes();
+  std::string& bytes = p.bytes();
+  const std::uint64_t length = bytes.size() - kHeader;
+  for (int i = 0; i < 8; ++i) bytes[kHeader - 8 + i] = static_cast<char>((length >> (8 * i)) & 0xffu);
+  bytes += fnv1a64_hex(std::string_view(bytes).substr(kHeader));
+  return std::move(bytes);
 }
 
 RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& label) {
@@ -276,8 +293,8 @@ RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& lab
   if (bytes.size() - kHeader < kChecksum || length != bytes.size() - kHeader - kChecksum)
     throw refuse("truncated or damaged (" + std::to_string(bytes.size()) + " bytes, the header announces " +
                  std::to_string(length + kHeader + kChecksum) + ")");
-  const std::string payload = bytes.substr(kHeader, length);
-  if (fnv1a64_hex(payload) != bytes.substr(kHeader + length))
+  const std::string_view all(bytes);
+  if (fnv1a64_hex(all.substr(kHeader, length)) != all.substr(kHeader + length))
     throw refuse("corrupt (its checksum does not match its contents)");
   RunCheckpoint c;
   try {

@@ -16,7 +16,7 @@
 
 namespace cablenet {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: with the reused factorisation
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct RunCheckpoint {

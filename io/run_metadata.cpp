@@ -7,7 +7,7 @@
 
 namespace cablenet {
 
-std::string fnv1a64_hex(const std::string& bytes) {
+std::string fnv1a64_hex(std::string_view bytes) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : bytes) {
     h ^= c;
@@ -19,24 +19,25 @@ std::string fnv1a64_hex(const std::string& bytes) {
 }
 
 Json settings_json(const RunSettings& s) {
-  return Json{
-      {"duration [s]", s.duration},
-      {"dt [s]", s.dt},
-      {"alpha", s.solver.alpha},
-      {"max_step_halvings", s.solver.max_step_halvings},
-      {"extrapolate", s.solver.extrapolate},
-      {"newton",
-       {{"tolerance", s.solver.newton.tolerance}, {"max_iterations", s.solver.newton.max_iterations}}},
-      {"steady",
-       {{"method", s.solver.steady.method},
-        {"initial_pseudo_step [s]", s.solver.steady.initial_pseudo_step},
-        {"max_pseudo_steps", s.solver.steady.max_pseudo_steps}}},
-      {"output",
-       {{"directory", s.output.directory},
-        {"shape_interval [s]", s.output.shape_interval},
-        {"shape_times [s]", s.output.shape_times},
-        {"history_every", s.output.history_every},
-        {"checkpoint_interval [s]", s.output.checkpoint_interval}}}};
+  return Json{{"duration [s]", s.duration},
+              {"dt [s]", s.dt},
+              {"alpha", s.solver.alpha},
+              {"max_step_halvings", s.solver.max_step_halvings},
+              {"extrapolate", s.solver.extrapolate},
+              {"newton",
+               {{"tolerance", s.solver.newton.tolerance},
+                {"max_iterations", s.solver.newton.max_iterations},
+                {"jacobian", s.solver.newton.reuse_jacobian ? "reuse" : "exact"}}},
+              {"steady",
+               {{"method", s.solver.steady.method},
+                {"initial_pseudo_step [s]", s.solver.steady.initial_pseudo_step},
+                {"max_pseudo_steps", s.solver.steady.max_pseudo_steps}}},
+              {"output",
+               {{"directory", s.output.directory},
+                {"shape_interval [s]", s.output.shape_interval},
+                {"shape_times [s]", s.output.shape_times},
+                {"history_every", s.output.history_every},
+                {"checkpoint_interval [s]", s.output.checkpoint_interval}}}};
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {

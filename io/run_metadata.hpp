@@ -3,6 +3,7 @@
 // atomic file write used for whole-file outputs.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "core/params.hpp"
 #include "topologies/loader/topology.hpp"
@@ -10,7 +11,7 @@
 namespace cablenet {
 
 /// 64-bit FNV-1a of the bytes, as 16 hex digits (identifies the input exactly).
-std::string fnv1a64_hex(const std::string& bytes);
+std::string fnv1a64_hex(std::string_view bytes);
 /// Every setting of a run, as JSON (recorded in summary.json).
 Json settings_json(const RunSettings& s);
 /// Writes to FILE.tmp then renames over FILE, so readers see the old or the new file, never half.

@@ -20,6 +20,8 @@ KluSolver::~KluSolver() {
 void KluSolver::free_numeric() {
   if (numeric_) klu_free_numeric(&numeric_, &common_);
   numeric_ = nullptr;
+  memory_.pivot_values.clear();
+  memory_.values.clear();
 }
 
 void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
@@ -37,17 +39,41 @@ bool KluSolver::factor(const double* values) {
   double* ax = const_cast<double*>(values);
   int* ap = const_cast<int*>(col_ptr_);
   int* ai = const_cast<int*>(row_index_);
+  const int nnz = col_ptr_[n_];
   if (numeric_) {
     if (klu_refactor(ap, ai, ax, symbolic_, numeric_, &common_) && common_.status == KLU_OK &&
         klu_rgrowth(ap, ai, ax, symbolic_, numeric_, &common_) && common_.rgrowth > kMinPivotGrowth) {
       ++refactorisations_;
+      memory_.values.assign(values, values + nnz);
       return true;
     }
     free_numeric();
   }
   numeric_ = klu_factor(ap, ai, ax, symbolic_, &common_);
   ++full_factorisations_;
-  return numeric_ != nullptr && common_.status == KLU_OK;
+  if (numeric_ == nullptr || common_.status != KLU_OK) return false;
+  memory_.pivot_values.assign(values, values + nnz);
+  memory_.values = memory_.pivot_values;
+  return true;
+}
+
+bool KluSolver::restore(const Memory& m) {
+  free_numeric();
+  if (m.pivot_values.empty()) return true;
+  const std::size_t nnz = static_cast<std::size_t>(col_ptr_[n_]);
+  if (m.pivot_values.size() != nnz || m.values.size() != nnz) return false;
+  int* ap = const_cast<int*>(col_ptr_);
+  int* ai = const_cast<int*>(row_index_);
+  numeric_ = klu_factor(ap, ai, const_cast<double*>(m.pivot_values.data()), symbolic_, &common_);
+  if (numeric_ == nullptr || common_.status != KLU_OK) return false;
+  if (m.values != m.pivot_values &&
+      !(klu_refactor(ap, ai, const_cast<double*>(m.values.data()), symbolic_, numeric_, &common_) &&
+        common_.status == KLU_OK)) {
+    free_numeric();
+    return false;
+  }
+  memory_ = m;
+  return true;
 }
 
 bool KluSolver::solve(double* rhs) {

@@ -25,9 +25,19 @@ class KluSolver {
   double rcond();
   int full_factorisations() const { return full_factorisations_; }
   int refactorisations() const { return refactorisations_; }
-  /// Drops the numeric factorisation and its pivots: the next factor() chooses pivots
-  /// afresh, as a newly started solver would (a resumed run must factor as the original did).
+  /// Drops the numeric factorisation and its pivots: the next factor() chooses pivots afresh.
   void forget_pivots() { free_numeric(); }
+
+  /// What the current factorisation was computed from: the values of the last full
+  /// factorisation (which chose the pivots) and of the last factor() (refactorised with
+  /// those pivots). Both empty when there is no factorisation. KLU's factors are a
+  /// deterministic function of these, so restore() rebuilds them bit for bit (checkpoints).
+  struct Memory {
+    std::vector<double> pivot_values, values;
+  };
+  const Memory& memory() const { return memory_; }
+  /// Rebuilds the factorisation a memory() describes; false if KLU refuses it.
+  bool restore(const Memory& m);
 
  private:
   void free_numeric();
@@ -39,6 +49,7 @@ class KluSolver {
   const int* row_index_ = nullptr;
   int full_factorisations_ = 0;
   int refactorisations_ = 0;
+  Memory memory_;
 };
 
 }  // namespace cablenet

@@ -1,7 +1,7 @@
 #include "solver/newton.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace cablenet {
@@ -56,6 +56,13 @@ void NewtonSolver::assemble(const TimeLevels& time, const Eigen::VectorXd& x, co
   timers_.assemble += seconds_since(t0);
 }
 
+bool NewtonSolver::restore(const Memory& m) {
+  const bool ok = klu_.restore(m.klu);
+  factor_valid_ = ok && m.factor_valid;
+  factor_time_ = m.factor_time;
+  return ok;
+}
+
 bool NewtonSolver::factor_matches(const TimeLevels& time) const {
   // The Jacobian depends on the step through 1/dt and the weights; the state moves it
   // only slowly, which the contraction test watches.
@@ -63,8 +70,9 @@ bool NewtonSolver::factor_matches(const TimeLevels& time) const {
          time.w_new == factor_time_.w_new;
 }
 
-double NewtonSolver::line_search(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
-                                 double before, bool jacobian, NewtonResult& out) {
+double NewtonSolver::line_search(const TimeLevels& time, const Eigen::VectorXd& x,
+                                 const Eigen::VectorXd& x_old, double before, bool jacobian,
+                                 NewtonResult& out) {
   // Ordinary Newton steps are taken whole; a step that makes the scaled residual worse
   // by a large factor is halved.
   double step = 1.0;

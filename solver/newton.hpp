@@ -16,7 +16,7 @@ namespace cablenet {
 struct NewtonSettings {
   double tolerance = 1e-8;  ///< on max |dx_k|/scale_k and max |F_i|/scale_i
   int max_iterations = 25;
-  int max_backtracks = 6;     ///< halvings of a step that increases the scaled residual
+  int max_backtracks = 6;      ///< halvings of a step that increases the scaled residual
   bool reuse_jacobian = true;  ///< modified Newton; false = exact Newton
   /// With a reused Jacobian, a step must shrink the scaled residual by this factor or
   /// the Jacobian is refreshed at the current iterate.
@@ -49,11 +49,21 @@ class NewtonSolver {
   double scaled_residual(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                          int* row = nullptr);
   /// Drops any factorisation kept for reuse (modified Newton) and KLU's pivots; the next
-  /// solve factors from scratch, exactly as after a restart from a checkpoint.
+  /// solve factors from scratch.
   void forget_jacobian() {
     factor_valid_ = false;
     klu_.forget_pivots();
   }
+  /// The factorisation kept for reuse and what it was computed for, so that a run resumed
+  /// from a checkpoint takes the same iterations as the uninterrupted one.
+  struct Memory {
+    bool factor_valid = false;
+    TimeLevels factor_time;
+    KluSolver::Memory klu;
+  };
+  Memory memory() const { return {factor_valid_, factor_time_, klu_.memory()}; }
+  /// Restores a memory(); false (and no reusable factorisation) if KLU refuses it.
+  bool restore(const Memory& m);
   const NewtonSettings& settings() const { return settings_; }
   NewtonSettings& settings() { return settings_; }
   const KluSolver& klu() const { return klu_; }
@@ -61,7 +71,8 @@ class NewtonSolver {
 
  private:
   double residual_norm(int* row) const;
-  void assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old, bool jacobian);
+  void assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
+                bool jacobian);
   bool factor_matches(const TimeLevels& time) const;
   /// Exact-Newton step from x along dx_, halving while the residual grows badly; leaves
   /// the trial point in x_trial_ and the residual there in the assembler.

@@ -6,6 +6,7 @@
 
 #include "core/diagnostics.hpp"
 #include "core/network.hpp"
+#include "solver/simulation_checkpoint.hpp"
 #include "solver/steady_start.hpp"
 
 namespace cablenet {
@@ -138,6 +139,21 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
 void Simulation::step(double dt) {
   NewtonResult result;
   if (try_step(dt, result)) return;
+  // If every halving fails (or a sub-step finds the cable slack), the sub-steps already
+  // taken are rolled back, so the run ends at the last full step, the one its outputs
+  // recorded; the retries stay counted.
+  const SimulationCheckpoint start = save_checkpoint();
+  try {
+    retry_halving(dt, result);
+  } catch (const SolverError&) {
+    const long retries = stats_.retries;
+    restore_checkpoint(start);
+    stats_.retries = retries;
+    throw;
+  }
+}
+
+void Simulation::retry_halving(double dt, NewtonResult& result) {
   // Halve the step down to dt / 2^max_step_halvings, then resume at the requested dt.
   std::vector<double> tried{dt};
   const double t_start = time_;
@@ -158,8 +174,12 @@ void Simulation::step(double dt) {
   }
   std::ostringstream m;
   m << "Newton did not converge at t = " << time_ << " s (step from " << t_start << " s to " << t_target
-    << " s): " << result.failure << "; largest residual in " << describe_row(result.worst_row) << " (scaled "
-    << result.residual << "). Tried dt =";
+    << " s): " << result.failure << "; largest residual in " << describe_row(result.worst_row);
+  if (std::isfinite(result.residual))
+    m << " (scaled " << result.residual << ")";
+  else
+    m << " (not finite)";
+  m << ". Tried dt =";
   for (double d : tried) m << ' ' << d;
   m << " s with up to " << settings_.newton.max_iterations << " Newton iterations each.";
   throw SolverError(m.str());

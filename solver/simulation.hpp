@@ -55,15 +55,13 @@ class Simulation {
   SteadyReport solve_steady();
   /// Advances by dt (halving on failure; throws SolverError when it cannot).
   void step(double dt);
-  /// Drops any factorisation kept for reuse, so the next step starts from a fresh exact
-  /// Jacobian. Checkpoints call it, so that a resumed run repeats the uninterrupted one.
+  /// Drops any factorisation kept for reuse, so the next step starts from a fresh exact Jacobian.
   void forget_jacobian() { newton_.forget_jacobian(); }
   /// Checkpoints (solver/simulation_checkpoint.cpp): copies out everything the next step
-  /// depends on, then forgets the Jacobian, so this run continues exactly as one resumed
-  /// from the checkpoint does.
-  SimulationCheckpoint save_checkpoint();
-  /// Restores a checkpoint of this model (InputError naming any mismatch), then forgets the
-  /// Jacobian.
+  /// depends on, the reused factorisation included, so a run resumed from it repeats this
+  /// one bit for bit.
+  SimulationCheckpoint save_checkpoint() const;
+  /// Restores a checkpoint of this model (InputError naming any mismatch).
   void restore_checkpoint(const SimulationCheckpoint& c);
 
   double time() const { return time_; }
@@ -81,6 +79,8 @@ class Simulation {
 
  private:
   bool try_step(double dt, NewtonResult& result);
+  /// The retries of a failed step: halvings down to the floor (throws SolverError).
+  void retry_halving(double dt, NewtonResult& result);
   void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old);
   TimeLevels transient(double t_old, double dt) const;
 

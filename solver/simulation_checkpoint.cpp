@@ -2,9 +2,10 @@
 // steps (docs/outputs.md, "Checkpoints and --resume"). A resumed run must take the very
 // same steps, iterations and roundings as the uninterrupted one, so everything a step
 // reads is copied bit for bit: the state vectors, the time, the last step (the linear
-// predictor uses it), the statistics, and what each element integrates in accept().
-// The one piece of solver state not copied is the reused factorisation (modified Newton):
-// both runs drop it at the checkpoint instead, so both refactorise there.
+// predictor uses it), the statistics, what each element integrates in accept(), and the
+// factorisation modified Newton reuses: as the matrices KLU computed it from, since KLU's
+// factors are a deterministic function of them (KluSolver::Memory). So a checkpoint can
+// be taken at any step (also on a signal) without perturbing the run.
 #include "solver/simulation_checkpoint.hpp"
 
 #include <string>
@@ -16,7 +17,7 @@ namespace cablenet {
 namespace {
 
 /// Every element that can keep state, in the order accept_all() visits them.
-std::vector<Element*> stateful_elements(Model& m) {
+std::vector<Element*> stateful_elements(const Model& m) {
   std::vector<Element*> out;
   for (auto& c : m.cables) out.push_back(c.get());
   for (auto& n : m.nodes) out.push_back(n.get());
@@ -31,7 +32,7 @@ void check_size(const Eigen::VectorXd& v, int n, const char* what) {
 
 }  // namespace
 
-SimulationCheckpoint Simulation::save_checkpoint() {
+SimulationCheckpoint Simulation::save_checkpoint() const {
   SimulationCheckpoint c;
   c.time = time_;
   c.last_dt = last_dt_;
@@ -50,7 +51,7 @@ SimulationCheckpoint Simulation::save_checkpoint() {
     e->save_state(s.values);
     c.elements.push_back(std::move(s));
   }
-  forget_jacobian();
+  c.newton = newton_.memory();
   return c;
 }
 
@@ -96,9 +97,10 @@ void Simulation::restore_checkpoint(const SimulationCheckpoint& c) {
     const double* in = c.elements[i].values.data();
     elements[i]->load_state(in);
   }
+  if (!newton_.restore(c.newton))
+    throw InputError("the checkpoint's factorised Jacobian does not fit the model's sparsity pattern");
   klu_offset_[0] = c.klu_full_factorisations - newton_.klu().full_factorisations();
   klu_offset_[1] = c.klu_refactorisations - newton_.klu().refactorisations();
-  forget_jacobian();
 }
 
 }  // namespace cablenet

@@ -28,6 +28,8 @@ struct SimulationCheckpoint {
   int klu_full_factorisations = 0;
   int klu_refactorisations = 0;
   Eigen::VectorXd x, x_old, x_prev, x_guess;
+  /// The factorised Jacobian modified Newton reuses (as the matrices it came from).
+  NewtonSolver::Memory newton;
   std::vector<ElementState> elements;  ///< cables, then nodes, in model order
 };
 

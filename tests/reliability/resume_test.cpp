@@ -98,7 +98,8 @@ int run_and_interrupt(const std::string& file, const std::string& out, int rows)
 TEST_CASE("a run interrupted by SIGINT and resumed writes the bytes of an uninterrupted run",
           "[reliability]") {
   TempDir dir;
-  const std::string topo = two_part_tow_file(dir, 3.0);
+  // Scheduled checkpoints at 0, 100 and 200 s: the interrupt at about 18 s writes its own.
+  const std::string topo = two_part_tow_file(dir, 100.0);
   const fs::path whole = dir.path / "whole", cut = dir.path / "cut";
   const auto ref = run_cablenet("run " + topo + " --out " + whole.string() + " --duration 240 --quiet");
   INFO(ref.output);
@@ -111,11 +112,9 @@ TEST_CASE("a run interrupted by SIGINT and resumed writes the bytes of an uninte
   const double reached = stopped["time_reached"].get<double>();
   const double checkpoint = stopped["checkpoint"]["time [s]"].get<double>();
   CHECK(reached < 240.0);
-  // The checkpoint is the last one on schedule (every 3 s): the exact restart point.
-  CHECK(checkpoint <= reached);
-  CHECK(checkpoint > reached - 3.0 - 1e-9);
-  CHECK(std::abs(checkpoint / 3.0 - std::round(checkpoint / 3.0)) < 1e-6);
-  CHECK(checkpoint > 0.0);
+  // The signal wrote a checkpoint at the last finished step: nothing is recomputed.
+  CHECK(checkpoint == reached);
+  CHECK(checkpoint > 10.0);
 
   const auto resumed = run_cablenet("run --resume " + cut.string() + " --quiet");
   INFO(resumed.output);
@@ -138,6 +137,7 @@ TEST_CASE("a run interrupted by SIGINT and resumed writes the bytes of an uninte
   const auto full = nlohmann::json::parse(slurp(cut / "summary.json"));
   REQUIRE(full.contains("resumed_from [s]"));
   CHECK(full["resumed_from [s]"][0].get<double>() == checkpoint);
+  CHECK(full["command"].get<std::string>().rfind("cablenet run ", 0) == 0);
   CHECK(full["command"].get<std::string>().find("--out " + cut.string()) != std::string::npos);
 }
 
@@ -211,8 +211,9 @@ TEST_CASE("a restored simulation repeats the original bit for bit, element state
           "[reliability]") {
   // In process, through the file format: step, checkpoint, step on. A second simulation of
   // the same topology that, like a resumed process, never solved anything, restored from
-  // the decoded bytes, must reproduce every value exactly (so its first factorisation after
-  // the checkpoint must be the original's: both pivot afresh there).
+  // the decoded bytes, must reproduce every value exactly: its first step reuses the
+  // factorisation the original kept (rebuilt from the checkpoint's matrices), and the
+  // original goes on as if no checkpoint had been taken.
   const nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
   cablenet::testing::Run a(j);
   struct Fresh {
@@ -245,6 +246,12 @@ TEST_CASE("a restored simulation repeats the original bit for bit, element state
   CHECK(a.sim->stats().newton_iterations == b.sim->stats().newton_iterations);
   CHECK(a.sim->klu_full_factorisations() == b.sim->klu_full_factorisations());
   CHECK(a.sim->klu_refactorisations() == b.sim->klu_refactorisations());
+  // Taking the checkpoint did not perturb the original: a run without one takes the same steps.
+  cablenet::testing::Run d(j);
+  for (int k = 0; k < 13; ++k) d.sim->step(dt);
+  CHECK(std::memcmp(a.sim->state().data(), d.sim->state().data(), sizeof(double) * a.sim->state().size()) ==
+        0);
+  CHECK(a.sim->klu_full_factorisations() == d.sim->klu_full_factorisations());
 
   // A checkpoint of another model is refused, naming the mismatch.
   nlohmann::json other = j;

@@ -54,7 +54,8 @@ TEST_CASE("An impossible manoeuvre stops the run with exit 3, a precise message 
   CHECK_THAT(r.output, Catch::Contains(c.failure));
   // "largest residual in cable 'tow' segment 4, tangential momentum (scaled ...)".
   CHECK(std::regex_search(r.output, std::regex("largest residual in (cable|ball_depressor) '(tow|depressor)' "
-                                               "[a-z0-9 ]+, [a-z ]*[a-z] \\(scaled")));
+                                               "[a-z0-9 ]+, [a-z ]*[a-z] \\((scaled [0-9]|not finite\\))")));
+  CHECK_THAT(r.output, !Catch::Contains("scaled inf") && !Catch::Contains("scaled nan"));
   CHECK_THAT(r.output, Catch::Contains("Tried dt = 0.2 0.1 0.05 0.025 0.0125 0.00625 0.003125 s"));
   CHECK_THAT(r.output, Catch::Contains("Results up to t = "));
 
@@ -78,6 +79,9 @@ TEST_CASE("An impossible manoeuvre stops the run with exit 3, a precise message 
   CHECK(summary["completed"] == false);
   CHECK_THAT(summary["stop_reason"].get<std::string>(), Catch::Contains("Newton did not converge"));
   CHECK(summary["time_reached"].get<double>() <= t_fail + 1e-9);
+  // Sub-steps taken before the halvings ran out are rolled back: the run ends where its
+  // histories end.
+  CHECK(summary["time_reached"].get<double>() == Approx(c.manoeuvre_time));
   CHECK(summary["solver"]["step_retries"].get<long>() >= 6);
 }
 

@@ -38,8 +38,10 @@ constexpr double kBytesPerCableNode = 1400.0;
 constexpr double kVectorsPerUnknown = 24.0;
 /// Per unknown beyond those vectors: column pointers, counts, offsets [bytes].
 constexpr double kIndexBytesPerUnknown = 12.0;
-/// Per Jacobian nonzero: row index (4), slot (4), value (8) [bytes].
-constexpr double kBytesPerNonzero = 16.0;
+/// Per Jacobian nonzero: row index (4), slot (4), value (8); the two value arrays the
+/// reused factorisation was computed from (KluSolver::Memory, 16), and while a checkpoint is
+/// written its copy of them and their encoding (32) [bytes].
+constexpr double kBytesPerNonzero = 64.0;
 /// Jacobian nonzeros of one cable segment: 6 rows x (6 + 6) unknowns (cable.cpp declare()).
 constexpr double kNonzerosPerSegment = 72.0;
 /// Nodes: at most 9 own unknowns (vehicle6dof); at most 256 nonzeros of their own rows plus
