@@ -83,6 +83,14 @@ TEST_CASE("30 000 segments are accepted by cablenet validate", "[reliability]") 
   CHECK_THAT(r.output, Catch::Contains("valid (2 nodes, 1 cables, 180006 unknowns)"));
 }
 
+// A refused problem allocates nothing for its mesh: the process stays near its start-up size
+// (about 10 MB). AddressSanitizer's shadow memory alone is about 100 MB of resident memory.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kRefusalPeakRss = 300e6;
+#else
+constexpr double kRefusalPeakRss = 100e6;
+#endif
+
 TEST_CASE("A problem too large for the machine is refused with the estimate, before allocating",
           "[reliability]") {
   cablenet::testing::TempDir dir;
@@ -100,7 +108,7 @@ TEST_CASE("A problem too large for the machine is refused with the estimate, bef
     CHECK_THAT(r.output, Catch::Contains("900000 segments in all make 5400006 unknowns"));
     const double gb = cablenet::testing::number_after(r.output, "estimated memory ");
     CHECK(gb == Approx(cablenet::estimate_memory(single_tow(900000)).bytes / 1e9).epsilon(0.01));
-    CHECK(r.peak_rss < 100e6);
+    CHECK(r.peak_rss < kRefusalPeakRss);
     CHECK(r.wall_seconds < 10.0);
   }
   SECTION("absurd counts: 2e8 and 1e12 segments, with the machine's own memory") {
@@ -111,7 +119,7 @@ TEST_CASE("A problem too large for the machine is refused with the estimate, bef
       CHECK(r.exit_code == 2);
       CHECK_THAT(r.output, Catch::Contains(": /cables/0/segments: estimated memory "));
       CHECK_THAT(r.output, Catch::Contains("available (MemAvailable in /proc/meminfo)"));
-      CHECK(r.peak_rss < 100e6);
+      CHECK(r.peak_rss < kRefusalPeakRss);
       CHECK(r.wall_seconds < 10.0);
     }
   }
