@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cablenet builds and tests with (skips what is present).
 set -euo pipefail
+#   scripts/install-deps.sh          what building, running and testing need
+#   scripts/install-deps.sh fuzz     and clang with its sanitizer runtimes (scripts/fuzz.sh)
 packages=(cmake g++ make libeigen3-dev libsuitesparse-dev nlohmann-json3-dev catch2 python3-matplotlib python3-numpy python3-jsonschema)
+[ "${1:-}" != fuzz ] || packages+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
