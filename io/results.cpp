@@ -1,7 +1,7 @@
 #include "io/results.hpp"
 
-#include <charconv>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -48,15 +48,34 @@ std::string safe_name(const std::string& id) {
   return s;
 }
 
-void put(std::ostream& out, double v, const char* what) {
+/// Buffered output is handed to the files when it passes this size or this age, so a run
+/// makes a few write calls a second instead of several per step (docs/outputs.md).
+constexpr std::size_t kFlushBytes = 64 * 1024;
+constexpr double kFlushSeconds = 0.5;
+
+/// Appends ",v" (first: "v"). to_chars gives the same text as the stream's
+/// setprecision(10) general format, several times faster (the histories are written every step).
+void put(std::string& out, double v, const char* what, bool first = false) {
   if (!std::isfinite(v))
     throw SolverError(std::string("a non-finite value reached the output (") + what + ")");
-  // to_chars: the same text as the stream's setprecision(10) general format, several
-  // times faster (the histories are written every step).
   char buf[32];
   buf[0] = ',';
   const auto end = std::to_chars(buf + 1, buf + sizeof buf, v, std::chars_format::general, 10).ptr;
-  out.write(buf, end - buf);
+  out.append(first ? buf + 1 : buf, end);
+}
+
+void put_int(std::string& out, long v) {
+  char buf[24];
+  buf[0] = ',';
+  const auto end = std::to_chars(buf + 1, buf + sizeof buf, v).ptr;
+  out.append(buf, end);
+}
+
+/// Hands `pending` to `f` (then empty) and flushes `f`.
+void drain(std::string& pending, std::ofstream& f) {
+  if (!pending.empty()) f.write(pending.data(), static_cast<std::streamsize>(pending.size()));
+  pending.clear();
+  f.flush();
 }
 
 /// What in the current state would put a non-finite number into the outputs ("" when
@@ -111,7 +130,29 @@ ResultsWriter::ResultsWriter(const Topology& topology, Simulation& sim, std::str
   std::sort(shape_times_.begin(), shape_times_.end());
 }
 
-ResultsWriter::~ResultsWriter() = default;
+ResultsWriter::~ResultsWriter() {
+  try {
+    flush_files();  // e.g. an exception that skipped finish(): keep the rows recorded so far
+  } catch (...) {
+  }
+}
+
+void ResultsWriter::flush_files() {
+  for (auto& n : nodes_) drain(n.pending, *n.csv);
+  for (auto& c : cables_) drain(c.pending, *c.csv);
+  if (shapes_.is_open()) drain(shapes_pending_, shapes_);
+  if (solver_.is_open()) drain(solver_pending_, solver_);
+  pending_bytes_ = 0;
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+void ResultsWriter::flush_if_due() {
+  // The first step is written at once (a reader, e.g. tests/cli/interrupt_test.cpp, waits
+  // for the first rows), later ones when the buffers are large or half a second old.
+  if (steps_ <= 1 || pending_bytes_ >= kFlushBytes ||
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= kFlushSeconds)
+    flush_files();
+}
 
 std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
   // Position of each node's parent-link attachment reconstructed from its root along
@@ -176,6 +217,7 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   write_histories(true);
   write_shapes(sim_->time());
   next_shape_ = sim_->time() + topology_->settings.output.shape_interval;
+  flush_files();
 }
 
 bool ResultsWriter::shape_due(double t) const {
@@ -196,11 +238,14 @@ void ResultsWriter::record_step(double dt) {
   }
   ++steps_;
   const double t = sim_->time();
-  solver_ << t;
-  put(solver_, dt, "dt");
-  solver_ << ',' << sim_->last_iterations();
-  put(solver_, sim_->last_residual(), "residual");
-  solver_ << '\n';
+  line_.clear();
+  put(line_, t, "time", true);
+  put(line_, dt, "dt");
+  put_int(line_, sim_->last_iterations());
+  put(line_, sim_->last_residual(), "residual");
+  line_ += '\n';
+  solver_pending_ += line_;
+  pending_bytes_ += line_.size();
   write_histories(false);
   if (shape_due(t)) {
     write_shapes(t);
@@ -210,6 +255,7 @@ void ResultsWriter::record_step(double dt) {
            shape_times_[next_shape_time_] <= t + 1e-9 * std::max(1.0, t))
       ++next_shape_time_;
   }
+  flush_if_due();
 }
 
 void ResultsWriter::write_histories(bool force) {
@@ -233,16 +279,18 @@ void ResultsWriter::write_histories(bool force) {
     tr.z.push_back(p.z());
     if (!write) continue;
     const Eigen::Vector3d v = n.velocity(state);
-    std::ostream& o = *tr.csv;
-    o << t;
+    std::string& o = line_;
+    o.clear();
+    put(o, t, "time", true);
     for (int k = 0; k < 3; ++k) put(o, p[k], "position");
     for (int k = 0; k < 3; ++k) put(o, v[k], "velocity");
     extra.clear();
     n.extra_values(state, extra);
     for (double e : extra) put(o, e, "body state");
     put(o, gap, "position gap");
-    o << '\n';
-    o.flush();
+    o += '\n';
+    tr.pending += o;
+    pending_bytes_ += o.size();
   }
   for (std::size_t c = 0; c < m.cables.size(); ++c) {
     const CableBase& cable = *m.cables[c];
@@ -253,13 +301,14 @@ void ResultsWriter::write_histories(bool force) {
     tr.t_start.push_back(t0);
     tr.t_end.push_back(t1);
     if (!write) continue;
-    *tr.csv << t;
-    put(*tr.csv, t0, "tension");
-    put(*tr.csv, t1, "tension");
-    *tr.csv << '\n';
-    tr.csv->flush();
+    line_.clear();
+    put(line_, t, "time", true);
+    put(line_, t0, "tension");
+    put(line_, t1, "tension");
+    line_ += '\n';
+    tr.pending += line_;
+    pending_bytes_ += line_.size();
   }
-  solver_.flush();
 }
 
 void ResultsWriter::write_shapes(double t) {
@@ -272,14 +321,19 @@ void ResultsWriter::write_shapes(double t) {
     double s = 0.0;
     for (std::size_t j = 0; j < positions.size(); ++j) {
       if (j > 0) s += seg[j - 1];
-      shapes_ << t << ',' << link.cable->id() << ',' << j;
-      put(shapes_, s, "arclength");
-      for (int k = 0; k < 3; ++k) put(shapes_, positions[j][k], "shape");
-      put(shapes_, tensions[j], "tension");
-      shapes_ << '\n';
+      line_.clear();
+      put(line_, t, "time", true);
+      line_ += ',';
+      line_ += link.cable->id();
+      put_int(line_, static_cast<long>(j));
+      put(line_, s, "arclength");
+      for (int k = 0; k < 3; ++k) put(line_, positions[j][k], "shape");
+      put(line_, tensions[j], "tension");
+      line_ += '\n';
+      shapes_pending_ += line_;
+      pending_bytes_ += line_.size();
     }
   }
-  shapes_.flush();
   ++shapes_written_;
 }
 
@@ -288,6 +342,7 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
   if (shapes_written_ > 0 && !shape_due(sim_->time()) &&
       non_finite_output(*topology_->model, *sim_, 0.0).empty())
     write_shapes(sim_->time());  // the final shape, unless the state is not finite
+  flush_files();                 // every history complete on disk before the summary says where it ends
   const Model& m = *topology_->model;
   const RunSettings& rs = topology_->settings;
   const SolverStats& st = sim_->stats();
@@ -346,15 +401,15 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
     Json depth = stats(tr.z);
     const std::optional<HarmonicFit> wave_heave =
         wave_omega ? fit_harmonic(wt, wz, *wave_omega) : std::nullopt;
-    nodes[m.nodes[i]->id()] = {{"type", std::string(m.nodes[i]->type())},
-                               {"depth [m]", depth},
-                               {"heave_amplitude [m]", detrended_half_range(wt, wz)},
-                               {"heave_amplitude_wave_frequency [m]",
-                                wave_heave ? Json(wave_heave->amplitude()) : Json(nullptr)},
-                               {"surge_amplitude [m]", detrended_half_range(wt, wx)},
-                               {"sway_amplitude [m]", detrended_half_range(wt, wy)},
-                               {"statistics_window [s]", Json::array({t_from, t_end})},
-                               {"max_position_gap [m]", tr.max_gap}};
+    nodes[m.nodes[i]->id()] = {
+        {"type", std::string(m.nodes[i]->type())},
+        {"depth [m]", depth},
+        {"heave_amplitude [m]", detrended_half_range(wt, wz)},
+        {"heave_amplitude_wave_frequency [m]", wave_heave ? Json(wave_heave->amplitude()) : Json(nullptr)},
+        {"surge_amplitude [m]", detrended_half_range(wt, wx)},
+        {"sway_amplitude [m]", detrended_half_range(wt, wy)},
+        {"statistics_window [s]", Json::array({t_from, t_end})},
+        {"max_position_gap [m]", tr.max_gap}};
   }
   summary["nodes"] = nodes;
   Json cables = Json::object();

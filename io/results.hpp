@@ -1,8 +1,11 @@
 #pragma once
-// The results folder of a run (docs/outputs.md): CSV histories flushed as the run goes,
-// cable shapes at chosen times, solver statistics, and summary.json written to a
-// temporary file and renamed, so a reader never sees a half-written file.
+// The results folder of a run (docs/outputs.md): CSV histories flushed as the run goes
+// (buffered in memory and written every half second of wall time or 64 KB, at the first
+// step, at checkpoints and at the end), cable shapes at chosen times, solver statistics,
+// and summary.json written to a temporary file and renamed, so a reader never sees a
+// half-written file.
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <fstream>
 #include <memory>
@@ -74,13 +77,19 @@ class ResultsWriter {
  private:
   struct NodeTrack {
     std::unique_ptr<std::ofstream> csv;
+    std::string pending;  ///< rows not yet handed to csv (flush_files)
     std::vector<double> t, z, x, y;
     double max_gap = 0.0;
   };
   struct CableTrack {
     std::unique_ptr<std::ofstream> csv;
+    std::string pending;
     std::vector<double> t, t_start, t_end;
   };
+  /// Hands every buffered row to its file and flushes the files (to the operating system).
+  void flush_files();
+  /// flush_files() when the buffers hold 64 KB or half a second of wall time passed.
+  void flush_if_due();
   void write_histories(bool force);
   void write_shapes(double t);
   std::vector<Eigen::Vector3d> reconstructed_positions() const;
@@ -93,6 +102,9 @@ class ResultsWriter {
   std::vector<NodeTrack> nodes_;
   std::vector<CableTrack> cables_;
   std::ofstream shapes_, solver_;
+  std::string shapes_pending_, solver_pending_, line_;
+  std::size_t pending_bytes_ = 0;  ///< in all the buffers
+  std::chrono::steady_clock::time_point last_flush_{};
   SteadyReport steady_;
   Eigen::VectorXd steady_state_;
   std::vector<Eigen::Vector3d> steady_positions_;

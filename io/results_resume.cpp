@@ -34,10 +34,7 @@ std::ofstream open_append(const fs::path& p) {
 }  // namespace
 
 ResultsCheckpoint ResultsWriter::checkpoint() {
-  for (auto& n : nodes_) n.csv->flush();
-  for (auto& c : cables_) c.csv->flush();
-  shapes_.flush();
-  solver_.flush();
+  flush_files();  // the file sizes below must include every recorded row
   ResultsCheckpoint c;
   c.steady = steady_;
   c.steady_state = steady_state_;
