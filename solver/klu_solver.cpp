@@ -10,7 +10,10 @@ namespace {
 constexpr double kMinPivotGrowth = 1e-10;
 }  // namespace
 
-KluSolver::KluSolver() { klu_defaults(&common_); }
+KluSolver::KluSolver() {
+  klu_defaults(&common_);
+  scale_ = common_.scale;
+}
 
 KluSolver::~KluSolver() {
   free_numeric();
@@ -33,21 +36,35 @@ void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
     throw std::runtime_error("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")");
 }
 
-bool KluSolver::factor(const double* values) {
+bool KluSolver::factor(const double* values, bool check_growth) {
   double* ax = const_cast<double*>(values);
   int* ap = const_cast<int*>(col_ptr_);
   int* ai = const_cast<int*>(row_index_);
   if (numeric_) {
-    if (klu_refactor(ap, ai, ax, symbolic_, numeric_, &common_) && common_.status == KLU_OK &&
-        klu_rgrowth(ap, ai, ax, symbolic_, numeric_, &common_) && common_.rgrowth > kMinPivotGrowth) {
+    // The pivots are fixed: row scaling would only change rounding, so the refactorisation
+    // is unscaled; scale < 0 also skips klu_scale's O(nnz) check of the (unchanged) pattern.
+    common_.scale = -1;
+    const bool ok = klu_refactor(ap, ai, ax, symbolic_, numeric_, &common_) && common_.status == KLU_OK;
+    common_.scale = scale_;
+    last_refactor_ = true;
+    if (ok && (!check_growth || !pivots_suspect(values))) {
       ++refactorisations_;
       return true;
     }
     free_numeric();
   }
+  last_refactor_ = false;
   numeric_ = klu_factor(ap, ai, ax, symbolic_, &common_);
   ++full_factorisations_;
   return numeric_ != nullptr && common_.status == KLU_OK;
+}
+
+bool KluSolver::pivots_suspect(const double* values) {
+  if (!numeric_ || !last_refactor_) return false;
+  double* ax = const_cast<double*>(values);
+  return !(klu_rgrowth(const_cast<int*>(col_ptr_), const_cast<int*>(row_index_), ax, symbolic_, numeric_,
+                       &common_) &&
+           common_.rgrowth > kMinPivotGrowth);
 }
 
 bool KluSolver::solve(double* rhs) {

@@ -1,7 +1,10 @@
 #pragma once
 // A thin wrapper of SuiteSparse KLU used properly (DESIGN.md): symbolic analysis once
-// per pattern, a full factorisation first, klu_refactor after (same pivots), and a
-// fresh factorisation when the reciprocal pivot growth says the old pivots went bad.
+// per pattern, a full factorisation first, klu_refactor after (same pivots, no row
+// scaling: with the pivots fixed it would not change them), and a fresh factorisation
+// when the reciprocal pivot growth says the old pivots went bad. The growth check is an
+// O(nnz) pass; callers that can tell a bad factorisation from its Newton step (modified
+// Newton) ask for it only then (pivots_suspect).
 #include <klu.h>
 
 #include <vector>
@@ -17,8 +20,13 @@ class KluSolver {
 
   /// Symbolic analysis of an n x n CSC pattern (arrays must outlive the solver).
   void analyze(int n, const int* col_ptr, const int* row_index);
-  /// Numeric factorisation of values Ax; false when the matrix is singular.
-  bool factor(const double* values);
+  /// Numeric factorisation of values Ax; false when the matrix is singular. With
+  /// `check_growth`, a refactorisation whose reciprocal pivot growth is below 1e-10 is
+  /// replaced by a full factorisation with fresh pivots.
+  bool factor(const double* values, bool check_growth = true);
+  /// True when the last factor() reused earlier pivots (klu_refactor) and the reciprocal
+  /// pivot growth of that factorisation of `values` (the same values) is below 1e-10.
+  bool pivots_suspect(const double* values);
   /// Solves A x = b in place.
   bool solve(double* rhs);
   /// Reciprocal condition estimate of the last factorisation (cheap).
@@ -37,6 +45,8 @@ class KluSolver {
   int n_ = 0;
   const int* col_ptr_ = nullptr;
   const int* row_index_ = nullptr;
+  int scale_ = 2;               ///< KLU's row scaling of full factorisations (its default, max)
+  bool last_refactor_ = false;  ///< the last factor() was a klu_refactor
   int full_factorisations_ = 0;
   int refactorisations_ = 0;
 };

@@ -1,7 +1,7 @@
 #include "solver/newton.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace cablenet {
@@ -63,8 +63,9 @@ bool NewtonSolver::factor_matches(const TimeLevels& time) const {
          time.w_new == factor_time_.w_new;
 }
 
-double NewtonSolver::line_search(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
-                                 double before, bool jacobian, NewtonResult& out) {
+double NewtonSolver::line_search(const TimeLevels& time, const Eigen::VectorXd& x,
+                                 const Eigen::VectorXd& x_old, double before, bool jacobian,
+                                 NewtonResult& out) {
   // Ordinary Newton steps are taken whole; a step that makes the scaled residual worse
   // by a large factor is halved.
   double step = 1.0;
@@ -112,7 +113,9 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     if (fresh) {
       if (!values_fresh) assemble(time, x, x_old, true);
       const auto t0 = Clock::now();
-      factor_valid_ = klu_.factor(assembler_->values().data());
+      // Modified Newton checks the pivots only when the step they give contracts poorly
+      // (below); exact Newton overwrites the values before it could, so it checks here.
+      factor_valid_ = klu_.factor(assembler_->values().data(), !settings_.reuse_jacobian);
       timers_.factor += seconds_since(t0);
       factor_time_ = time;
       ++out.jacobians;
@@ -147,7 +150,12 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
       out.update *= step;
       x = x_trial_;
       values_fresh = exact;
-      if (exact || !(out.residual < contraction * before)) factor_valid_ = false;
+      if (exact || !(out.residual < contraction * before)) {
+        factor_valid_ = false;
+        // A fresh Jacobian that contracts poorly may have been refactored on pivots gone
+        // bad (the values are still the factorised ones): pivot afresh at the refresh.
+        if (!exact && klu_.pivots_suspect(assembler_->values().data())) klu_.forget_pivots();
+      }
       continue;
     }
     // A step with a reused Jacobian: kept when it contracts well; otherwise the Jacobian
