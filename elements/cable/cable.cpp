@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
@@ -98,6 +99,19 @@ struct OldNode {
   NodeTerms<double> terms;
   const double* y = nullptr;
 };
+
+}  // namespace
+
+/// A node's old-level terms with the six old unknowns they were computed from: the old
+/// level is the same for every iteration of a step, so its trigonometry and drag are
+/// computed once per step (compared bit for bit, so no step or level id is needed).
+struct Cable::OldCache {
+  double y[kCableUnknowns];
+  NodeTerms<double> terms;
+  bool valid = false;
+};
+
+namespace {
 
 template <class S>
 NodeContribution<S> node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y,
@@ -248,6 +262,8 @@ Cable::Cable(std::string id, std::string where, CableProperties props, std::vect
   w_ = (props_.mass_per_length - rho_ * area) * g_;
 }
 
+Cable::~Cable() = default;
+
 double Cable::tension_scale() const { return std::max(1000.0, std::abs(w_) * length_); }
 
 void Cable::declare(BlockRegistry& blocks) {
@@ -265,6 +281,7 @@ void Cable::declare(BlockRegistry& blocks) {
                                                  "compatibility z", "binormal momentum", "normal momentum"},
                                                 {t_ref, 1.0, 1.0, 1.0, t_ref, t_ref},
                                                 {nodes_[j], nodes_[j + 1]}));
+  old_cache_.assign(nodes_.size(), OldCache{});
 }
 
 void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
@@ -277,7 +294,13 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
     OldNode o;
     if (need_old) {
       o.y = ctx.state.old(nodes_[k]);
-      o.terms = node_terms(c, o.y);
+      OldCache& cache = old_cache_[k];
+      if (!cache.valid || std::memcmp(cache.y, o.y, sizeof cache.y) != 0) {
+        std::memcpy(cache.y, o.y, sizeof cache.y);
+        cache.terms = node_terms(c, o.y);
+        cache.valid = true;
+      }
+      o.terms = cache.terms;
     }
     return o;
   };

@@ -46,6 +46,7 @@ class Cable final : public CableBase {
   /// its own keys first and never reaches this with bad input).
   Cable(std::string id, std::string where, CableProperties props, std::vector<double> segment_lengths,
         const Environment& env, CableOptions opts = {});
+  ~Cable() override;  // cable.cpp, where OldCache is complete
 
   std::string_view type() const override { return "cable"; }
   void declare(BlockRegistry& blocks) override;
@@ -96,6 +97,9 @@ class Cable final : public CableBase {
   double w_ = 0.0;    ///< submerged weight per length [N/m]
   std::vector<UnknownBlock> nodes_;
   std::vector<EquationBlock> segment_eqs_;
+  struct OldCache;  // cable.cpp: one node's old-level terms, reused while the old level stays
+  /// Per mesh node, sized in declare(); evaluate() is logically const (a pure cache).
+  mutable std::vector<OldCache> old_cache_;
 };
 
 /// Registers the "cable" type (elements/cable/README.md lists its JSON keys).
