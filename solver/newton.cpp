@@ -164,7 +164,10 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     assemble(time, x_trial_, x_old, false);
     out.residual = residual_norm(&out.worst_row);
     values_fresh = false;
-    if (out.residual < contraction * before) {
+    // Also kept when it contracts more slowly but two more steps at this rate reach the
+    // tolerance: two residuals and solves cost less than a Jacobian and its factorisation.
+    const double rate = out.residual / before;
+    if (out.residual < contraction * before || (rate < 0.3 && out.residual * rate * rate < tol)) {
       x = x_trial_;
       continue;
     }
