@@ -189,23 +189,48 @@ void segment_residual(const TimeLevels& tl, double ds, const NodeContribution<S>
   r[5] = mom.z;
 }
 
-/// A node contribution differentiated with respect to its own node, placed into the
-/// derivative slots [offset, offset + 6) of a segment's 12 unknowns.
+/// A node contribution is differentiated with respect to its own node (NodeDual); a
+/// segment's rows with respect to both of its nodes, node a in slots 0..5, b in 6..11.
 using NodeDual = Dual<kCableUnknowns>;
 using SegmentDual = Dual<2 * kCableUnknowns>;
 
-SegmentDual lift(const NodeDual& x, int offset) {
-  SegmentDual r;
-  r.v = x.v;
-  for (int i = 0; i < kCableUnknowns; ++i) r.d[offset + i] = x.d[i];
-  return r;
+NodeContribution<double> values_of(const NodeContribution<NodeDual>& x) {
+  auto v3 = [](const V3<NodeDual>& a) { return V3<double>{a.x.v, a.y.v, a.z.v}; };
+  return {x.tension.v, x.theta.v, x.phi.v, x.tension_nz.v, v3(x.q), v3(x.v), v3(x.dg), v3(x.nd)};
 }
-V3<SegmentDual> lift(const V3<NodeDual>& x, int offset) {
-  return {lift(x.x, offset), lift(x.y, offset), lift(x.z, offset)};
-}
-NodeContribution<SegmentDual> lift(const NodeContribution<NodeDual>& x, int offset) {
-  return {lift(x.tension, offset), lift(x.theta, offset), lift(x.phi, offset), lift(x.tension_nz, offset),
-          lift(x.q, offset),       lift(x.v, offset),     lift(x.dg, offset),  lift(x.nd, offset)};
+
+/// segment_residual with derivatives, straight from the two nodes' Dual<6> parts (node a's
+/// derivatives into slots 0..5, node b's into 6..11): the values are segment_residual's in
+/// double, and since every row is a linear combination of node terms plus the two products
+/// of momentum_level, each row's derivative is a few scaled sums of the nodes' own
+/// derivatives (no Dual<12> intermediates).
+void segment_residual_dual(const TimeLevels& tl, double ds, const NodeContribution<NodeDual>& a,
+                           const NodeContribution<NodeDual>& b, const OldNode& ao, const OldNode& bo,
+                           SegmentDual* r) {
+  double v[kCableUnknowns];
+  segment_residual(tl, ds, values_of(a), values_of(b), ao, bo, v);
+  const double wn = tl.w_new, h = 0.5 * ds;
+  const double k = tl.inv_dt != 0.0 ? 0.5 * ds * tl.inv_dt : 0.0;
+  // The two products: -1/2 (Tnz_a + Tnz_b)(theta_b - theta_a) and 1/2 (T_a + T_b)(phi_b - phi_a).
+  const double dth = b.theta.v - a.theta.v, snz = a.tension_nz.v + b.tension_nz.v;
+  const double dph = b.phi.v - a.phi.v, st = a.tension.v + b.tension.v;
+  for (int i = 0; i < kCableUnknowns; ++i) r[i].v = v[i];
+  // side = -1 for node a, +1 for node b (the sign of its difference terms).
+  auto fill = [&](const NodeContribution<NodeDual>& n, double side, int off) {
+    for (int i = 0; i < kCableUnknowns; ++i) {
+      const double mx = side * n.tension.d[i] - h * n.q.x.d[i];
+      const double my = -0.5 * (dth * n.tension_nz.d[i] + side * snz * n.theta.d[i]) - h * n.q.y.d[i];
+      const double mz = 0.5 * (dph * n.tension.d[i] + side * st * n.phi.d[i]) - h * n.q.z.d[i];
+      r[0].d[off + i] = wn * mx - k * n.nd.x.d[i];
+      r[1].d[off + i] = wn * side * n.v.x.d[i] - k * n.dg.x.d[i];
+      r[2].d[off + i] = wn * side * n.v.y.d[i] - k * n.dg.y.d[i];
+      r[3].d[off + i] = wn * side * n.v.z.d[i] - k * n.dg.z.d[i];
+      r[4].d[off + i] = wn * my - k * n.nd.y.d[i];
+      r[5].d[off + i] = wn * mz - k * n.nd.z.d[i];
+    }
+  };
+  fill(a, -1.0, 0);
+  fill(b, 1.0, kCableUnknowns);
 }
 
 Coefficients make_coefficients(const CableProperties& p, const CableOptions& o, double rho, double w) {
@@ -329,7 +354,7 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
     const OldNode old_b = old_node(j + 1);
     const NodeContribution<NodeDual> b = contribution(j + 1, old_b);
     SegmentDual r[kCableUnknowns];
-    segment_residual(tl, segment_lengths_[j], lift(a, 0), lift(b, kCableUnknowns), old_a, old_b, r);
+    segment_residual_dual(tl, segment_lengths_[j], a, b, old_a, old_b, r);
     add_dual_rows<2 * kCableUnknowns>(ctx, sink, segment_eqs_[j], {nodes_[j], nodes_[j + 1]}, r);
     a = b;
     old_a = old_b;
