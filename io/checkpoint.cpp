@@ -1,5 +1,6 @@
 #include "io/checkpoint.hpp"
 
+#include <bit>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -19,7 +20,9 @@ constexpr std::size_t kChecksum = 16;       // hex digits of FNV-1a 64
 class Encoder {
  public:
   void raw(std::uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
+    char b[8];
+    for (int i = 0; i < bytes; ++i) b[i] = static_cast<char>((v >> (8 * i)) & 0xffu);
+    out_.append(b, static_cast<std::size_t>(bytes));
   }
   void put(std::uint64_t v) { raw(v, 8); }
   void put(long v) { put(static_cast<std::uint64_t>(v)); }
@@ -36,7 +39,13 @@ class Encoder {
   }
   void put(const std::vector<double>& v) {
     put(static_cast<std::uint64_t>(v.size()));
-    for (double d : v) put(d);
+    if constexpr (std::endian::native == std::endian::little) {
+      // The histories are most of a checkpoint: on a little-endian host their bytes are
+      // already the encoding, so they are appended in one piece.
+      out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+    } else {
+      for (double d : v) put(d);
+    }
   }
   void put(const Eigen::VectorXd& v) {
     put(static_cast<std::uint64_t>(v.size()));
