@@ -120,7 +120,9 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     if (fresh) {
       if (!values_fresh) assemble(time, x, x_old, true);
       const auto t0 = Clock::now();
-      factor_valid_ = klu_.factor(assembler_->values().data());
+      // Modified Newton checks the pivots only when the step they give contracts poorly
+      // (below); exact Newton overwrites the values before it could, so it checks here.
+      factor_valid_ = klu_.factor(assembler_->values().data(), !settings_.reuse_jacobian);
       timers_.factor += seconds_since(t0);
       factor_time_ = time;
       ++out.jacobians;
@@ -155,7 +157,12 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
       out.update *= step;
       x = x_trial_;
       values_fresh = exact;
-      if (exact || !(out.residual < contraction * before)) factor_valid_ = false;
+      if (exact || !(out.residual < contraction * before)) {
+        factor_valid_ = false;
+        // A fresh Jacobian that contracts poorly may have been refactored on pivots gone
+        // bad (the values are still the factorised ones): pivot afresh at the refresh.
+        if (!exact && klu_.pivots_suspect(assembler_->values().data())) klu_.forget_pivots();
+      }
       continue;
     }
     // A step with a reused Jacobian: kept when it contracts well; otherwise the Jacobian
@@ -164,7 +171,10 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     assemble(time, x_trial_, x_old, false);
     out.residual = residual_norm(&out.worst_row);
     values_fresh = false;
-    if (out.residual < contraction * before) {
+    // Also kept when it contracts more slowly but two more steps at this rate reach the
+    // tolerance: two residuals and solves cost less than a Jacobian and its factorisation.
+    const double rate = out.residual / before;
+    if (out.residual < contraction * before || (rate < 0.3 && out.residual * rate * rate < tol)) {
       x = x_trial_;
       continue;
     }
