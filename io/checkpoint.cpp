@@ -140,6 +140,7 @@ void encode_sim(Encoder& e, const SimulationCheckpoint& s) {
     e.put(v);
   e.put(s.newton.klu.pivot_values);
   e.put(s.newton.klu.values);
+  e.put(s.newton.klu.refactored);
   e.put(static_cast<std::uint64_t>(s.elements.size()));
   for (const auto& el : s.elements) {
     e.put(el.id);
@@ -173,6 +174,7 @@ SimulationCheckpoint decode_sim(Decoder& d) {
     *v = d.f64();
   s.newton.klu.pivot_values = d.reals();
   s.newton.klu.values = d.reals();
+  s.newton.klu.refactored = d.boolean();
   s.elements.resize(d.count(24));  // each has at least three counts
   for (auto& el : s.elements) {
     el.id = d.str();

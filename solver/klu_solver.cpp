@@ -23,8 +23,8 @@ KluSolver::~KluSolver() {
 void KluSolver::free_numeric() {
   if (numeric_) klu_free_numeric(&numeric_, &common_);
   numeric_ = nullptr;
-  memory_.pivot_values.clear();
-  memory_.values.clear();
+  memory_ = Memory{};
+  last_refactor_ = false;
 }
 
 void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
@@ -53,6 +53,7 @@ bool KluSolver::factor(const double* values, bool check_growth) {
     if (ok && (!check_growth || !pivots_suspect(values))) {
       ++refactorisations_;
       memory_.values.assign(values, values + nnz);
+      memory_.refactored = true;
       return true;
     }
     free_numeric();
@@ -63,6 +64,7 @@ bool KluSolver::factor(const double* values, bool check_growth) {
   if (numeric_ == nullptr || common_.status != KLU_OK) return false;
   memory_.pivot_values.assign(values, values + nnz);
   memory_.values = memory_.pivot_values;
+  memory_.refactored = false;
   return true;
 }
 
@@ -73,14 +75,21 @@ bool KluSolver::restore(const Memory& m) {
   if (m.pivot_values.size() != nnz || m.values.size() != nnz) return false;
   int* ap = const_cast<int*>(col_ptr_);
   int* ai = const_cast<int*>(row_index_);
+  // The same calls with the same settings as factor() made them.
   numeric_ = klu_factor(ap, ai, const_cast<double*>(m.pivot_values.data()), symbolic_, &common_);
   if (numeric_ == nullptr || common_.status != KLU_OK) return false;
-  if (m.values != m.pivot_values &&
-      !(klu_refactor(ap, ai, const_cast<double*>(m.values.data()), symbolic_, numeric_, &common_) &&
-        common_.status == KLU_OK)) {
-    free_numeric();
-    return false;
+  if (m.refactored) {
+    common_.scale = -1;
+    const bool ok =
+        klu_refactor(ap, ai, const_cast<double*>(m.values.data()), symbolic_, numeric_, &common_) &&
+        common_.status == KLU_OK;
+    common_.scale = scale_;
+    if (!ok) {
+      free_numeric();
+      return false;
+    }
   }
+  last_refactor_ = m.refactored;
   memory_ = m;
   return true;
 }

@@ -42,6 +42,7 @@ class KluSolver {
   /// deterministic function of these, so restore() rebuilds them bit for bit (checkpoints).
   struct Memory {
     std::vector<double> pivot_values, values;
+    bool refactored = false;  ///< values were refactorised (else they are pivot_values, factorised)
   };
   const Memory& memory() const { return memory_; }
   /// Rebuilds the factorisation a memory() describes; false if KLU refuses it.
