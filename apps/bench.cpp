@@ -93,10 +93,10 @@ struct BenchOptions {
 struct CaseSpec {
   std::string part;  ///< "paper" or "single"
   std::string file;
-  long segments = 0;  ///< of the first cable ("primary"); 0: as in the file
+  long segments = 0;     ///< of the first cable ("primary"); 0: as in the file
   double duration = -1;  ///< [s]; < 0: the file's
-  long steps = -1;        ///< > 0: run this many steps instead of the duration
-  double dt = -1;         ///< [s]; < 0: the file's
+  long steps = -1;       ///< > 0: run this many steps instead of the duration
+  double dt = -1;        ///< [s]; < 0: the file's
   bool outputs = true;
   std::string jacobian;
 };
@@ -212,18 +212,19 @@ Json machine_info() {
 Json settings_json(const RunSettings& rs, const CaseSpec& spec) {
   const SolverSettings& s = rs.solver;
   const bool reuse = s.newton.reuse_jacobian;
-  return Json{{"newton_tolerance", s.newton.tolerance},
-              {"newton_max_iterations", s.newton.max_iterations},
-              {"solver", reuse ? "modified Newton (reuse the factorised Jacobian while the residual contracts)"
-                               : "exact Newton (fresh Jacobian every iteration)"},
-              {"jacobian", reuse ? "reuse" : "exact"},
-              {"reuse_contraction", s.newton.reuse_contraction},
-              {"predictor", s.extrapolate ? "linear extrapolation" : "previous level"},
-              {"alpha", s.alpha},
-              {"dt", rs.dt},
-              {"duration", rs.duration},
-              {"steady_method", s.steady.method},
-              {"outputs", spec.outputs}};
+  return Json{
+      {"newton_tolerance", s.newton.tolerance},
+      {"newton_max_iterations", s.newton.max_iterations},
+      {"solver", reuse ? "modified Newton (reuse the factorised Jacobian while the residual contracts)"
+                       : "exact Newton (fresh Jacobian every iteration)"},
+      {"jacobian", reuse ? "reuse" : "exact"},
+      {"reuse_contraction", s.newton.reuse_contraction},
+      {"predictor", s.extrapolate ? "linear extrapolation" : "previous level"},
+      {"alpha", s.alpha},
+      {"dt", rs.dt},
+      {"duration", rs.duration},
+      {"steady_method", s.steady.method},
+      {"outputs", spec.outputs}};
 }
 
 // ---- one case -----------------------------------------------------------------------
@@ -295,7 +296,8 @@ Json run_as_user(const CaseSpec& spec) {
   const Json summary = Json::parse(std::ifstream(out + "/summary.json"), nullptr, false);
   const Json solver = summary.is_object() ? summary.value("solver", Json::object()) : Json::object();
   const double steps = solver.value("steps", 0.0);
-  const double jacobians = solver.value("klu_full_factorisations", 0.0) + solver.value("klu_refactorisations", 0.0);
+  const double jacobians =
+      solver.value("klu_full_factorisations", 0.0) + solver.value("klu_refactorisations", 0.0);
   std::uintmax_t bytes = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(out))
     if (e.is_regular_file()) bytes += e.file_size();
@@ -366,10 +368,8 @@ Json run_case(const CaseSpec& spec) {
   const auto start = Clock::now();
   Json out;
   total.time([&] {
-    ElementRegistry registry;
-    register_builtin_elements(registry);
     Topology topo;
-    load_sw.time([&] { topo = load_case(spec, registry); });
+    load_sw.time([&] { topo = load_case(spec, builtin_registry()); });
     RunSettings& rs = topo.settings;
     apply_overrides(rs, spec);
     rs.output.directory = (folder.path / "results").string();
@@ -422,7 +422,8 @@ Json run_forked(const CaseSpec& spec, CaseWork work) {
     }
     return r.dump();
   });
-  if (!child.abnormal.empty()) return Json{{"error", "the benchmark child " + child.abnormal}, {"exit_code", 1}};
+  if (!child.abnormal.empty())
+    return Json{{"error", "the benchmark child " + child.abnormal}, {"exit_code", 1}};
   Json r = Json::parse(child.text);
   r["peak_rss_kb"] = child.peak_rss_kb;
   return r;
@@ -445,10 +446,11 @@ Json run_one(const CaseSpec& spec, const BenchOptions& o, CaseWork work, const c
 // ---- reports ------------------------------------------------------------------------
 
 void print_settings(const Json& s) {
-  std::printf("# settings: Newton tolerance %g, %s, alpha %g, dt %g s, %g s simulated, predictor %s, outputs %s\n",
-              s["newton_tolerance"].get<double>(), s["solver"].get<std::string>().c_str(),
-              s["alpha"].get<double>(), s["dt"].get<double>(), s["duration"].get<double>(),
-              s["predictor"].get<std::string>().c_str(), s["outputs"].get<bool>() ? "on (temp dir)" : "off");
+  std::printf(
+      "# settings: Newton tolerance %g, %s, alpha %g, dt %g s, %g s simulated, predictor %s, outputs %s\n",
+      s["newton_tolerance"].get<double>(), s["solver"].get<std::string>().c_str(), s["alpha"].get<double>(),
+      s["dt"].get<double>(), s["duration"].get<double>(), s["predictor"].get<std::string>().c_str(),
+      s["outputs"].get<bool>() ? "on (temp dir)" : "off");
 }
 
 /// A table column: header, printf format of the value, JSON pointer into a case.
@@ -490,7 +492,8 @@ const std::vector<Column> kSingleColumns{{"segments", "%8.0f", "/segments"},
                                          {"peak MB", "%8.1f", "/peak_rss_mb"}};
 
 void print_header(const std::vector<Column>& columns) {
-  for (const Column& col : columns) std::printf(" %*s", std::atoi(col.format + 1), col.header);  // "%9.3f" -> 9
+  for (const Column& col : columns)
+    std::printf(" %*s", std::atoi(col.format + 1), col.header);  // "%9.3f" -> 9
   std::printf("\n");
 }
 
@@ -526,8 +529,11 @@ Json fit_slopes(const Json& cases, long fit_from) {
     hi = std::max(hi, s);
   }
   if (n.size() < 2) return Json::object();
-  return Json{{"wall", loglog_slope(n, wall)}, {"cpu", loglog_slope(n, cpu)}, {"segments_from", lo},
-              {"segments_to", hi}, {"points", n.size()}};
+  return Json{{"wall", loglog_slope(n, wall)},
+              {"cpu", loglog_slope(n, cpu)},
+              {"segments_from", lo},
+              {"segments_to", hi},
+              {"points", n.size()}};
 }
 
 /// One paper case: `cablenet run` itself for the headline figures (skipped with outputs
@@ -547,12 +553,10 @@ Json run_paper_case(const CaseSpec& spec, const BenchOptions& o) {
 /// Runs `base` once per segment count, printing each row as it finishes. The settings line
 /// comes from loading the unmodified file here (which also reports bad input, exit 2, once
 /// and before anything is timed).
-Json run_part(const char* title, CaseSpec base, const std::vector<long>& sizes, const std::vector<Column>& columns,
-              const BenchOptions& o, int& exit_code) {
+Json run_part(const char* title, CaseSpec base, const std::vector<long>& sizes,
+              const std::vector<Column>& columns, const BenchOptions& o, int& exit_code) {
   {
-    ElementRegistry registry;
-    register_builtin_elements(registry);
-    Topology topo = load_topology(base.file, registry);
+    Topology topo = load_topology(base.file, builtin_registry());
     apply_overrides(topo.settings, base);
     std::printf("\n## %s (%s)\n", title, base.file.c_str());
     print_settings(settings_json(topo.settings, base));
@@ -585,9 +589,9 @@ int command_bench(const std::vector<std::string>& args) {
   Json report{{"machine", machine_info()}};
   Json& m = report["machine"];
   std::printf("# cablenet bench, %s\n# machine: %s, %d cores, load average %.2f; build: %s; %s\n",
-              m["date"].get<std::string>().c_str(), m["cpu"].get<std::string>().c_str(), m["cores"].get<int>(),
-              m["load_average"][0].get<double>(), m["build"].get<std::string>().c_str(),
-              m["cablenet"].get<std::string>().c_str());
+              m["date"].get<std::string>().c_str(), m["cpu"].get<std::string>().c_str(),
+              m["cores"].get<int>(), m["load_average"][0].get<double>(),
+              m["build"].get<std::string>().c_str(), m["cablenet"].get<std::string>().c_str());
   if (o.fork) {
     m["fork_baseline_rss_kb"] = fork_baseline_kb();
     std::printf("# peak MB: each case's own process (a forked child starts from %.1f MB)\n",
@@ -596,20 +600,21 @@ int command_bench(const std::vector<std::string>& args) {
   int exit_code = 0;
   if (o.paper) {
     const CaseSpec base{"paper", o.paper_file, 0, o.duration, -1, o.dt, o.paper_outputs, o.jacobian};
-    report["paper"] = run_part("paper wave case, as a user runs it", base, o.paper_segments, kPaperColumns, o,
-                               exit_code);
+    report["paper"] =
+        run_part("paper wave case, as a user runs it", base, o.paper_segments, kPaperColumns, o, exit_code);
   }
   if (o.single) {
     const CaseSpec base{"single", o.single_file, 0, -1, o.steps, o.dt, o.single_outputs, o.jacobian};
-    Json part = run_part("single tow, steps after the steady start", base, o.single_segments, kSingleColumns, o,
-                         exit_code);
+    Json part = run_part("single tow, steps after the steady start", base, o.single_segments, kSingleColumns,
+                         o, exit_code);
     part["slope"] = fit_slopes(part["cases"], o.fit_from);
     const Json& slope = part["slope"];
     if (!slope.empty())
-      std::printf("# fitted slope of log(cost per step) against log(unknowns), %ld..%ld segments: "
-                  "%.3f (wall), %.3f (CPU); 1 = linear\n",
-                  slope["segments_from"].get<long>(), slope["segments_to"].get<long>(),
-                  slope["wall"].get<double>(), slope["cpu"].get<double>());
+      std::printf(
+          "# fitted slope of log(cost per step) against log(unknowns), %ld..%ld segments: "
+          "%.3f (wall), %.3f (CPU); 1 = linear\n",
+          slope["segments_from"].get<long>(), slope["segments_to"].get<long>(), slope["wall"].get<double>(),
+          slope["cpu"].get<double>());
     report["single"] = std::move(part);
   }
   if (!o.json_file.empty()) {

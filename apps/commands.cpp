@@ -99,7 +99,7 @@ class TimeLoop {
       if (g_signal) {
         progress.done();
         const int sig = g_signal;
-        if (!steady_only_ && topo_.settings.output.checkpoint_interval > 0.0) checkpoint_now(k);
+        if (checkpoints_on()) checkpoint_now(k);
         writer_.finish(false, "interrupted by signal " + std::to_string(sig), wall(), command_);
         std::fprintf(stderr, "cablenet: interrupted at t = %.3f s; results so far are in %s\n", sim_.time(),
                      writer_.directory().c_str());
@@ -139,11 +139,13 @@ class TimeLoop {
   /// Wall time of this process [s] (the writer adds the earlier processes' own).
   double wall() const { return std::chrono::duration<double>(Clock::now() - wall0_).count(); }
 
+  bool checkpoints_on() const { return !steady_only_ && topo_.settings.output.checkpoint_interval > 0.0; }
+
   void checkpoint_if_due(long outer_step) {
     const double interval = topo_.settings.output.checkpoint_interval;
     const double t = sim_.time();
     const double eps = 1e-9 * std::max(1.0, std::abs(t));
-    if (steady_only_ || !(interval > 0.0) || t < next_checkpoint_ - eps) return;
+    if (!checkpoints_on() || t < next_checkpoint_ - eps) return;
     while (next_checkpoint_ <= t + eps) next_checkpoint_ += interval;
     checkpoint_now(outer_step);
   }
@@ -188,9 +190,7 @@ int resume_run(const std::string& dir, bool quiet) {
   const RunCheckpoint cp = read_checkpoint(file);
   if (!std::filesystem::exists(cp.topology_file))
     throw InputError(file.string() + ": the run's topology file " + cp.topology_file + " is missing");
-  ElementRegistry registry;
-  register_builtin_elements(registry);
-  Topology topo = load_topology(cp.topology_file, registry);
+  Topology topo = load_topology(cp.topology_file, builtin_registry());
   const std::string hash = fnv1a64_hex(topo.source_text);
   if (hash != cp.topology_hash)
     throw InputError(cp.topology_file + ": changed since the run in " + dir + " started (FNV-1a 64 " + hash +
@@ -273,9 +273,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   }
   if (file.empty()) throw UsageError("missing the topology file");
 
-  ElementRegistry registry;
-  register_builtin_elements(registry);
-  Topology topo = load_topology(file, registry);
+  Topology topo = load_topology(file, builtin_registry());
   RunSettings& rs = topo.settings;
   if (duration > 0) rs.duration = duration;
   if (dt > 0) rs.dt = dt;
@@ -312,8 +310,7 @@ int command_validate(const std::vector<std::string>& args) {
     files.push_back(a);
   }
   if (files.empty()) throw UsageError("missing the topology file");
-  ElementRegistry registry;
-  register_builtin_elements(registry);
+  const ElementRegistry& registry = builtin_registry();
   int bad = 0;
   for (const auto& f : files) {
     try {

@@ -53,5 +53,7 @@ class ElementRegistry {
 
 /// Adds every element type shipped with cablenet (elements/register_builtin.cpp).
 void register_builtin_elements(ElementRegistry& registry);
+/// A registry of exactly the shipped types, built once (for loaders that add no plug-in).
+const ElementRegistry& builtin_registry();
 
 }  // namespace cablenet

@@ -16,4 +16,13 @@ void register_builtin_elements(ElementRegistry& registry) {
   register_vehicle_elements(registry);
 }
 
+const ElementRegistry& builtin_registry() {
+  static const ElementRegistry registry = [] {
+    ElementRegistry r;
+    register_builtin_elements(r);
+    return r;
+  }();
+  return registry;
+}
+
 }  // namespace cablenet

@@ -24,7 +24,6 @@ void KluSolver::free_numeric() {
   if (numeric_) klu_free_numeric(&numeric_, &common_);
   numeric_ = nullptr;
   memory_ = Memory{};
-  last_refactor_ = false;
 }
 
 void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
@@ -49,16 +48,16 @@ bool KluSolver::factor(const double* values, bool check_growth) {
     common_.scale = -1;
     const bool ok = klu_refactor(ap, ai, ax, symbolic_, numeric_, &common_) && common_.status == KLU_OK;
     common_.scale = scale_;
-    last_refactor_ = true;
-    if (ok && (!check_growth || !pivots_suspect(values))) {
-      ++refactorisations_;
+    if (ok) {
       memory_.values.assign(values, values + nnz);
       memory_.refactored = true;
-      return true;
+      if (!check_growth || !pivots_suspect(values)) {
+        ++refactorisations_;
+        return true;
+      }
     }
     free_numeric();
   }
-  last_refactor_ = false;
   numeric_ = klu_factor(ap, ai, ax, symbolic_, &common_);
   ++full_factorisations_;
   if (numeric_ == nullptr || common_.status != KLU_OK) return false;
@@ -89,13 +88,12 @@ bool KluSolver::restore(const Memory& m) {
       return false;
     }
   }
-  last_refactor_ = m.refactored;
   memory_ = m;
   return true;
 }
 
 bool KluSolver::pivots_suspect(const double* values) {
-  if (!numeric_ || !last_refactor_) return false;
+  if (!numeric_ || !memory_.refactored) return false;
   double* ax = const_cast<double*>(values);
   return !(klu_rgrowth(const_cast<int*>(col_ptr_), const_cast<int*>(row_index_), ax, symbolic_, numeric_,
                        &common_) &&

@@ -56,8 +56,7 @@ class KluSolver {
   int n_ = 0;
   const int* col_ptr_ = nullptr;
   const int* row_index_ = nullptr;
-  int scale_ = 2;               ///< KLU's row scaling of full factorisations (its default, max)
-  bool last_refactor_ = false;  ///< the last factor() was a klu_refactor
+  int scale_ = 2;  ///< KLU's row scaling of full factorisations (its default, max)
   int full_factorisations_ = 0;
   int refactorisations_ = 0;
   Memory memory_;

@@ -30,7 +30,7 @@ constexpr const char* kFuzzMemoryAvailable = "64000000";  // [bytes]
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   setenv("CABLENET_MEMORY_AVAILABLE", kFuzzMemoryAvailable, /*overwrite=*/0);
-  cablenet::fuzz::fuzz_registry();  // build the registry once, outside the timed inputs
+  cablenet::builtin_registry();  // build the registry once, outside the timed inputs
   return 0;
 }
 

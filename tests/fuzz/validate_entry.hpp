@@ -27,15 +27,6 @@ struct ValidateResult {
   std::string message;  ///< the InputError text (kInvalid) or the validate summary (kValid)
 };
 
-inline const ElementRegistry& fuzz_registry() {
-  static const ElementRegistry registry = [] {
-    ElementRegistry r;
-    register_builtin_elements(r);
-    return r;
-  }();
-  return registry;
-}
-
 /// Folder relative paths in a topology (time-series CSV files) resolve against: tests/fuzz/seeds,
 /// which holds series.csv for the seeds that use a time series.
 inline std::string fuzz_base_dir() { return std::string(CABLENET_SOURCE_DIR) + "/tests/fuzz/seeds"; }
@@ -97,7 +88,7 @@ inline void check_accepted_model(const Topology& t) {
 inline ValidateResult validate_text(const std::string& text, const std::string& label = "fuzz.json") {
   ValidateResult r;
   try {
-    Topology t = load_topology_text(text, label, fuzz_base_dir(), fuzz_registry());
+    Topology t = load_topology_text(text, label, fuzz_base_dir(), builtin_registry());
     check_accepted_model(t);
     r.outcome = Outcome::kValid;
     r.message = label + ": valid (" + std::to_string(t.model->nodes.size()) + " nodes, " +

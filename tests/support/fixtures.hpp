@@ -12,15 +12,6 @@
 
 namespace cablenet::testing {
 
-inline const ElementRegistry& builtin_registry() {
-  static const ElementRegistry registry = [] {
-    ElementRegistry r;
-    register_builtin_elements(r);
-    return r;
-  }();
-  return registry;
-}
-
 /// Path of a file in the source tree.
 inline std::string source_path(const std::string& relative) {
   return std::string(CABLENET_SOURCE_DIR) + "/" + relative;
