@@ -48,12 +48,6 @@ class NewtonSolver {
   /// Scaled max residual at x (assembles without the Jacobian); worst row in *row.
   double scaled_residual(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                          int* row = nullptr);
-  /// Drops any factorisation kept for reuse (modified Newton) and KLU's pivots; the next
-  /// solve factors from scratch.
-  void forget_jacobian() {
-    factor_valid_ = false;
-    klu_.forget_pivots();
-  }
   /// The factorisation kept for reuse and what it was computed for, so that a run resumed
   /// from a checkpoint takes the same iterations as the uninterrupted one.
   struct Memory {

@@ -55,8 +55,6 @@ class Simulation {
   SteadyReport solve_steady();
   /// Advances by dt (halving on failure; throws SolverError when it cannot).
   void step(double dt);
-  /// Drops any factorisation kept for reuse, so the next step starts from a fresh exact Jacobian.
-  void forget_jacobian() { newton_.forget_jacobian(); }
   /// Checkpoints (solver/simulation_checkpoint.cpp): copies out everything the next step
   /// depends on, the reused factorisation included, so a run resumed from it repeats this
   /// one bit for bit.
