@@ -1,13 +1,17 @@
 #pragma once
-// A thin wrapper of SuiteSparse KLU used properly (DESIGN.md): symbolic analysis once
-// per pattern, a full factorisation first, klu_refactor after (same pivots, no row
-// scaling: with the pivots fixed it would not change them), and a fresh factorisation
-// when the reciprocal pivot growth says the old pivots went bad. The growth check is an
-// O(nnz) pass; callers that can tell a bad factorisation from its Newton step (modified
-// Newton) ask for it only then (pivots_suspect).
+// The sparse direct solver: SuiteSparse KLU chooses the ordering (symbolic analysis once
+// per pattern, DESIGN.md) and the pivots (a full factorisation with partial pivoting); the
+// factorisations after it reuse those pivots, as klu_refactor would, but in StaticPivotLu's
+// plain compressed columns, which cost half of KLU's refactorisation and a third of its
+// solves on cable systems (docs/performance.md). Fresh pivots are chosen when the reciprocal
+// pivot growth says the old ones went bad. The growth check is an O(nnz) pass; callers that
+// can tell a bad factorisation from its Newton step (modified Newton) ask for it only then
+// (pivots_suspect).
 #include <klu.h>
 
 #include <vector>
+
+#include "solver/static_pivot_lu.hpp"
 
 namespace cablenet {
 
@@ -24,21 +28,20 @@ class KluSolver {
   /// `check_growth`, a refactorisation whose reciprocal pivot growth is below 1e-10 is
   /// replaced by a full factorisation with fresh pivots.
   bool factor(const double* values, bool check_growth = true);
-  /// True when the last factor() reused earlier pivots (klu_refactor) and the reciprocal
-  /// pivot growth of that factorisation of `values` (the same values) is below 1e-10.
-  bool pivots_suspect(const double* values);
+  /// True when the last factor() reused earlier pivots and the reciprocal pivot growth of
+  /// that factorisation of `values` (the same values) is below 1e-10.
+  bool pivots_suspect(const double* values) const;
   /// Solves A x = b in place.
   bool solve(double* rhs);
-  /// Reciprocal condition estimate of the last factorisation (cheap).
-  double rcond();
+  const StaticPivotLu& factors() const { return lu_; }
   int full_factorisations() const { return full_factorisations_; }
   int refactorisations() const { return refactorisations_; }
   /// Drops the numeric factorisation and its pivots: the next factor() chooses pivots afresh.
-  void forget_pivots() { free_numeric(); }
+  void forget_pivots();
 
   /// What the current factorisation was computed from: the values of the last full
   /// factorisation (which chose the pivots) and of the last factor() (refactorised with
-  /// those pivots). Both empty when there is no factorisation. KLU's factors are a
+  /// those pivots). Both empty when there is no factorisation. The factors are a
   /// deterministic function of these, so restore() rebuilds them bit for bit (checkpoints).
   struct Memory {
     std::vector<double> pivot_values, values;
@@ -49,14 +52,14 @@ class KluSolver {
   bool restore(const Memory& m);
 
  private:
-  void free_numeric();
+  /// KLU's factorisation of `values` with partial pivoting; lu_ takes its pivots and patterns.
+  bool pivot(const double* values);
   klu_common common_;
   klu_symbolic* symbolic_ = nullptr;
-  klu_numeric* numeric_ = nullptr;
+  StaticPivotLu lu_;
   int n_ = 0;
   const int* col_ptr_ = nullptr;
   const int* row_index_ = nullptr;
-  int scale_ = 2;  ///< KLU's row scaling of full factorisations (its default, max)
   int full_factorisations_ = 0;
   int refactorisations_ = 0;
   Memory memory_;
