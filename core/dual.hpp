@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/fast_trig.hpp"
+
 namespace cablenet {
 
 template <int W>
@@ -162,13 +164,27 @@ Dual<W> chain(const Dual<W>& a, double f, double df) {
 }
 }  // namespace detail
 
+// sin and cos share one reduction and both kernels (core/fast_trig.hpp): the value of one is
+// the derivative of the other.
 template <int W>
 Dual<W> sin(const Dual<W>& a) {
-  return detail::chain(a, std::sin(a.v), std::cos(a.v));
+  double s, c;
+  sincos_fast(a.v, s, c);
+  return detail::chain(a, s, c);
 }
 template <int W>
 Dual<W> cos(const Dual<W>& a) {
-  return detail::chain(a, std::cos(a.v), -std::sin(a.v));
+  double s, c;
+  sincos_fast(a.v, s, c);
+  return detail::chain(a, c, -s);
+}
+/// s = sin(a), c = cos(a) with one sincos_fast: d sin = cos da, d cos = -sin da.
+template <int W>
+void sincos(const Dual<W>& a, Dual<W>& s, Dual<W>& c) {
+  double sv, cv;
+  sincos_fast(a.v, sv, cv);
+  s = detail::chain(a, sv, cv);
+  c = detail::chain(a, cv, -sv);
 }
 template <int W>
 Dual<W> tan(const Dual<W>& a) {

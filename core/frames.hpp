@@ -3,6 +3,7 @@
 // (theta, phi) [model.md 1.2] and the vehicle rotation [E] [model.md 1.3].
 #include <cmath>
 
+#include "core/fast_trig.hpp"
 #include "core/vec3.hpp"
 
 namespace cablenet {
@@ -16,9 +17,9 @@ struct CableFrame {
 
 template <class S>
 CableFrame<S> cable_frame(const S& theta, const S& phi) {
-  using std::cos;
-  using std::sin;
-  const S ct = cos(theta), st = sin(theta), cp = cos(phi), sp = sin(phi);
+  S st, ct, sp, cp;
+  sincos(theta, st, ct);  // core/fast_trig.hpp (double) or core/dual.hpp (Dual): one reduction each
+  sincos(phi, sp, cp);
   return {{ct * cp, st * cp, sp}, {-(ct * sp), -(st * sp), cp}, {st, -ct, S(0.0)}};
 }
 
@@ -31,9 +32,10 @@ V3<S> from_local(const CableFrame<S>& f, const S& at, const S& an, const S& ab) 
 /// Vehicle inertial-to-body rotation [E] (model.md 1.3) applied to an inertial vector.
 template <class S>
 V3<S> inertial_to_body(const S& phi, const S& theta, const S& psi, const V3<S>& a) {
-  using std::cos;
-  using std::sin;
-  const S cph = cos(phi), sph = sin(phi), cth = cos(theta), sth = sin(theta), cps = cos(psi), sps = sin(psi);
+  S sph, cph, sth, cth, sps, cps;
+  sincos(phi, sph, cph);
+  sincos(theta, sth, cth);
+  sincos(psi, sps, cps);
   return {cth * cps * a.x + cth * sps * a.y - sth * a.z,
           (sph * sth * cps - sps * cph) * a.x + (cph * cps + sph * sth * sps) * a.y + sph * cth * a.z,
           (sph * sps + cph * cps * sth) * a.x + (cph * sth * sps - sph * cps) * a.y + cph * cth * a.z};
@@ -42,9 +44,10 @@ V3<S> inertial_to_body(const S& phi, const S& theta, const S& psi, const V3<S>& 
 /// [E]^T applied to a body-frame vector (body -> inertial).
 template <class S>
 V3<S> body_to_inertial(const S& phi, const S& theta, const S& psi, const V3<S>& a) {
-  using std::cos;
-  using std::sin;
-  const S cph = cos(phi), sph = sin(phi), cth = cos(theta), sth = sin(theta), cps = cos(psi), sps = sin(psi);
+  S sph, cph, sth, cth, sps, cps;
+  sincos(phi, sph, cph);
+  sincos(theta, sth, cth);
+  sincos(psi, sps, cps);
   return {cth * cps * a.x + (sph * sth * cps - sps * cph) * a.y + (sph * sps + cph * cps * sth) * a.z,
           cth * sps * a.x + (cph * cps + sph * sth * sps) * a.y + (cph * sth * sps - sph * cps) * a.z,
           -sth * a.x + sph * cth * a.y + cph * cth * a.z};
