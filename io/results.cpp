@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/diagnostics.hpp"
+#include "io/format_number.hpp"
 #include "io/harmonic_fit.hpp"
 #include "io/run_metadata.hpp"
 #include "solver/steady_start.hpp"
@@ -53,14 +54,15 @@ std::string safe_name(const std::string& id) {
 constexpr std::size_t kFlushBytes = 64 * 1024;
 constexpr double kFlushSeconds = 0.5;
 
-/// Appends ",v" (first: "v"). to_chars gives the same text as the stream's
-/// setprecision(10) general format, several times faster (the histories are written every step).
+/// Appends ",v" (first: "v"). format_g10 gives the same text as the stream's
+/// setprecision(10) general format (= to_chars(general, 10)), byte for byte, in about a sixth of
+/// to_chars' instructions (the histories are written every step; io/format_number.hpp).
 void put(std::string& out, double v, const char* what, bool first = false) {
   if (!std::isfinite(v))
     throw SolverError(std::string("a non-finite value reached the output (") + what + ")");
-  char buf[32];
+  char buf[kFormatG10Buffer + 1];
   buf[0] = ',';
-  const auto end = std::to_chars(buf + 1, buf + sizeof buf, v, std::chars_format::general, 10).ptr;
+  char* end = format_g10(buf + 1, v);
   out.append(first ? buf + 1 : buf, end);
 }
 
