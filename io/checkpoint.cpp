@@ -196,20 +196,9 @@ void encode_results(Encoder& e, const ResultsCheckpoint& r) {
   e.put(r.next_shape_time);
   e.put(r.shapes_written);
   e.put(r.resumed_at);
-  e.put(static_cast<std::uint64_t>(r.nodes.size()));
-  for (const auto& n : r.nodes) {
-    e.put(n.t);
-    e.put(n.z);
-    e.put(n.x);
-    e.put(n.y);
-    e.put(n.max_gap);
-  }
-  e.put(static_cast<std::uint64_t>(r.cables.size()));
-  for (const auto& c : r.cables) {
-    e.put(c.t);
-    e.put(c.t_start);
-    e.put(c.t_end);
-  }
+  e.put(r.max_gaps);
+  e.put(r.track_samples);
+  e.put(r.tracks_hash);
   e.put(static_cast<std::uint64_t>(r.files.size()));
   for (const auto& f : r.files) {
     e.put(f.path);
@@ -230,20 +219,9 @@ ResultsCheckpoint decode_results(Decoder& d) {
   r.next_shape_time = d.u64();
   r.shapes_written = d.i32();
   r.resumed_at = d.reals();
-  r.nodes.resize(d.count(40));
-  for (auto& n : r.nodes) {
-    n.t = d.reals();
-    n.z = d.reals();
-    n.x = d.reals();
-    n.y = d.reals();
-    n.max_gap = d.f64();
-  }
-  r.cables.resize(d.count(24));
-  for (auto& c : r.cables) {
-    c.t = d.reals();
-    c.t_start = d.reals();
-    c.t_end = d.reals();
-  }
+  r.max_gaps = d.reals();
+  r.track_samples = d.u64();
+  r.tracks_hash = d.u64();
   r.files.resize(d.count(16));
   for (auto& f : r.files) {
     f.path = d.str();

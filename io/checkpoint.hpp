@@ -16,7 +16,8 @@
 
 namespace cablenet {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: with the reused factorisation
+// 2: with the reused factorisation; 3: the summary's samples in checkpoint-tracks.bin
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct RunCheckpoint {

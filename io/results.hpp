@@ -21,13 +21,6 @@ namespace cablenet {
 /// What a ResultsWriter has accumulated up to a checkpoint (io/results_resume.cpp): the
 /// summary's inputs and the length of every file it appends to.
 struct ResultsCheckpoint {
-  struct NodeTrack {
-    std::vector<double> t, z, x, y;  ///< [s], [m]: every step, for the summary statistics
-    double max_gap = 0.0;            ///< [m]
-  };
-  struct CableTrack {
-    std::vector<double> t, t_start, t_end;  ///< [s], [N]
-  };
   struct File {
     std::string path;         ///< relative to the results folder
     std::uint64_t bytes = 0;  ///< its length at the checkpoint
@@ -40,8 +33,13 @@ struct ResultsCheckpoint {
   std::uint64_t next_shape_time = 0;
   int shapes_written = 0;
   std::vector<double> resumed_at;  ///< [s] checkpoint times earlier resumes started from
-  std::vector<NodeTrack> nodes;
-  std::vector<CableTrack> cables;
+  std::vector<double> max_gaps;    ///< [m] per node, the largest position gap so far
+  /// The per-step samples the summary statistics are computed from are not in the checkpoint
+  /// (they would make each checkpoint as long as the run so far) but appended, at each
+  /// checkpoint, to the results folder's checkpoint-tracks.bin: this many samples, whose
+  /// bytes hash (FNV-1a 64) to tracks_hash.
+  std::uint64_t track_samples = 0;
+  std::uint64_t tracks_hash = 0;
   std::vector<File> files;
 };
 
@@ -88,6 +86,14 @@ class ResultsWriter {
   };
   /// Hands every buffered row to its file and flushes the files (to the operating system).
   void flush_files();
+  /// Opens checkpoint-tracks.bin, empty or for appending (io/results_resume.cpp).
+  void open_tracks(bool append);
+  /// Appends the samples recorded since the last call to checkpoint-tracks.bin.
+  void save_tracks();
+  /// The checkpoint's share of checkpoint-tracks.bin, verified; InputError when it does not match.
+  std::string read_tracks(const ResultsCheckpoint& c) const;
+  /// Puts those samples back into the tracks and reopens the file for appending.
+  void load_tracks(const ResultsCheckpoint& c, const std::string& bytes);
   /// flush_files() when the buffers hold 64 KB or half a second of wall time passed.
   void flush_if_due();
   void write_histories(bool force);
@@ -102,6 +108,9 @@ class ResultsWriter {
   std::vector<NodeTrack> nodes_;
   std::vector<CableTrack> cables_;
   std::ofstream shapes_, solver_;
+  std::ofstream tracks_file_;      ///< checkpoint-tracks.bin (binary)
+  std::size_t tracks_saved_ = 0;   ///< samples already in it
+  std::uint64_t tracks_hash_ = 0;  ///< FNV-1a 64 of its bytes
   std::string shapes_pending_, solver_pending_, line_;
   std::size_t pending_bytes_ = 0;  ///< in all the buffers
   std::chrono::steady_clock::time_point last_flush_{};

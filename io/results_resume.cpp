@@ -2,17 +2,24 @@
 // (docs/outputs.md, "Checkpoints and --resume"). A resumed run cuts every file it appends
 // to back to its length at the checkpoint and restores the accumulators the summary is
 // computed from, so its files and summary are those of the uninterrupted run.
+#include <bit>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
+#include <iterator>
 
 #include "core/diagnostics.hpp"
 #include "io/results.hpp"
+#include "io/run_metadata.hpp"
 
 namespace cablenet {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr const char* kTracksFile = "checkpoint-tracks.bin";
+static_assert(std::endian::native == std::endian::little, "checkpoint-tracks.bin is little-endian doubles");
 
 /// The files a writer appends to, relative to its folder, in a fixed order.
 std::vector<std::string> appended_files(const Model& m) {
@@ -21,8 +28,12 @@ std::vector<std::string> appended_files(const Model& m) {
   for (const auto& c : m.cables) out.push_back("cables/" + safe_file_name(c->id()) + ".csv");
   out.push_back("shapes.csv");
   out.push_back("solver.csv");
+  out.push_back(kTracksFile);
   return out;
 }
+
+/// Doubles per sample in checkpoint-tracks.bin: t, x, y, z per node, t, T_start, T_end per cable.
+std::size_t sample_doubles(const Model& m) { return 4 * m.nodes.size() + 3 * m.cables.size(); }
 
 std::ofstream open_append(const fs::path& p) {
   std::ofstream f(p, std::ios::app);
@@ -33,8 +44,73 @@ std::ofstream open_append(const fs::path& p) {
 
 }  // namespace
 
+void ResultsWriter::open_tracks(bool append) {
+  const fs::path p = fs::path(dir_) / kTracksFile;
+  tracks_file_ = std::ofstream(p, std::ios::binary | (append ? std::ios::app : std::ios::trunc));
+  if (!tracks_file_) throw std::runtime_error("cannot write " + p.string());
+  if (!append) {
+    tracks_saved_ = 0;
+    tracks_hash_ = kFnv1a64Offset;
+  }
+}
+
+void ResultsWriter::save_tracks() {
+  const std::size_t samples =
+      nodes_.empty() ? (cables_.empty() ? 0 : cables_[0].t.size()) : nodes_[0].t.size();
+  std::string bytes;
+  bytes.reserve((samples - tracks_saved_) * sample_doubles(*topology_->model) * sizeof(double));
+  auto add = [&](double v) {
+    char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    bytes.append(b, sizeof v);
+  };
+  for (std::size_t k = tracks_saved_; k < samples; ++k) {
+    for (const NodeTrack& n : nodes_)
+      for (double v : {n.t[k], n.x[k], n.y[k], n.z[k]}) add(v);
+    for (const CableTrack& c : cables_)
+      for (double v : {c.t[k], c.t_start[k], c.t_end[k]}) add(v);
+  }
+  tracks_file_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  tracks_file_.flush();
+  if (!tracks_file_) throw std::runtime_error("cannot write " + (fs::path(dir_) / kTracksFile).string());
+  tracks_hash_ = fnv1a64(bytes, tracks_hash_);
+  tracks_saved_ = samples;
+}
+
+std::string ResultsWriter::read_tracks(const ResultsCheckpoint& c) const {
+  const fs::path p = fs::path(dir_) / kTracksFile;
+  const std::size_t length = c.track_samples * sample_doubles(*topology_->model) * sizeof(double);
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes(length, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(length));
+  if (!in || fnv1a64(bytes) != c.tracks_hash)
+    throw InputError(p.string() + ": does not hold the " + std::to_string(c.track_samples) +
+                     " samples the checkpoint recorded (damaged, or written by another run)");
+  return bytes;
+}
+
+void ResultsWriter::load_tracks(const ResultsCheckpoint& c, const std::string& bytes) {
+  const char* at = bytes.data();
+  auto next = [&]() {
+    double v;
+    std::memcpy(&v, at, sizeof v);
+    at += sizeof v;
+    return v;
+  };
+  for (std::uint64_t k = 0; k < c.track_samples; ++k) {
+    for (NodeTrack& n : nodes_)
+      for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->push_back(next());
+    for (CableTrack& t : cables_)
+      for (std::vector<double>* v : {&t.t, &t.t_start, &t.t_end}) v->push_back(next());
+  }
+  tracks_saved_ = c.track_samples;
+  tracks_hash_ = c.tracks_hash;
+  open_tracks(true);
+}
+
 ResultsCheckpoint ResultsWriter::checkpoint() {
   flush_files();  // the file sizes below must include every recorded row
+  save_tracks();
   ResultsCheckpoint c;
   c.steady = steady_;
   c.steady_state = steady_state_;
@@ -44,8 +120,9 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
   c.next_shape_time = next_shape_time_;
   c.shapes_written = shapes_written_;
   c.resumed_at = resumed_at_;
-  for (const NodeTrack& n : nodes_) c.nodes.push_back({n.t, n.z, n.x, n.y, n.max_gap});
-  for (const CableTrack& t : cables_) c.cables.push_back({t.t, t.t_start, t.t_end});
+  for (const NodeTrack& n : nodes_) c.max_gaps.push_back(n.max_gap);
+  c.track_samples = tracks_saved_;
+  c.tracks_hash = tracks_hash_;
   for (const std::string& f : appended_files(*topology_->model))
     c.files.push_back({f, static_cast<std::uint64_t>(fs::file_size(fs::path(dir_) / f))});
   checkpoint_time_ = sim_->time();
@@ -55,18 +132,13 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
 void ResultsWriter::resume(const ResultsCheckpoint& c) {
   const Model& m = *topology_->model;
   const std::vector<std::string> files = appended_files(m);
-  if (c.nodes.size() != m.nodes.size() || c.cables.size() != m.cables.size() ||
-      c.files.size() != files.size())
-    throw InputError("the checkpoint records " + std::to_string(c.nodes.size()) + " nodes and " +
-                     std::to_string(c.cables.size()) + " cables, the topology has " +
-                     std::to_string(m.nodes.size()) + " and " + std::to_string(m.cables.size()));
-  bool consistent = c.steady_state.size() == sim_->assembler().dofs().unknowns() &&
-                    c.steady_positions.size() == m.nodes.size();
-  for (const auto& n : c.nodes)
-    consistent =
-        consistent && n.z.size() == n.t.size() && n.x.size() == n.t.size() && n.y.size() == n.t.size();
-  for (const auto& t : c.cables)
-    consistent = consistent && t.t_start.size() == t.t.size() && t.t_end.size() == t.t.size();
+  if (c.max_gaps.size() != m.nodes.size() || c.files.size() != files.size())
+    throw InputError("the checkpoint records " + std::to_string(c.max_gaps.size()) + " nodes and " +
+                     std::to_string(c.files.size()) + " result files, the topology has " +
+                     std::to_string(m.nodes.size()) + " and " + std::to_string(files.size()));
+  const bool consistent = c.steady_state.size() == sim_->assembler().dofs().unknowns() &&
+                          c.steady_positions.size() == m.nodes.size() &&
+                          c.files.back().bytes == c.track_samples * sample_doubles(m) * sizeof(double);
   if (!consistent) throw InputError("the checkpoint's histories do not fit the topology");
   // Check every file before cutting any, so a refused resume changes nothing.
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -81,28 +153,23 @@ void ResultsWriter::resume(const ResultsCheckpoint& c) {
       throw InputError(p.string() + ": " + std::to_string(size) + " bytes, shorter than the " +
                        std::to_string(c.files[i].bytes) + " it had at the checkpoint");
   }
+  const std::string tracks = read_tracks(c);
   for (std::size_t i = 0; i < files.size(); ++i) fs::resize_file(fs::path(dir_) / files[i], c.files[i].bytes);
 
   nodes_.clear();
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     NodeTrack tr;
     tr.csv = std::make_unique<std::ofstream>(open_append(fs::path(dir_) / files[i]));
-    tr.t = c.nodes[i].t;
-    tr.z = c.nodes[i].z;
-    tr.x = c.nodes[i].x;
-    tr.y = c.nodes[i].y;
-    tr.max_gap = c.nodes[i].max_gap;
+    tr.max_gap = c.max_gaps[i];
     nodes_.push_back(std::move(tr));
   }
   cables_.clear();
   for (std::size_t i = 0; i < m.cables.size(); ++i) {
     CableTrack tr;
     tr.csv = std::make_unique<std::ofstream>(open_append(fs::path(dir_) / files[m.nodes.size() + i]));
-    tr.t = c.cables[i].t;
-    tr.t_start = c.cables[i].t_start;
-    tr.t_end = c.cables[i].t_end;
     cables_.push_back(std::move(tr));
   }
+  load_tracks(c, tracks);
   shapes_ = open_append(fs::path(dir_) / "shapes.csv");
   solver_ = open_append(fs::path(dir_) / "solver.csv");
 

@@ -7,12 +7,16 @@
 
 namespace cablenet {
 
-std::string fnv1a64_hex(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state) {
   for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
+    state ^= c;
+    state *= 1099511628211ull;
   }
+  return state;
+}
+
+std::string fnv1a64_hex(std::string_view bytes) {
+  const std::uint64_t h = fnv1a64(bytes);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

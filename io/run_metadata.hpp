@@ -1,6 +1,7 @@
 #pragma once
 // What a run records about itself: the input's hash, every setting used, and the
 // atomic file write used for whole-file outputs.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -12,6 +13,10 @@ namespace cablenet {
 
 /// 64-bit FNV-1a of the bytes, as 16 hex digits (identifies the input exactly).
 std::string fnv1a64_hex(std::string_view bytes);
+/// FNV-1a 64 of `bytes` continued from `state` (the hash of what came before them), so a
+/// file's hash can be kept up to date as it is appended to.
+inline constexpr std::uint64_t kFnv1a64Offset = 1469598103934665603ull;
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state = kFnv1a64Offset);
 /// Every setting of a run, as JSON (recorded in summary.json).
 Json settings_json(const RunSettings& s);
 /// Writes to FILE.tmp then renames over FILE, so readers see the old or the new file, never half.

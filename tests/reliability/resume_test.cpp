@@ -122,7 +122,8 @@ TEST_CASE("a run interrupted by SIGINT and resumed writes the bytes of an uninte
 
   const auto a = result_files(whole), b = result_files(cut);
   REQUIRE(a.size() == b.size());
-  CHECK(a.size() == 4 + 3 + 2);  // nodes/4, cables/3, shapes.csv, solver.csv
+  // nodes/4, cables/3, shapes.csv, solver.csv, checkpoint-tracks.bin (the summary's samples)
+  CHECK(a.size() == 4 + 3 + 3);
   for (const auto& [name, bytes] : a) {
     INFO(name);
     REQUIRE(b.count(name) == 1);
@@ -194,6 +195,19 @@ TEST_CASE("a missing, damaged or outdated checkpoint is refused with exit 2 and 
     CHECK(r.exit_code == 2);
     CHECK(r.output.find("shorter than") != std::string::npos);
     CHECK(fs::file_size(out / "nodes" / "vehicle.csv") == files.at("nodes/vehicle.csv").size());
+  }
+  SECTION("the summary's samples in checkpoint-tracks.bin are damaged") {
+    const fs::path tracks = out / "checkpoint-tracks.bin";
+    std::string bad = files.at("checkpoint-tracks.bin");
+    REQUIRE(bad.size() > 100);
+    bad[bad.size() / 3] ^= 0x01;
+    std::ofstream(tracks, std::ios::binary | std::ios::trunc) << bad;
+    const auto damaged = result_files(out);
+    const auto r = run_cablenet("run --resume " + out.string() + " --quiet");
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("checkpoint-tracks.bin: does not hold") != std::string::npos);
+    CHECK(result_files(out) == damaged);  // refused before any file was cut
   }
   SECTION("options that would change the run") {
     CHECK(run_cablenet("run --resume " + out.string() + " --dt 0.1").exit_code == 1);
