@@ -52,8 +52,26 @@ bool StaticPivotLu::build(int n, const int* col_ptr, const int* row_index, klu_s
       n, lp, li, [](int i, int j) { return i > j; }, false, lower_.start, lower_.rows);
   filter_columns(
       n, up, ui, [](int i, int j) { return i < j; }, true, upper_.start, upper_.rows);
+  // The solves carry the entry next to the diagonal (L(j+1, j), U(j-1, j)) in a register:
+  // it is on the dependency chain from one column to the next, which a store and a reload
+  // would lengthen. So L(j+1, j) goes first in its column (the elimination does not mind the
+  // order of L's rows) and U(j-1, j) is last in its ascending column anyway.
+  next_first_.assign(n, 0);
+  previous_last_.assign(n, 0);
+  for (int j = 0; j < n; ++j) {
+    const auto begin = lower_.rows.begin() + lower_.start[j], end = lower_.rows.begin() + lower_.start[j + 1];
+    const auto next = std::find(begin, end, j + 1);
+    if (next != end) {
+      std::iter_swap(begin, next);
+      next_first_[j] = 1;
+    }
+    previous_last_[j] =
+        upper_.start[j + 1] > upper_.start[j] && upper_.rows[upper_.start[j + 1] - 1] == j - 1;
+  }
   lower_.values.assign(lower_.rows.size(), 0.0);
   upper_.values.assign(upper_.rows.size(), 0.0);
+  next_below_.assign(n, 0.0);
+  previous_above_.assign(n, 0.0);
 
   // Where each entry of A goes: its permuted column's dense work vector (rows within the
   // diagonal block) or the off-diagonal block part.
@@ -76,6 +94,7 @@ bool StaticPivotLu::build(int n, const int* col_ptr, const int* row_index, klu_s
   offdiag_.values.assign(offdiag_.rows.size(), 0.0);
   inverse_diagonal_.assign(n, 0.0);
   work_.assign(n, 0.0);
+  solve_work_.assign(n, 0.0);
   ready_ = true;
   return true;
 }
@@ -116,13 +135,15 @@ bool StaticPivotLu::refactor(const double* values) {
         lx[t] = w[li[t]] * inverse;
         w[li[t]] = 0.0;
       }
+      next_below_[j] = next_first_[j] ? lx[lower_.start[j]] : 0.0;
+      previous_above_[j] = previous_last_[j] ? ux[upper_.start[j + 1] - 1] : 0.0;
     }
   }
   return ok;
 }
 
 void StaticPivotLu::solve(double* rhs) {
-  double* y = work_.data();
+  double* y = solve_work_.data();
   for (int k = 0; k < n_; ++k) y[k] = rhs[row_perm_[k]];
   const int* li = lower_.rows.data();
   const double* lx = lower_.values.data();
@@ -133,24 +154,26 @@ void StaticPivotLu::solve(double* rhs) {
   // Block back substitution: the last block first, then its coupling to earlier blocks.
   for (std::size_t b = block_start_.size() - 1; b-- > 0;) {
     const int first = block_start_[b], end = block_start_[b + 1];
+    double carry = 0.0;  // L(j, j-1) y_j-1, not yet taken from y_j
     for (int j = first; j < end; ++j) {
-      const double yj = y[j];
-      for (int t = lower_.start[j]; t < lower_.start[j + 1]; ++t) y[li[t]] -= lx[t] * yj;
-    }
-    for (int j = end - 1; j >= first; --j) {
-      const double yj = y[j] * inverse_diagonal_[j];
+      const double yj = y[j] - carry;
       y[j] = yj;
-      for (int q = upper_.start[j]; q < upper_.start[j + 1]; ++q) y[ui[q]] -= ux[q] * yj;
+      for (int t = lower_.start[j] + next_first_[j]; t < lower_.start[j + 1]; ++t) y[li[t]] -= lx[t] * yj;
+      carry = next_below_[j] * yj;
+    }
+    carry = 0.0;  // U(j, j+1) x_j+1, not yet taken from y_j
+    for (int j = end - 1; j >= first; --j) {
+      const double xj = (y[j] - carry) * inverse_diagonal_[j];
+      y[j] = xj;
+      for (int q = upper_.start[j]; q < upper_.start[j + 1] - previous_last_[j]; ++q) y[ui[q]] -= ux[q] * xj;
+      carry = previous_above_[j] * xj;
     }
     for (int j = first; j < end; ++j) {
       const double yj = y[j];
       for (int t = offdiag_.start[j]; t < offdiag_.start[j + 1]; ++t) y[fi[t]] -= fx[t] * yj;
     }
   }
-  for (int k = 0; k < n_; ++k) {
-    rhs[col_perm_[k]] = y[k];
-    y[k] = 0.0;
-  }
+  for (int k = 0; k < n_; ++k) rhs[col_perm_[k]] = y[k];
 }
 
 double StaticPivotLu::reciprocal_pivot_growth(const double* values) const {

@@ -57,7 +57,12 @@ class StaticPivotLu {
   Columns offdiag_;  ///< entries of P A Q above the diagonal blocks, in scatter order
   /// 1 / U's diagonal: the solve multiplies, a division would lengthen its dependency chain.
   std::vector<double> inverse_diagonal_;
-  std::vector<double> work_;  ///< dense column, all zero between uses
+  /// Per column: 1 when L(j+1, j) is stored (first in its column) / U(j-1, j) is (last), and
+  /// their values (0 when not stored), which the solves keep in a register.
+  std::vector<int> next_first_, previous_last_;
+  std::vector<double> next_below_, previous_above_;
+  std::vector<double> work_;        ///< the refactorisation's dense column, all zero between uses
+  std::vector<double> solve_work_;  ///< the solves' permuted right-hand side
 };
 
 }  // namespace cablenet
