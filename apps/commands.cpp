@@ -38,10 +38,11 @@ const char* kRunHelp =
     "  --alpha A       off-centring weight of the new time level, 0.5..1 (default 0.5)\n"
     "  --quiet         no progress and no report on the terminal\n"
     "  --resume DIR    continue the interrupted run whose results are in DIR from its last\n"
-    "                  checkpoint (DIR/checkpoint.bin, written every output.checkpoint_interval\n"
-    "                  seconds of simulated time, 60 by default): same topology file (refused\n"
-    "                  if it changed) and settings; the files are cut back to the checkpoint and\n"
-    "                  continued, giving the histories of an uninterrupted run\n"
+    "                  checkpoint (DIR/checkpoint.bin, written at t = 0, on a signal and every\n"
+    "                  output.checkpoint_interval seconds of simulated time, 60 by default, once\n"
+    "                  output.checkpoint_wall_interval s of wall time passed, 10 by default): same\n"
+    "                  topology file (refused if it changed) and settings; the files are cut back\n"
+    "                  to the checkpoint and continued, giving the histories of an uninterrupted run\n"
     "\n"
     "Exit codes: 0 done, 1 usage, 2 bad input (also: a missing, damaged or mismatched checkpoint),\n"
     "3 solver failure, 128+N interrupted by signal N (the results up to the last step are kept,\n"
@@ -69,8 +70,10 @@ std::string join(const char* subcommand, const std::vector<std::string>& args) {
 using Clock = std::chrono::steady_clock;
 
 /// The time loop of a fresh and of a resumed run: steps to the duration, records every
-/// step, writes DIR/checkpoint.bin every output.checkpoint_interval seconds of simulated
-/// time and once more on SIGINT/SIGTERM (at the last finished step), and then stops cleanly.
+/// step, writes DIR/checkpoint.bin at t = 0, every output.checkpoint_interval seconds of
+/// simulated time once output.checkpoint_wall_interval seconds of wall time have passed since
+/// the last one, and once more on SIGINT/SIGTERM (at the last finished step), and then stops
+/// cleanly.
 /// A checkpoint holds everything the next step depends on, so resuming from any of them
 /// repeats the uninterrupted run bit for bit.
 class TimeLoop {
@@ -147,6 +150,11 @@ class TimeLoop {
     const double eps = 1e-9 * std::max(1.0, std::abs(t));
     if (!checkpoints_on() || t < next_checkpoint_ - eps) return;
     while (next_checkpoint_ <= t + eps) next_checkpoint_ += interval;
+    // Scheduled checkpoints closer in wall time than checkpoint_wall_interval are skipped:
+    // they would protect almost no computing time. Any checkpoint resumes exactly, so which
+    // ones are written changes no result.
+    const double since = std::chrono::duration<double>(Clock::now() - last_checkpoint_wall_).count();
+    if (checkpoint_time_ >= 0.0 && since < topo_.settings.output.checkpoint_wall_interval) return;
     checkpoint_now(outer_step);
   }
 
@@ -170,6 +178,7 @@ class TimeLoop {
     c.results = writer_.checkpoint();
     write_checkpoint(std::filesystem::path(writer_.directory()) / kCheckpointFile, c);
     checkpoint_time_ = t;
+    last_checkpoint_wall_ = Clock::now();
   }
 
   Topology& topo_;
@@ -180,7 +189,8 @@ class TimeLoop {
   double earlier_wall_;
   Clock::time_point wall0_;
   double next_checkpoint_ = 0.0;
-  double checkpoint_time_ = -1.0;  ///< [s] of the checkpoint on disk; < 0: none yet
+  double checkpoint_time_ = -1.0;                          ///< [s] of the checkpoint on disk; < 0: none yet
+  Clock::time_point last_checkpoint_wall_ = Clock::now();  ///< when it was written (or this process began)
 };
 
 /// `cablenet run --resume DIR`: everything is checked before any file is touched.

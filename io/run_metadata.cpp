@@ -41,7 +41,8 @@ Json settings_json(const RunSettings& s) {
                 {"shape_interval [s]", s.output.shape_interval},
                 {"shape_times [s]", s.output.shape_times},
                 {"history_every", s.output.history_every},
-                {"checkpoint_interval [s]", s.output.checkpoint_interval}}}};
+                {"checkpoint_interval [s]", s.output.checkpoint_interval},
+                {"checkpoint_wall_interval [s]", s.output.checkpoint_wall_interval}}}};
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {

@@ -46,6 +46,7 @@ std::string two_part_tow_file(const TempDir& dir, double checkpoint_interval) {
   nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
   j["output"]["shape_interval"] = 5.0;
   j["output"]["checkpoint_interval"] = checkpoint_interval;
+  j["output"]["checkpoint_wall_interval"] = 0.0;  // every scheduled checkpoint, however fast the run
   return dir.file("tow.json", j.dump(2));
 }
 
@@ -272,4 +273,25 @@ TEST_CASE("a restored simulation repeats the original bit for bit, element state
   other["cables"][0]["segments"] = 31;
   cablenet::testing::Run c(other);
   CHECK_THROWS_WITH(c.sim->restore_checkpoint(back.sim), Catch::Contains("unknowns"));
+}
+
+TEST_CASE("scheduled checkpoints wait for checkpoint_wall_interval of wall time; t = 0 always",
+          "[reliability]") {
+  TempDir dir;
+  nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
+  j["output"]["checkpoint_interval"] = 3.0;
+  auto last_checkpoint = [&](double wall_interval, const std::string& name) {
+    j["output"]["checkpoint_wall_interval"] = wall_interval;
+    const std::string topo = dir.file(name + ".json", j.dump(2));
+    const fs::path out = dir.path / name;
+    const auto r = run_cablenet("run " + topo + " --out " + out.string() + " --duration 30 --quiet");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
+    return s["checkpoint"]["time [s]"].get<double>();
+  };
+  // Every scheduled checkpoint: the last is at 30 s. With an hour's floor, 30 s of this run
+  // (a few hundredths of a second of wall time) keep only the one at t = 0.
+  CHECK(last_checkpoint(0.0, "every") == Approx(30.0));
+  CHECK(last_checkpoint(3600.0, "floor") == 0.0);
 }

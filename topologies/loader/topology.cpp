@@ -100,7 +100,8 @@ RunSettings read_settings(Params& root, const std::string& name) {
   s.solver.newton.max_iterations =
       static_cast<int>(newton.integer("max_iterations", s.solver.newton.max_iterations, 1, 1000));
   s.solver.newton.reuse_jacobian =
-      newton.choice("jacobian", {"reuse", "exact"}, s.solver.newton.reuse_jacobian ? "reuse" : "exact") == "reuse";
+      newton.choice("jacobian", {"reuse", "exact"}, s.solver.newton.reuse_jacobian ? "reuse" : "exact") ==
+      "reuse";
   newton.finish();
   Params steady = sim.object("steady");
   s.solver.steady.method = steady.choice("method", {"pseudo_transient", "newton"}, s.solver.steady.method);
@@ -118,6 +119,8 @@ RunSettings read_settings(Params& root, const std::string& name) {
   if (out.has("shape_times")) s.output.shape_times = out.numbers("shape_times");
   s.output.history_every = static_cast<int>(out.integer("history_every", s.output.history_every, 1, 1000000));
   s.output.checkpoint_interval = out.non_negative("checkpoint_interval", s.output.checkpoint_interval);
+  s.output.checkpoint_wall_interval =
+      out.non_negative("checkpoint_wall_interval", s.output.checkpoint_wall_interval);
   out.finish();
   return s;
 }
@@ -146,8 +149,8 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
     // Through Diagnostics, which escapes control characters: a key "\u0000" on the pointer
     // cut the message short (tests/reliability/fuzz_regressions/nul_key_number_overflow).
     Diagnostics d(label);
-    d.add(where.pointer, "the number " + where.token + " does not fit in a double (" + line_and_column(text, at) +
-                             "); expected a finite number");
+    d.add(where.pointer, "the number " + where.token + " does not fit in a double (" +
+                             line_and_column(text, at) + "); expected a finite number");
     throw InputError(d);
   }
   Diagnostics diag(label);

@@ -20,6 +20,9 @@ struct OutputSettings {
   int history_every = 1;            ///< write every n-th step to the CSV histories
   /// [s] of simulated time between checkpoints (DIR/checkpoint.bin, `run --resume`); 0: none
   double checkpoint_interval = 60.0;
+  /// [s] of wall time that must pass after a checkpoint before the next scheduled one is
+  /// written (checkpoints guard against losing computing time; a fast run needs few); 0: all
+  double checkpoint_wall_interval = 10.0;
 };
 
 struct RunSettings {
