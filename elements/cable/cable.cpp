@@ -94,9 +94,10 @@ struct NodeContribution {
   V3<S> nd;      ///< Nbar (Y_new - Y_old), Nbar = w_new N(Y_new) + w_old N(Y_old)
 };
 
-/// The old-level values a node contributes (doubles; no derivatives).
+/// The old-level values a node contributes (doubles; no derivatives), by reference to the
+/// per-step cache (Cable::OldCache) instead of a copy: the evaluation loop passes them on.
 struct OldNode {
-  NodeTerms<double> terms;
+  const NodeTerms<double>* terms = nullptr;
   const double* y = nullptr;
 };
 
@@ -113,11 +114,11 @@ struct Cable::OldCache {
 
 namespace {
 
+/// Fills `out` (every field: the slot is reused from node to node).
 template <class S>
-NodeContribution<S> node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y,
-                                      const OldNode& old) {
+void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, const OldNode& old,
+                       NodeContribution<S>& out) {
   const NodeTerms<S> t = node_terms(c, y);
-  NodeContribution<S> out;
   out.tension = y[kTension];
   out.theta = y[kTheta];
   out.phi = y[kPhi];
@@ -132,12 +133,14 @@ NodeContribution<S> node_contribution(const Coefficients& c, const TimeLevels& t
     out.nd = {tl.w_new * n_new[0], tl.w_new * n_new[1], tl.w_new * n_new[2]};
     if (tl.w_old != 0.0) {
       S n_old[3];
-      n_apply(c, old.y, old.terms.f, d, n_old);
+      n_apply(c, old.y, old.terms->f, d, n_old);
       out.nd = out.nd + V3<S>{tl.w_old * n_old[0], tl.w_old * n_old[1], tl.w_old * n_old[2]};
     }
-    out.dg = t.g - old.terms.g;
+    out.dg = t.g - old.terms->g;
+  } else {
+    out.nd = {S(0.0), S(0.0), S(0.0)};
+    out.dg = out.nd;
   }
-  return out;
 }
 
 /// Steady-state part of one time level of the momentum rows: Mbar dY - dS Qbar
@@ -155,9 +158,9 @@ NodeContribution<double> old_contribution(const OldNode& o) {
   out.tension = o.y[kTension];
   out.theta = o.y[kTheta];
   out.phi = o.y[kPhi];
-  out.tension_nz = o.y[kTension] * o.terms.f.n.z;
-  out.q = {o.terms.q[0], o.terms.q[1], o.terms.q[2]};
-  out.v = o.terms.v;
+  out.tension_nz = o.y[kTension] * o.terms->f.n.z;
+  out.q = {o.terms->q[0], o.terms->q[1], o.terms->q[2]};
+  out.v = o.terms->v;
   return out;
 }
 
@@ -325,39 +328,41 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
         cache.terms = node_terms(c, o.y);
         cache.valid = true;
       }
-      o.terms = cache.terms;
+      o.terms = &cache.terms;
     }
     return o;
   };
-  OldNode old_a = old_node(0);
+  // Two slots, used alternately for the segment's first and second node, so that a node's
+  // contribution is not copied when the window moves on.
+  OldNode old[2] = {old_node(0), {}};
   if (!sink.wants_jacobian()) {
-    NodeContribution<double> a = node_contribution(c, tl, ctx.state.cur(nodes_[0]), old_a);
+    NodeContribution<double> node[2];
+    node_contribution(c, tl, ctx.state.cur(nodes_[0]), old[0], node[0]);
     for (int j = 0; j < segments(); ++j) {
-      const OldNode old_b = old_node(j + 1);
-      const NodeContribution<double> b = node_contribution(c, tl, ctx.state.cur(nodes_[j + 1]), old_b);
+      const int a = j & 1, b = a ^ 1;
+      old[b] = old_node(j + 1);
+      node_contribution(c, tl, ctx.state.cur(nodes_[j + 1]), old[b], node[b]);
       double r[kCableUnknowns];
-      segment_residual(tl, segment_lengths_[j], a, b, old_a, old_b, r);
+      segment_residual(tl, segment_lengths_[j], node[a], node[b], old[a], old[b], r);
       add_rows(ctx, sink, segment_eqs_[j], r);
-      a = b;
-      old_a = old_b;
     }
     return;
   }
-  auto contribution = [&](int k, const OldNode& o) {
+  auto contribution = [&](int k, const OldNode& o, NodeContribution<NodeDual>& out) {
     const double* v = ctx.state.cur(nodes_[k]);
     NodeDual y[kCableUnknowns];
     for (int i = 0; i < kCableUnknowns; ++i) y[i] = NodeDual::variable(v[i], i);
-    return node_contribution(c, tl, y, o);
+    node_contribution(c, tl, y, o, out);
   };
-  NodeContribution<NodeDual> a = contribution(0, old_a);
+  NodeContribution<NodeDual> node[2];
+  contribution(0, old[0], node[0]);
   for (int j = 0; j < segments(); ++j) {
-    const OldNode old_b = old_node(j + 1);
-    const NodeContribution<NodeDual> b = contribution(j + 1, old_b);
+    const int a = j & 1, b = a ^ 1;
+    old[b] = old_node(j + 1);
+    contribution(j + 1, old[b], node[b]);
     SegmentDual r[kCableUnknowns];
-    segment_residual_dual(tl, segment_lengths_[j], a, b, old_a, old_b, r);
+    segment_residual_dual(tl, segment_lengths_[j], node[a], node[b], old[a], old[b], r);
     add_dual_rows<2 * kCableUnknowns>(ctx, sink, segment_eqs_[j], {nodes_[j], nodes_[j + 1]}, r);
-    a = b;
-    old_a = old_b;
   }
 }
 
