@@ -375,6 +375,7 @@ Json run_case(const CaseSpec& spec) {
     rs.output.directory = (folder.path / "results").string();
 
     Simulation sim(*topo.model, rs.solver);
+    sim.time_newton_phases(true);
     SteadyReport steady;
     steady_sw.time([&] { steady = sim.solve_steady(); });
     std::unique_ptr<ResultsWriter> writer;

@@ -215,12 +215,24 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   solver_ = open_csv(fs::path(dir_) / "solver.csv");
   solver_ << "t [s],dt [s],newton_iterations,scaled_residual\n";
   open_tracks(false);
+  reserve_tracks();
   steady_positions_.clear();
   for (const auto& n : m.nodes) steady_positions_.push_back(n->position());
   write_histories(true);
   write_shapes(sim_->time());
   next_shape_ = sim_->time() + topology_->settings.output.shape_interval;
   flush_files();
+}
+
+void ResultsWriter::reserve_tracks() {
+  // One sample per step and the one at t = 0: reserved once, so that the tracks neither
+  // copy themselves as they grow nor hold twice the memory they need.
+  const RunSettings& s = topology_->settings;
+  const auto samples = static_cast<std::size_t>(std::ceil(s.duration / s.dt - 1e-9)) + 1;
+  for (NodeTrack& n : nodes_)
+    for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->reserve(samples);
+  for (CableTrack& c : cables_)
+    for (std::vector<double>* v : {&c.t, &c.t_start, &c.t_end}) v->reserve(samples);
 }
 
 bool ResultsWriter::shape_due(double t) const {

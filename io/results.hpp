@@ -97,6 +97,7 @@ class ResultsWriter {
   /// flush_files() when the buffers hold 64 KB or half a second of wall time passed.
   void flush_if_due();
   void write_histories(bool force);
+  void reserve_tracks();
   void write_shapes(double t);
   std::vector<Eigen::Vector3d> reconstructed_positions() const;
   bool shape_due(double t) const;

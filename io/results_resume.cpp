@@ -169,6 +169,7 @@ void ResultsWriter::resume(const ResultsCheckpoint& c) {
     tr.csv = std::make_unique<std::ofstream>(open_append(fs::path(dir_) / files[m.nodes.size() + i]));
     cables_.push_back(std::move(tr));
   }
+  reserve_tracks();
   load_tracks(c, tracks);
   shapes_ = open_append(fs::path(dir_) / "shapes.csv");
   solver_ = open_append(fs::path(dir_) / "solver.csv");

@@ -6,12 +6,13 @@
 
 namespace cablenet {
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+// Reading the clock costs about as much as a small Jacobian row: only when asked for.
+NewtonSolver::Clock::time_point NewtonSolver::stamp() const {
+  return timed_ ? Clock::now() : Clock::time_point{};
 }
-}  // namespace
+void NewtonSolver::add_since(double& total, Clock::time_point t0) const {
+  if (timed_) total += std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 NewtonSolver::NewtonSolver(Assembler& assembler, NewtonSettings settings)
     : assembler_(&assembler), settings_(settings) {
@@ -51,9 +52,9 @@ double NewtonSolver::scaled_residual(const TimeLevels& time, const Eigen::Vector
 
 void NewtonSolver::assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                             bool jacobian) {
-  const auto t0 = Clock::now();
+  const auto t0 = stamp();
   assembler_->assemble(time, x, x_old, jacobian);
-  timers_.assemble += seconds_since(t0);
+  add_since(timers_.assemble, t0);
 }
 
 bool NewtonSolver::restore(const Memory& m) {
@@ -119,11 +120,11 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     const bool fresh = !factor_valid_;
     if (fresh) {
       if (!values_fresh) assemble(time, x, x_old, true);
-      const auto t0 = Clock::now();
+      const auto t0 = stamp();
       // Modified Newton checks the pivots only when the step they give contracts poorly
       // (below); exact Newton overwrites the values before it could, so it checks here.
       factor_valid_ = klu_.factor(assembler_->values().data(), !settings_.reuse_jacobian);
-      timers_.factor += seconds_since(t0);
+      add_since(timers_.factor, t0);
       factor_time_ = time;
       ++out.jacobians;
       if (!factor_valid_) {
@@ -132,9 +133,9 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
       }
     }
     dx_ = -assembler_->residual();
-    const auto t0 = Clock::now();
+    const auto t0 = stamp();
     const bool solved = klu_.solve(dx_.data());
-    timers_.solve += seconds_since(t0);
+    add_since(timers_.solve, t0);
     if (!solved || !dx_.allFinite()) {
       factor_valid_ = false;
       out.failure = "the linear solve failed";

@@ -6,6 +6,7 @@
 // the moment convergence slows, the step size changes, or a step fails. Exact Newton
 // (a fresh Jacobian every iteration) is the option "jacobian": "exact".
 #include <Eigen/Core>
+#include <chrono>
 #include <string>
 
 #include "solver/assembler.hpp"
@@ -61,9 +62,14 @@ class NewtonSolver {
   const NewtonSettings& settings() const { return settings_; }
   NewtonSettings& settings() { return settings_; }
   const KluSolver& klu() const { return klu_; }
+  /// Accumulate timers() (off by default: the benchmark turns it on).
+  void time_phases(bool on) { timed_ = on; }
   const NewtonTimers& timers() const { return timers_; }
 
  private:
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point stamp() const;
+  void add_since(double& total, Clock::time_point t0) const;
   double residual_norm(int* row) const;
   void assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                 bool jacobian);
@@ -76,6 +82,7 @@ class NewtonSolver {
   NewtonSettings settings_;
   KluSolver klu_;
   NewtonTimers timers_;
+  bool timed_ = false;
   Eigen::VectorXd dx_, x_trial_, inv_eq_scale_, inv_unknown_scale_;
   bool factor_valid_ = false;  ///< klu_ holds a factorisation usable for the current solve
   TimeLevels factor_time_{};   ///< the time levels the factorised Jacobian was evaluated for

@@ -70,6 +70,7 @@ class Simulation {
   int klu_full_factorisations() const { return newton_.klu().full_factorisations() + klu_offset_[0]; }
   int klu_refactorisations() const { return newton_.klu().refactorisations() + klu_offset_[1]; }
   const NewtonTimers& newton_timers() const { return newton_.timers(); }
+  void time_newton_phases(bool on) { newton_.time_phases(on); }
   int last_iterations() const { return last_iterations_; }
   double last_residual() const { return last_residual_; }
   /// "cable 'primary' segment 12, normal momentum": the equation at a global row.
