@@ -28,6 +28,28 @@ endif()
 
 set(CABLENET_WARNINGS -Wall -Wextra)
 
+# AVX2 code (x86-64-v3) when the building machine runs it: the Dual<W> derivative arithmetic
+# and Eigen's kernels vectorise 4 wide instead of 2, 9% off the paper case (docs/performance.md).
+# Floating-point contraction stays off (ISO C++ mode), so results agree with the portable
+# build to rounding. -DCABLENET_PORTABLE=ON builds for any x86-64 (binaries for other machines).
+option(CABLENET_PORTABLE "Build for any x86-64 CPU instead of x86-64-v3 (AVX2, FMA, BMI2)" OFF)
+set(CABLENET_ARCH "default")
+if(NOT CABLENET_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+  check_cxx_source_runs("int main() {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") &&
+           __builtin_cpu_supports(\"bmi2\") ? 0 : 1;
+  }" CABLENET_CPU_RUNS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(CABLENET_CPU_RUNS_X86_64_V3)
+    add_compile_options(-march=x86-64-v3)
+    set(CABLENET_ARCH "x86-64-v3")
+  endif()
+endif()
+message(STATUS "cablenet: instruction set ${CABLENET_ARCH}")
+
 # Sanitizer and fuzzing builds (docs/reliability.md). Both instrument every target, so the
 # library, the CLI and the tests are checked alike; both keep assert() on (-UNDEBUG), since a
 # failed assertion is a bug the sanitizers should stop at too.
@@ -67,7 +89,8 @@ file(GLOB_RECURSE CABLENET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app
 add_executable(cablenet ${CABLENET_APP_SOURCES})
 target_link_libraries(cablenet PRIVATE cablenet_lib)
 target_compile_options(cablenet PRIVATE ${CABLENET_WARNINGS})
-target_compile_definitions(cablenet PRIVATE CABLENET_BUILD_TYPE="${CMAKE_BUILD_TYPE}")  # cablenet bench
+target_compile_definitions(cablenet PRIVATE CABLENET_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                                            CABLENET_ARCH="${CABLENET_ARCH}")  # cablenet bench
 
 # Google Benchmark micro-benchmarks, only when find_package(benchmark) succeeds.
 add_subdirectory(bench)

@@ -187,6 +187,9 @@ std::string build_type() {
 #else
   s += " (NOT optimised: figures are meaningless, use a Release build)";
 #endif
+#ifdef CABLENET_ARCH
+  s += std::string(", instruction set ") + CABLENET_ARCH;
+#endif
   return s;
 }
 
