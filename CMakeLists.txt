@@ -30,8 +30,9 @@ set(CABLENET_WARNINGS -Wall -Wextra)
 
 # AVX2 code (x86-64-v3) when the building machine runs it: the Dual<W> derivative arithmetic
 # and Eigen's kernels vectorise 4 wide instead of 2, 9% off the paper case (docs/performance.md).
-# Floating-point contraction stays off (ISO C++ mode), so results agree with the portable
-# build to rounding. -DCABLENET_PORTABLE=ON builds for any x86-64 (binaries for other machines).
+# g++ then also fuses multiply-adds (its default -ffp-contract=fast), so histories differ from
+# a portable build's at rounding level (1e-8 relative, within the Newton tolerance); each build
+# is deterministic. -DCABLENET_PORTABLE=ON builds for any x86-64 (binaries for other machines).
 option(CABLENET_PORTABLE "Build for any x86-64 CPU instead of x86-64-v3 (AVX2, FMA, BMI2)" OFF)
 set(CABLENET_ARCH "default")
 if(NOT CABLENET_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/autodiff.hpp"
 
@@ -115,6 +116,8 @@ void Vehicle6Dof::declare(BlockRegistry& blocks) {
                                 "roll [rad]", "pitch [rad]", "yaw [rad]"},
                                std::vector<double>(kVehicleUnknowns, 1.0));
   coupling_.clear();
+  old_body_ = OldForces{};
+  old_tow_.assign(ports().size(), OldForces{});
   std::vector<UnknownBlock> dyn_reads{state_};
   for (std::size_t i = 0; i < ports().size(); ++i) {
     const CablePort& port = ports()[i];
@@ -142,13 +145,30 @@ void Vehicle6Dof::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   evaluate_kinematics(ctx, sink);
 }
 
+template <class Compute>
+const double* Vehicle6Dof::old_level(OldForces& cache, const double* x, const double* y, double t,
+                                     Compute&& compute) {
+  std::array<double, int(kVehicleUnknowns) + int(kCableUnknowns) + 1> key{};
+  std::copy(x, x + kVehicleUnknowns, key.begin());
+  if (y) std::copy(y, y + kCableUnknowns, key.begin() + kVehicleUnknowns);
+  key.back() = t;
+  if (!cache.valid || std::memcmp(key.data(), cache.key.data(), sizeof key) != 0) {
+    compute(cache.f);
+    cache.key = key;
+    cache.valid = true;
+  }
+  return cache.f;
+}
+
 void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) const {
   // M_tot (nu_new - nu_old) inv_dt - [w_new Phi(new) + w_old Phi(old)] = 0 (model.md 3.3,
   // 5.1); this call holds everything but the tow wrench, added per port below.
   const TimeLevels& tl = ctx.time;
   const double* old = ctx.state.old(state_);
-  double phi_old[6] = {0, 0, 0, 0, 0, 0};
-  if (tl.w_old != 0.0) body_forces(old, tl.t_old, phi_old);
+  static const double kZero[6] = {0, 0, 0, 0, 0, 0};
+  const double* phi_old = tl.w_old != 0.0 ? old_level(old_body_, old, nullptr, tl.t_old,
+                                                      [&](double* f) { body_forces(old, tl.t_old, f); })
+                                          : kZero;
   add_autodiff<kVehicleUnknowns>(ctx, sink, dynamics_, {state_}, [&](const auto* x, auto* r) {
     using S = std::decay_t<decltype(x[0])>;
     S phi[6];
@@ -175,8 +195,12 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
   constexpr int kWidth = int(kVehicleUnknowns) + int(kCableUnknowns);
 
   // Tow force and moment, time-averaged like the rest of Phi (model.md 4.4, 3.3).
-  double tow_old[6] = {0, 0, 0, 0, 0, 0};
-  if (tl.w_old != 0.0) tow_wrench(i, ctx.state.old(state_), ctx.state.old(port.node), tow_old);
+  static const double kZero[6] = {0, 0, 0, 0, 0, 0};
+  const double* x_old = ctx.state.old(state_);
+  const double* y_old = ctx.state.old(port.node);
+  const double* tow_old = tl.w_old != 0.0 ? old_level(old_tow_[i], x_old, y_old, 0.0,
+                                                      [&](double* f) { tow_wrench(i, x_old, y_old, f); })
+                                          : kZero;
   add_autodiff<kWidth>(ctx, sink, dynamics_, {state_, port.node}, [&](const auto* x, auto* r) {
     using S = std::decay_t<decltype(x[0])>;
     S f[6];

@@ -124,7 +124,10 @@ class Vehicle6Dof final : public NodeElement {
   void extra_values(const StateView& state, std::vector<double>& out) const override;
 
   /// Replaces the control-surface model (default: the constant `control_forces`).
-  void set_control(std::unique_ptr<ControlSurfaces> control) { control_ = std::move(control); }
+  void set_control(std::unique_ptr<ControlSurfaces> control) {
+    control_ = std::move(control);
+    old_body_.valid = false;
+  }
 
   const VehicleParams& params() const { return params_; }
   UnknownBlock state_block() const { return state_; }
@@ -158,7 +161,22 @@ class Vehicle6Dof final : public NodeElement {
   void evaluate_port(const EvalContext& ctx, ResidualSink& sink, int i) const;
   void evaluate_kinematics(const EvalContext& ctx, ResidualSink& sink) const;
 
+  /// An old-level force (6 values) with the unknowns and time it was computed from,
+  /// compared bit for bit: the old level is the same for every iteration of a step, so the
+  /// quadrature and trigonometry behind it run once per step (as the cable's OldCache).
+  struct OldForces {
+    std::array<double, int(kVehicleUnknowns) + int(kCableUnknowns) + 1> key{};
+    double f[6] = {0, 0, 0, 0, 0, 0};
+    bool valid = false;
+  };
+  /// cache.f, recomputed by compute(cache.f) when (x, y, t) differ from its key (y may be null).
+  template <class Compute>
+  static const double* old_level(OldForces& cache, const double* x, const double* y, double t,
+                                 Compute&& compute);
+
   VehicleParams params_;
+  mutable OldForces old_body_;
+  mutable std::vector<OldForces> old_tow_;  ///< per port
   Eigen::Matrix<double, 6, 6> mass_;
   std::vector<double> quad_x_, quad_w_;      ///< nodes [m] and weights [m] on [-L/2, L/2]
   double crossflow_coef_ = 0.0;              ///< 1/2 rho CDv Dv [kg/m^3 * m]
