@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/fast_trig.hpp"
+
 namespace cablenet {
 
 namespace {
@@ -51,10 +53,13 @@ Eigen::Vector3d WavePathMotion::velocity(double t) const {
   const double a = ramp(t) * p_.wave_amplitude;
   const double da = ramp_rate(t) * p_.wave_amplitude;
   const double we = p_.encounter_frequency;
-  const double cs = std::cos(we * t + p_.surge_phase), ss = std::sin(we * t + p_.surge_phase);
-  const double ch = std::cos(we * t + p_.heave_phase), sh = std::sin(we * t + p_.heave_phase);
+  // One sin/cos pair per angle (the ship is evaluated at every Newton iteration).
+  double cs, ss, ch, sh, sy, cy;
+  sincos_fast(we * t + p_.surge_phase, ss, cs);
+  sincos_fast(we * t + p_.heave_phase, sh, ch);
   const double wy = 2.0 * kPi / p_.sway_period;
-  return {-p_.speed + p_.surge_ratio * (da * cs - a * we * ss), -p_.sway_amplitude * wy * std::sin(wy * t),
+  sincos_fast(wy * t, sy, cy);
+  return {-p_.speed + p_.surge_ratio * (da * cs - a * we * ss), -p_.sway_amplitude * wy * sy,
           p_.heave_ratio * (da * ch - a * we * sh)};
 }
 
