@@ -60,8 +60,8 @@ bool KluSolver::pivot(const double* values) {
   klu_numeric* numeric = klu_factor(const_cast<int*>(col_ptr_), const_cast<int*>(row_index_),
                                     const_cast<double*>(values), symbolic_, &common_);
   const bool ok = numeric != nullptr && common_.status == KLU_OK &&
-                  lu_.build(n_, col_ptr_, row_index_, symbolic_, numeric, &common_);
-  // Only the pivots and patterns are kept: the factors are recomputed by lu_.
+                  lu_.build(n_, col_ptr_, row_index_, symbolic_, &numeric, &common_);
+  // Only the pivots and patterns are kept (build frees KLU's factors): lu_ recomputes them.
   if (numeric) klu_free_numeric(&numeric, &common_);
   return ok;
 }

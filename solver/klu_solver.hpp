@@ -2,11 +2,10 @@
 // The sparse direct solver: SuiteSparse KLU chooses the ordering (symbolic analysis once
 // per pattern, DESIGN.md) and the pivots (a full factorisation with partial pivoting); the
 // factorisations after it reuse those pivots, as klu_refactor would, but in StaticPivotLu's
-// plain compressed columns, which cost half of KLU's refactorisation and a third of its
-// solves on cable systems (docs/performance.md). Fresh pivots are chosen when the reciprocal
-// pivot growth says the old ones went bad. The growth check is an O(nnz) pass; callers that
-// can tell a bad factorisation from its Newton step (modified Newton) ask for it only then
-// (pivots_suspect).
+// plain compressed columns, where a refactorisation costs a fifth less than klu_refactor
+// and a solve half of klu_solve's on cable systems (docs/performance.md). Fresh pivots are chosen when the
+// reciprocal pivot growth says the old ones went bad. The growth check is an O(nnz) pass; callers that can
+// tell a bad factorisation from its Newton step (modified Newton) ask for it only then (pivots_suspect).
 #include <klu.h>
 
 #include <vector>

@@ -27,19 +27,24 @@ void filter_columns(int n, const std::vector<int>& start, const std::vector<int>
 void StaticPivotLu::clear() { ready_ = false; }
 
 bool StaticPivotLu::build(int n, const int* col_ptr, const int* row_index, klu_symbolic* symbolic,
-                          klu_numeric* numeric, klu_common* common) {
+                          klu_numeric** numeric, klu_common* common) {
   clear();
   n_ = n;
   const int nblocks = symbolic->nblocks;
-  std::vector<int> lp(n + 1), li(numeric->lnz), up(n + 1), ui(numeric->unz);
-  std::vector<double> lx(numeric->lnz), ux(numeric->unz);
+  std::vector<int> lp(n + 1), li((*numeric)->lnz), up(n + 1), ui((*numeric)->unz);
   row_perm_.resize(n);
   col_perm_.resize(n);
   block_start_.resize(nblocks + 1);
-  if (!klu_extract(numeric, symbolic, lp.data(), li.data(), lx.data(), up.data(), ui.data(), ux.data(),
-                   nullptr, nullptr, nullptr, row_perm_.data(), col_perm_.data(), nullptr,
-                   block_start_.data(), common))
-    return false;
+  {
+    // KLU extracts patterns only with their values; both, and KLU's own factors, are freed
+    // before ours are built, so that three copies of the factors never coexist (peak memory).
+    std::vector<double> lx(li.size()), ux(ui.size());
+    if (!klu_extract(*numeric, symbolic, lp.data(), li.data(), lx.data(), up.data(), ui.data(), ux.data(),
+                     nullptr, nullptr, nullptr, row_perm_.data(), col_perm_.data(), nullptr,
+                     block_start_.data(), common))
+      return false;
+  }
+  klu_free_numeric(numeric, common);
 
   // Block of each permuted column, and the inverse row permutation.
   std::vector<int> block_first(n), row_inverse(n);
@@ -52,6 +57,8 @@ bool StaticPivotLu::build(int n, const int* col_ptr, const int* row_index, klu_s
       n, lp, li, [](int i, int j) { return i > j; }, false, lower_.start, lower_.rows);
   filter_columns(
       n, up, ui, [](int i, int j) { return i < j; }, true, upper_.start, upper_.rows);
+  std::vector<int>().swap(li);
+  std::vector<int>().swap(ui);
   // The solves carry the entry next to the diagonal (L(j+1, j), U(j-1, j)) in a register:
   // it is on the dependency chain from one column to the next, which a store and a reload
   // would lengthen. So L(j+1, j) goes first in its column (the elimination does not mind the

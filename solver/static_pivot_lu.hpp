@@ -4,11 +4,11 @@
 // of L and U taken from a KLU factorisation of an earlier matrix of the same pattern.
 //
 // Why not klu_refactor and klu_solve: for the small systems of a towed cable (255 unknowns
-// for the paper's tow) KLU's packed storage costs about twelve instructions per factor
-// nonzero in a solve and twice the arithmetic in a refactorisation; here the patterns are
-// plain compressed columns, sorted once, and the matrix entries go to their places through
-// a scatter table built once (docs/performance.md, session 4). The arithmetic is the same
-// left-looking elimination (Gilbert & Peierls, as KLU's kernel, without the search).
+// for the paper's tow) KLU's packed per-block storage costs about twelve instructions per
+// factor nonzero in a solve; here the patterns are plain compressed columns, sorted once, and
+// the matrix entries go to their places through a scatter table built once (docs/performance.md,
+// session 4). The arithmetic is the same left-looking elimination (Gilbert & Peierls, as KLU's
+// kernel, without the search).
 #include <klu.h>
 
 #include <vector>
@@ -17,9 +17,10 @@ namespace cablenet {
 
 class StaticPivotLu {
  public:
-  /// Takes the permutations, blocks and factor patterns of KLU's factorisation `numeric`
-  /// of the n x n CSC pattern (col_ptr, row_index). False if KLU cannot extract them.
-  bool build(int n, const int* col_ptr, const int* row_index, klu_symbolic* symbolic, klu_numeric* numeric,
+  /// Takes the permutations, blocks and factor patterns of KLU's factorisation `*numeric`
+  /// of the n x n CSC pattern (col_ptr, row_index) and frees it (*numeric = null) once they
+  /// are out. False if KLU cannot extract them (then *numeric is left to the caller).
+  bool build(int n, const int* col_ptr, const int* row_index, klu_symbolic* symbolic, klu_numeric** numeric,
              klu_common* common);
   bool ready() const { return ready_; }
   void clear();
