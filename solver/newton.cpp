@@ -143,7 +143,9 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     }
     ++out.iterations;
     out.update = (dx_.cwiseAbs().cwiseProduct(inv_unknown_scale_)).maxCoeff();
-    const double theta = out.update / previous_update;
+    // No contraction is known from a first update (previous_update infinite): then the
+    // estimate is the update itself.
+    const double theta = std::isfinite(previous_update) ? out.update / previous_update : INFINITY;
     error = theta < 1.0 ? std::min(out.update, out.update * theta / (1.0 - theta)) : out.update;
     previous_update = out.update;
     const double before = out.residual;
