@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
-#include <iterator>
 
 #include "core/diagnostics.hpp"
 #include "io/results.hpp"
