@@ -214,7 +214,7 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   shapes_ << "t [s],cable,mesh_node,s [m],x [m],y [m],z [m],tension [N]\n";
   solver_ = open_csv(fs::path(dir_) / "solver.csv");
   solver_ << "t [s],dt [s],newton_iterations,scaled_residual\n";
-  open_tracks(false);
+  discard_tracks();
   reserve_tracks();
   steady_positions_.clear();
   for (const auto& n : m.nodes) steady_positions_.push_back(n->position());

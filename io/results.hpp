@@ -88,6 +88,8 @@ class ResultsWriter {
   void flush_files();
   /// Opens checkpoint-tracks.bin, empty or for appending (io/results_resume.cpp).
   void open_tracks(bool append);
+  /// Removes an earlier run's checkpoint-tracks.bin; the first checkpoint creates it afresh.
+  void discard_tracks();
   /// Appends the samples recorded since the last call to checkpoint-tracks.bin.
   void save_tracks();
   /// The checkpoint's share of checkpoint-tracks.bin, verified; InputError when it does not match.

@@ -53,7 +53,15 @@ void ResultsWriter::open_tracks(bool append) {
   }
 }
 
+void ResultsWriter::discard_tracks() {
+  fs::remove(fs::path(dir_) / kTracksFile);
+  tracks_file_.close();
+  tracks_saved_ = 0;
+  tracks_hash_ = kFnv1a64Offset;
+}
+
 void ResultsWriter::save_tracks() {
+  if (!tracks_file_.is_open()) open_tracks(false);
   const std::size_t samples =
       nodes_.empty() ? (cables_.empty() ? 0 : cables_[0].t.size()) : nodes_[0].t.size();
   std::string bytes;

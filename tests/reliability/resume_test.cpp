@@ -294,4 +294,14 @@ TEST_CASE("scheduled checkpoints wait for checkpoint_wall_interval of wall time;
   // (a few hundredths of a second of wall time) keep only the one at t = 0.
   CHECK(last_checkpoint(0.0, "every") == Approx(30.0));
   CHECK(last_checkpoint(3600.0, "floor") == 0.0);
+  CHECK(fs::file_size(dir.path / "floor" / "checkpoint-tracks.bin") > 0);  // the samples up to t = 0
+
+  // Checkpoints off: neither file, not even one an earlier run left in the folder.
+  j["output"]["checkpoint_interval"] = 0.0;
+  const std::string topo = dir.file("off.json", j.dump(2));
+  const auto r =
+      run_cablenet("run " + topo + " --out " + (dir.path / "floor").string() + " --duration 3 --quiet");
+  REQUIRE(r.exit_code == 0);
+  CHECK_FALSE(fs::exists(dir.path / "floor" / cablenet::kCheckpointFile));
+  CHECK_FALSE(fs::exists(dir.path / "floor" / "checkpoint-tracks.bin"));
 }
