@@ -2,12 +2,11 @@
 // (docs/outputs.md, "Checkpoints and --resume"). A resumed run cuts every file it appends
 // to back to its length at the checkpoint and restores the accumulators the summary is
 // computed from, so its files and summary are those of the uninterrupted run.
-#include <bit>
-#include <cstring>
 #include <filesystem>
 #include <iomanip>
 
 #include "core/diagnostics.hpp"
+#include "io/binary_codec.hpp"
 #include "io/results.hpp"
 #include "io/run_metadata.hpp"
 
@@ -18,7 +17,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kTracksFile = "checkpoint-tracks.bin";
-static_assert(std::endian::native == std::endian::little, "checkpoint-tracks.bin is little-endian doubles");
 
 /// The files a writer appends to, relative to its folder, in a fixed order.
 std::vector<std::string> appended_files(const Model& m) {
@@ -64,19 +62,15 @@ void ResultsWriter::save_tracks() {
   if (!tracks_file_.is_open()) open_tracks(false);
   const std::size_t samples =
       nodes_.empty() ? (cables_.empty() ? 0 : cables_[0].t.size()) : nodes_[0].t.size();
-  std::string bytes;
-  bytes.reserve((samples - tracks_saved_) * sample_doubles(*topology_->model) * sizeof(double));
-  auto add = [&](double v) {
-    char b[sizeof v];
-    std::memcpy(b, &v, sizeof v);
-    bytes.append(b, sizeof v);
-  };
+  binary::Encoder e;
+  e.bytes().reserve((samples - tracks_saved_) * sample_doubles(*topology_->model) * sizeof(double));
   for (std::size_t k = tracks_saved_; k < samples; ++k) {
     for (const NodeTrack& n : nodes_)
-      for (double v : {n.t[k], n.x[k], n.y[k], n.z[k]}) add(v);
+      for (double v : {n.t[k], n.x[k], n.y[k], n.z[k]}) e.put(v);
     for (const CableTrack& c : cables_)
-      for (double v : {c.t[k], c.t_start[k], c.t_end[k]}) add(v);
+      for (double v : {c.t[k], c.t_start[k], c.t_end[k]}) e.put(v);
   }
+  const std::string& bytes = e.bytes();
   tracks_file_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   tracks_file_.flush();
   if (!tracks_file_) throw std::runtime_error("cannot write " + (fs::path(dir_) / kTracksFile).string());
@@ -97,18 +91,12 @@ std::string ResultsWriter::read_tracks(const ResultsCheckpoint& c) const {
 }
 
 void ResultsWriter::load_tracks(const ResultsCheckpoint& c, const std::string& bytes) {
-  const char* at = bytes.data();
-  auto next = [&]() {
-    double v;
-    std::memcpy(&v, at, sizeof v);
-    at += sizeof v;
-    return v;
-  };
+  binary::Decoder d(bytes, 0, bytes.size());  // read_tracks checked the length
   for (std::uint64_t k = 0; k < c.track_samples; ++k) {
     for (NodeTrack& n : nodes_)
-      for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->push_back(next());
+      for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->push_back(d.f64());
     for (CableTrack& t : cables_)
-      for (std::vector<double>* v : {&t.t, &t.t_start, &t.t_end}) v->push_back(next());
+      for (std::vector<double>* v : {&t.t, &t.t_start, &t.t_end}) v->push_back(d.f64());
   }
   tracks_saved_ = c.track_samples;
   tracks_hash_ = c.tracks_hash;
