@@ -388,7 +388,7 @@ Json run_case(const CaseSpec& spec) {
         writer->begin(steady);
       });
     const Snapshot before(sim);
-    const long n_steps = static_cast<long>(std::ceil(rs.duration / rs.dt - 1e-9));
+    const long n_steps = rs.steps();
     CALLGRIND_START_INSTRUMENTATION;
     for (long k = 0; k < n_steps; ++k) {
       const double h = std::min(rs.dt, rs.duration - sim.time());

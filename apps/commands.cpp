@@ -97,7 +97,7 @@ class TimeLoop {
     checkpoint_time_ = on_disk;
     checkpoint_if_due(first_step);
     Progress progress(quiet_, isatty(STDERR_FILENO) != 0, sim_.time(), rs.duration);
-    const long n_steps = steady_only_ ? 0 : static_cast<long>(std::ceil(rs.duration / rs.dt - 1e-9));
+    const long n_steps = steady_only_ ? 0 : rs.steps();
     for (long k = first_step; k < n_steps; ++k) {
       if (g_signal) {
         progress.done();

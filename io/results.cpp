@@ -227,8 +227,7 @@ void ResultsWriter::begin(const SteadyReport& steady) {
 void ResultsWriter::reserve_tracks() {
   // One sample per step and the one at t = 0: reserved once, so that the tracks neither
   // copy themselves as they grow nor hold twice the memory they need.
-  const RunSettings& s = topology_->settings;
-  const auto samples = static_cast<std::size_t>(std::ceil(s.duration / s.dt - 1e-9)) + 1;
+  const auto samples = static_cast<std::size_t>(topology_->settings.steps()) + 1;
   for (NodeTrack& n : nodes_)
     for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->reserve(samples);
   for (CableTrack& c : cables_)

@@ -2,6 +2,7 @@
 // Loading a topology file: parse, validate everything (collecting every problem),
 // build the elements through the registry, wire ports, set up steady closures, and
 // check that equations and unknowns balance. Format: docs/topology-format.md.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct RunSettings {
   double dt = 0.3;          ///< [s]
   SolverSettings solver;
   OutputSettings output;
+  /// Steps of the run: the last one is shortened to end at `duration` (a duration within
+  /// rounding of a whole number of steps takes that number).
+  long steps() const { return static_cast<long>(std::ceil(duration / dt - 1e-9)); }
 };
 
 struct Topology {
