@@ -3,12 +3,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
 #include "core/autodiff.hpp"
 #include "core/frames.hpp"
+#include "core/old_level_cache.hpp"
 
 namespace cablenet {
 
@@ -103,14 +103,8 @@ struct OldNode {
 
 }  // namespace
 
-/// A node's old-level terms with the six old unknowns they were computed from: the old
-/// level is the same for every iteration of a step, so its trigonometry and drag are
-/// computed once per step (compared bit for bit, so no step or level id is needed).
-struct Cable::OldCache {
-  double y[kCableUnknowns];
-  NodeTerms<double> terms;
-  bool valid = false;
-};
+/// A node's old-level terms (frame, drag, weight), keyed on its six old unknowns.
+struct Cable::OldCache : OldLevelCache<kCableUnknowns, NodeTerms<double>> {};
 
 namespace {
 
@@ -322,13 +316,7 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
     OldNode o;
     if (need_old) {
       o.y = ctx.state.old(nodes_[k]);
-      OldCache& cache = old_cache_[k];
-      if (!cache.valid || std::memcmp(cache.y, o.y, sizeof cache.y) != 0) {
-        std::memcpy(cache.y, o.y, sizeof cache.y);
-        cache.terms = node_terms(c, o.y);
-        cache.valid = true;
-      }
-      o.terms = &cache.terms;
+      o.terms = &old_cache_[k].get(o.y, [&](NodeTerms<double>& terms) { terms = node_terms(c, o.y); });
     }
     return o;
   };

@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "core/autodiff.hpp"
 
@@ -145,19 +144,18 @@ void Vehicle6Dof::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   evaluate_kinematics(ctx, sink);
 }
 
-template <class Compute>
-const double* Vehicle6Dof::old_level(OldForces& cache, const double* x, const double* y, double t,
-                                     Compute&& compute) {
-  std::array<double, int(kVehicleUnknowns) + int(kCableUnknowns) + 1> key{};
+namespace {
+
+constexpr std::array<double, 6> kNoForce{};
+
+}  // namespace
+
+std::array<double, Vehicle6Dof::kOldKey> Vehicle6Dof::old_key(const double* x, const double* y, double t) {
+  std::array<double, kOldKey> key{};
   std::copy(x, x + kVehicleUnknowns, key.begin());
   if (y) std::copy(y, y + kCableUnknowns, key.begin() + kVehicleUnknowns);
   key.back() = t;
-  if (!cache.valid || std::memcmp(key.data(), cache.key.data(), sizeof key) != 0) {
-    compute(cache.f);
-    cache.key = key;
-    cache.valid = true;
-  }
-  return cache.f;
+  return key;
 }
 
 void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) const {
@@ -165,10 +163,10 @@ void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) 
   // 5.1); this call holds everything but the tow wrench, added per port below.
   const TimeLevels& tl = ctx.time;
   const double* old = ctx.state.old(state_);
-  static const double kZero[6] = {0, 0, 0, 0, 0, 0};
-  const double* phi_old = tl.w_old != 0.0 ? old_level(old_body_, old, nullptr, tl.t_old,
-                                                      [&](double* f) { body_forces(old, tl.t_old, f); })
-                                          : kZero;
+  const std::array<double, 6>& phi_old =
+      tl.w_old != 0.0 ? old_body_.get(old_key(old, nullptr, tl.t_old).data(),
+                                      [&](std::array<double, 6>& f) { body_forces(old, tl.t_old, f.data()); })
+                      : kNoForce;
   add_autodiff<kVehicleUnknowns>(ctx, sink, dynamics_, {state_}, [&](const auto* x, auto* r) {
     using S = std::decay_t<decltype(x[0])>;
     S phi[6];
@@ -195,12 +193,13 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
   constexpr int kWidth = int(kVehicleUnknowns) + int(kCableUnknowns);
 
   // Tow force and moment, time-averaged like the rest of Phi (model.md 4.4, 3.3).
-  static const double kZero[6] = {0, 0, 0, 0, 0, 0};
   const double* x_old = ctx.state.old(state_);
   const double* y_old = ctx.state.old(port.node);
-  const double* tow_old = tl.w_old != 0.0 ? old_level(old_tow_[i], x_old, y_old, 0.0,
-                                                      [&](double* f) { tow_wrench(i, x_old, y_old, f); })
-                                          : kZero;
+  const std::array<double, 6>& tow_old =
+      tl.w_old != 0.0
+          ? old_tow_[i].get(old_key(x_old, y_old, 0.0).data(),
+                            [&](std::array<double, 6>& f) { tow_wrench(i, x_old, y_old, f.data()); })
+          : kNoForce;
   add_autodiff<kWidth>(ctx, sink, dynamics_, {state_, port.node}, [&](const auto* x, auto* r) {
     using S = std::decay_t<decltype(x[0])>;
     S f[6];

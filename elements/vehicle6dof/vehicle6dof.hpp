@@ -17,6 +17,7 @@
 #include "core/dual.hpp"
 #include "core/element.hpp"
 #include "core/environment.hpp"
+#include "core/old_level_cache.hpp"
 #include "core/params.hpp"
 
 namespace cablenet {
@@ -126,7 +127,7 @@ class Vehicle6Dof final : public NodeElement {
   /// Replaces the control-surface model (default: the constant `control_forces`).
   void set_control(std::unique_ptr<ControlSurfaces> control) {
     control_ = std::move(control);
-    old_body_.valid = false;
+    old_body_.invalidate();
   }
 
   const VehicleParams& params() const { return params_; }
@@ -161,18 +162,12 @@ class Vehicle6Dof final : public NodeElement {
   void evaluate_port(const EvalContext& ctx, ResidualSink& sink, int i) const;
   void evaluate_kinematics(const EvalContext& ctx, ResidualSink& sink) const;
 
-  /// An old-level force (6 values) with the unknowns and time it was computed from,
-  /// compared bit for bit: the old level is the same for every iteration of a step, so the
-  /// quadrature and trigonometry behind it run once per step (as the cable's OldCache).
-  struct OldForces {
-    std::array<double, int(kVehicleUnknowns) + int(kCableUnknowns) + 1> key{};
-    double f[6] = {0, 0, 0, 0, 0, 0};
-    bool valid = false;
-  };
-  /// cache.f, recomputed by compute(cache.f) when (x, y, t) differ from its key (y may be null).
-  template <class Compute>
-  static const double* old_level(OldForces& cache, const double* x, const double* y, double t,
-                                 Compute&& compute);
+  /// An old-level generalized force (6 values), keyed on the vehicle's old unknowns, the
+  /// old unknowns of a cable end and the old time (core/old_level_cache.hpp).
+  static constexpr std::size_t kOldKey = std::size_t(kVehicleUnknowns) + std::size_t(kCableUnknowns) + 1;
+  using OldForces = OldLevelCache<kOldKey, std::array<double, 6>>;
+  /// The key: the vehicle's old unknowns x, a cable end's old unknowns y (null: zeros), t.
+  static std::array<double, kOldKey> old_key(const double* x, const double* y, double t);
 
   VehicleParams params_;
   mutable OldForces old_body_;
