@@ -3,6 +3,7 @@
 // fragments: the JSON pointer and the reason). The same table drives schema_check.py, which
 // checks that topologies/cablenet.schema.json refuses the mistakes a schema can express.
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -86,6 +87,11 @@ TEST_CASE("run and steady on a broken topology compute nothing and write no resu
           "[reliability]") {
   // Input errors are found by the loader before the results writer exists: the folder is
   // never created, so no half-written results are left behind.
+  // The three reports are compared byte for byte: a memory refusal names the available memory,
+  // which /proc/meminfo changes between the processes, so it is fixed for them.
+  const char* before = std::getenv("CABLENET_MEMORY_AVAILABLE");
+  const std::string saved = before ? before : "";
+  setenv("CABLENET_MEMORY_AVAILABLE", "16e9", 1);
   for (const char* file :
        {"segments_zero.json", "ref_unknown_node.json", "json_trailing_comma.json",
         "graph_part_without_ship.json", "finite_1e400.json", "sim_dt_zero.json", "memory_too_large.json"}) {
@@ -105,6 +111,10 @@ TEST_CASE("run and steady on a broken topology compute nothing and write no resu
     CHECK_FALSE(fs::exists(out));
     CHECK(fs::is_empty(dir.path));
   }
+  if (before)
+    setenv("CABLENET_MEMORY_AVAILABLE", saved.c_str(), 1);
+  else
+    unsetenv("CABLENET_MEMORY_AVAILABLE");
 }
 
 TEST_CASE("every shipped topology and example and the every-key file pass validate", "[reliability]") {
