@@ -6,11 +6,14 @@ std::vector<UnknownBlock> ClosurePath::reads() const {
   std::vector<UnknownBlock> out;
   for (const Leg& leg : legs)
     for (UnknownBlock b : leg.cable->node_blocks()) out.push_back(b);
+  for (const BodyLeg& body : bodies)
+    for (UnknownBlock b : body.node->offset_reads()) out.push_back(b);
   return out;
 }
 
 void ClosurePath::evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq) const {
   for (const Leg& leg : legs) leg.cable->add_chord(ctx, sink, eq, leg.sign);
+  for (const BodyLeg& body : bodies) body.node->add_port_offset(ctx, sink, eq, body.from_port, body.to_port, body.sign);
   double* r = sink.residual(eq);
   for (int i = 0; i < 3; ++i) r[i] -= target[i];
 }

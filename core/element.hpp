@@ -59,18 +59,31 @@ struct CablePort {
   UnknownBlock node;                                    ///< the 6 unknowns of the end node
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  ///< [C]: the cable's angle frame
   const ClosurePath* closure = nullptr;  ///< steady closure replacing this end's velocity condition
+  /// Which of the node's named attachment points (NodeElement::attachment_points) this end
+  /// is bound to; 0 for nodes whose cable ends all meet at one point.
+  int attachment = 0;
   /// The cable pulls on what is at its start with +T t, at its end with -T t (model.md 4).
   double pull_sign() const { return end == CableEnd::kStart ? 1.0 : -1.0; }
 };
 
 /// Geometric closure of model.md section 6 / docs/model.md: along a path of cables,
 /// sum of signed chords = target separation. Built by the topology builder.
+class NodeElement;
+
 struct ClosurePath {
   struct Leg {
     const CableBase* cable;
     double sign;  ///< +1 when the path runs from the cable's start to its end
   };
+  /// A passage through a body from one of its ports to another (their attachment points may
+  /// differ: a vehicle's bridle), adding sign * (attachment of `to` - attachment of `from`).
+  struct BodyLeg {
+    const NodeElement* node;
+    int from_port, to_port;
+    double sign;
+  };
   std::vector<Leg> legs;
+  std::vector<BodyLeg> bodies;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< required sum of signed chords [m]
   std::vector<UnknownBlock> reads() const;
   /// Adds (sum of signed chords - target) to rows 0..2 of `eq`.
@@ -142,6 +155,19 @@ class NodeElement : public Element {
   /// Writes the guess of the node's own unknowns (if any) for a rigid tow at velocity U.
   virtual void guess(const Eigen::Vector3d& /*U*/, double* /*x*/, const std::vector<int>& /*offsets*/) const {
   }
+
+  /// Names of the distinct points cable ends attach to (a vehicle's tow points), in the order
+  /// a cable's `from_point` / `to_point` key refers to them; empty: every end meets at one
+  /// point and no key is needed. The builder binds each cable end to one of them
+  /// (CablePort::attachment).
+  virtual std::vector<std::string> attachment_points() const { return {}; }
+  /// Unknown blocks that add_port_offset reads (none for a node whose ports share a point).
+  virtual std::vector<UnknownBlock> offset_reads() const { return {}; }
+  /// Adds sign * (attachment point of port `to` - attachment point of port `from`) [m,
+  /// inertial] to rows 0..2 of `eq`: a closure through a body with several attachment
+  /// points (docs/model.md, "Geometric closure"). Zero where the ports share a point.
+  virtual void add_port_offset(const EvalContext& /*ctx*/, ResidualSink& /*sink*/, EquationBlock /*eq*/,
+                               int /*from*/, int /*to*/, double /*sign*/) const {}
 
   /// Position of the point where port `i` attaches [m].
   virtual Eigen::Vector3d port_position(int /*i*/) const { return position_; }
