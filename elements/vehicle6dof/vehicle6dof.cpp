@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/autodiff.hpp"
 
@@ -104,7 +105,14 @@ Vehicle6Dof::Vehicle6Dof(std::string id, std::string where, const VehicleParams&
     quad_w_[k] *= 0.5 * p.length;
   }
   crossflow_coef_ = 0.5 * p.water_density * p.crossflow_cd * p.diameter;
-  tow_points_ = {p.tow_point};
+  if (p.tow_points.empty()) {
+    tow_points_ = {p.tow_point};
+  } else {
+    for (const TowPoint& t : p.tow_points) {
+      tow_points_.push_back(t.position);
+      tow_point_ids_.push_back(t.id);
+    }
+  }
   control_ = std::make_unique<ConstantControl>(p.control_forces);
   angles_ = guess_attitude(p);
 }
@@ -118,6 +126,7 @@ void Vehicle6Dof::declare(BlockRegistry& blocks) {
   old_body_ = OldForces{};
   old_tow_.assign(ports().size(), OldForces{});
   std::vector<UnknownBlock> dyn_reads{state_};
+  check_attachments();
   for (std::size_t i = 0; i < ports().size(); ++i) {
     const CablePort& port = ports()[i];
     std::vector<UnknownBlock> reads{state_, port.node};
@@ -125,8 +134,10 @@ void Vehicle6Dof::declare(BlockRegistry& blocks) {
       for (UnknownBlock b : port.closure->reads())
         if (std::find(reads.begin(), reads.end(), b) == reads.end()) reads.push_back(b);
     }
-    const std::string name =
-        ports().size() == 1 ? "tow point coupling" : "tow point coupling " + std::to_string(i);
+    // Named after the tow point, so the block of a bridle leg does not depend on the order
+    // the builder bound the cables in.
+    const std::string name = tow_point_ids_.empty() ? std::string("tow point coupling")
+                                                    : "tow point coupling " + tow_point_ids_[port.attachment];
     coupling_.push_back(blocks.add_equations(
         *this, name, {"body x velocity", "body y velocity", "body z velocity"}, {1.0, 1.0, 1.0}, reads));
     if (std::find(dyn_reads.begin(), dyn_reads.end(), port.node) == dyn_reads.end())
@@ -136,6 +147,36 @@ void Vehicle6Dof::declare(BlockRegistry& blocks) {
                                    std::vector<double>(6, kForceScale), dyn_reads);
   kinematics_ = blocks.add_equations(*this, "kinematics", {"roll rate", "pitch rate", "yaw rate"},
                                      {1.0, 1.0, 1.0}, {state_});
+}
+
+void Vehicle6Dof::check_attachments() const {
+  // The builder binds each cable end to one tow point (CablePort::attachment); a binding
+  // outside the list, or two ends on one tow point, is a builder bug, not an input error.
+  std::vector<bool> taken(tow_points_.size(), false);
+  for (const CablePort& port : ports()) {
+    const int a = port.attachment;
+    if (a < 0 || a >= static_cast<int>(tow_points_.size()) || taken[a])
+      throw std::logic_error("vehicle6dof '" + id() + "' (" + where() + "): cable end bound to tow point " +
+                             std::to_string(a) + ", which is not free among its " +
+                             std::to_string(tow_points_.size()) + " tow points");
+    taken[a] = true;
+  }
+}
+
+const Eigen::Vector3d& Vehicle6Dof::tow_point(int i) const {
+  return tow_points_[i < static_cast<int>(ports().size()) ? ports()[i].attachment : i];
+}
+
+void Vehicle6Dof::add_port_offset(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, int from,
+                                  int to, double sign) const {
+  // sign [E]^T (r_T(to) - r_T(from)) at the current attitude: the inertial chord of the
+  // passage through the body in a closure (docs/model.md M9).
+  const Eigen::Vector3d d = sign * (tow_point(to) - tow_point(from));
+  add_autodiff<kVehicleUnknowns>(ctx, sink, eq, {state_}, [&](const auto* x, auto* r) {
+    using S = std::decay_t<decltype(x[0])>;
+    const V3<S> offset = body_to_inertial(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(d));
+    for (int k = 0; k < 3; ++k) r[k] = offset[k];
+  });
 }
 
 void Vehicle6Dof::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
@@ -212,7 +253,7 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
     port.closure->evaluate(ctx, sink, coupling_[i]);
     return;
   }
-  const Eigen::Vector3d& rt = tow_points_[i];
+  const Eigen::Vector3d& rt = tow_point(i);
   add_autodiff<kWidth>(ctx, sink, coupling_[i], {state_, port.node}, [&](const auto* x, auto* r) {
     using S = std::decay_t<decltype(x[0])>;
     const V3<S> vb{x[kU], x[kV], x[kW]}, om{x[kP], x[kQ], x[kR]};
@@ -295,11 +336,11 @@ void Vehicle6Dof::guess(const Eigen::Vector3d& U, double* x, const std::vector<i
 }
 
 Eigen::Vector3d Vehicle6Dof::port_position(int i) const {
-  return position_ + rotation_e(angles_).transpose() * tow_points_[i];
+  return position_ + rotation_e(angles_).transpose() * tow_point(i);
 }
 
 void Vehicle6Dof::place(int i, const Eigen::Vector3d& p) {
-  position_ = p - rotation_e(angles_).transpose() * tow_points_[i];
+  position_ = p - rotation_e(angles_).transpose() * tow_point(i);
 }
 
 std::vector<std::string> Vehicle6Dof::extra_columns() const {
@@ -351,6 +392,35 @@ void parse_added_mass(Params& p, VehicleParams& vp) {
   am.finish();
 }
 
+/// `tow_points`: a non-empty list of {"id", "position"} with unique, non-empty ids; or the
+/// single anonymous `tow_point` (not both).
+void parse_tow_points(Params& p, VehicleParams& vp) {
+  if (p.has("tow_point") && p.has("tow_points"))
+    p.diagnostics().add(p.pointer("tow_points"), "give either tow_point or tow_points, not both");
+  vp.tow_point = p.vec3("tow_point", vp.tow_point);
+  const Json* list = p.raw("tow_points");
+  if (!list) return;
+  if (!list->is_array() || list->empty()) {
+    p.diagnostics().add(p.pointer("tow_points"),
+                        "expected a non-empty array of tow points {\"id\": ..., \"position\": [x, y, z]}");
+    return;
+  }
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    Params entry((*list)[k], p.pointer("tow_points") + "/" + std::to_string(k), p.diagnostics());
+    if (!(*list)[k].is_object()) continue;  // reported by Params
+    TowPoint t;
+    t.id = entry.string("id");
+    if (entry.has("id") && t.id.empty())
+      entry.diagnostics().add(entry.pointer("id"), "expected a non-empty string");
+    for (const TowPoint& other : vp.tow_points)
+      if (!t.id.empty() && other.id == t.id)
+        entry.diagnostics().add(entry.pointer("id"), "tow point id \"" + t.id + "\" given twice");
+    t.position = entry.vec3("position");
+    entry.finish();
+    vp.tow_points.push_back(t);
+  }
+}
+
 void check_positive_definite(Params& p, const std::string& what, const Eigen::MatrixXd& m,
                              const std::string& key) {
   Eigen::LLT<Eigen::MatrixXd> llt(m);
@@ -389,7 +459,7 @@ VehicleParams parse_vehicle_params(Params& p, const Environment& env) {
     vp.x_uu = 0.5 * env.water_density * cdx * 0.25 * kPi * diameter * diameter;
   }
   vp.crossflow_cd = p.non_negative("crossflow_drag_coefficient", vp.crossflow_cd);
-  vp.tow_point = p.vec3("tow_point", vp.tow_point);
+  parse_tow_points(p, vp);
   vp.quadrature_points = static_cast<int>(p.integer("quadrature_points", 16, 16, 256));
   vp.munk_terms = p.boolean("munk_terms", false);
   vp.control_forces = six_numbers(p, "control_forces", vp.control_forces);

@@ -8,6 +8,8 @@
 // Euler angles Theta = (roll, pitch, yaw) [rad]. Equations: per tow point 3 ("tow point
 // coupling", algebraic, model.md 4.4 eq. 7), 6 "dynamics" rows (trapezoidal, 3.3; in
 // steady mode the roll-moment row pins the roll, section 6) and 3 "kinematics" rows (5.4).
+// A vehicle has one anonymous tow point or a list of named ones (a bridle), one cable end
+// each; port i acts at tow point ports()[i].attachment (the builder's binding order).
 #include <Eigen/Core>
 #include <array>
 #include <memory>
@@ -24,6 +26,12 @@ namespace cablenet {
 
 /// Layout of the vehicle's "state" block.
 enum VehicleUnknown : int { kU = 0, kV, kW, kP, kQ, kR, kRoll, kPitch, kYaw, kVehicleUnknowns };
+
+/// A named tow point (JSON `tow_points`), the attachment of one cable end.
+struct TowPoint {
+  std::string id;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< r_T [m, body frame]
+};
 
 /// Everything that defines a vehicle, in SI units and body axes (model.md 1.3, 5).
 /// `defaults()` fills it from the geometry as model.md 5.5 does.
@@ -43,6 +51,8 @@ struct VehicleParams {
   double x_uu = 0.0;          ///< axial drag X_uu [kg/m] (> 0, magnitude; X_H = -X_uu u|u|)
   double crossflow_cd = 1.2;  ///< CDv, on the projected area Dv dx
   Eigen::Vector3d tow_point = Eigen::Vector3d(-1.0, 0.0, 0.0);  ///< r_T [m, body frame]
+  /// Named tow points (a bridle), one cable end each; empty: the one anonymous `tow_point`.
+  std::vector<TowPoint> tow_points;
   int quadrature_points = 16;              ///< Gauss-Legendre points of the cross-flow integrals
   bool munk_terms = false;                 ///< add -C_A(nu) nu (model.md 5.2)
   std::array<double, 6> control_forces{};  ///< constant (X_C, Y_C, Z_C) [N], (K_C, M_C, N_C) [N m]
@@ -94,9 +104,11 @@ class Vehicle6Dof final : public NodeElement {
   Vehicle6Dof(std::string id, std::string where, const VehicleParams& params);
 
   std::string_view type() const override { return "vehicle6dof"; }
-  // One tow point for now; every per-port quantity is already a vector indexed by port.
-  int min_ports() const override { return 1; }
-  int max_ports() const override { return 1; }
+  /// One cable end per tow point.
+  int min_ports() const override { return static_cast<int>(tow_points_.size()); }
+  int max_ports() const override { return static_cast<int>(tow_points_.size()); }
+  /// The ids of `tow_points`, in their JSON order; empty for the single anonymous `tow_point`.
+  std::vector<std::string> attachment_points() const override { return tow_point_ids_; }
 
   void declare(BlockRegistry& blocks) override;
   void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
@@ -115,10 +127,19 @@ class Vehicle6Dof final : public NodeElement {
   Eigen::Vector3d steady_external_force(const Eigen::Vector3d& U) const override;
   /// (u, v, w) = [E] U at the guess attitude, rates 0, roll = steady_roll, pitch = yaw = 0.
   void guess(const Eigen::Vector3d& U, double* x, const std::vector<int>& offsets) const override;
-  /// R + [E]^T r_T with the cached attitude [m].
+  /// R + [E]^T r_T(i) with the cached attitude [m].
   Eigen::Vector3d port_position(int i) const override;
-  /// Sets R = p - [E]^T r_T with the cached attitude.
+  /// Sets R = p - [E]^T r_T(i) with the cached attitude.
   void place(int i, const Eigen::Vector3d& p) override;
+  /// The state block: the offset between two tow points turns with the attitude.
+  std::vector<UnknownBlock> offset_reads() const override { return {state_}; }
+  /// Adds sign [E]^T (r_T(to) - r_T(from)) at the current attitude to rows 0..2 of eq
+  /// (a steady closure through the bridle, docs/model.md M9), exact Jacobian by autodiff.
+  void add_port_offset(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, int from, int to,
+                       double sign) const override;
+  /// r_T [m, body frame] of the tow point port i is bound to (CablePort::attachment); before
+  /// any port is bound, tow point i.
+  const Eigen::Vector3d& tow_point(int i) const;
 
   std::vector<std::string> extra_columns() const override;
   /// Appends u, v, w [m/s], p, q, r [deg/s], roll, pitch, yaw [deg].
@@ -161,6 +182,8 @@ class Vehicle6Dof final : public NodeElement {
   void evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) const;
   void evaluate_port(const EvalContext& ctx, ResidualSink& sink, int i) const;
   void evaluate_kinematics(const EvalContext& ctx, ResidualSink& sink) const;
+  /// Throws std::logic_error unless every port is bound to its own tow point.
+  void check_attachments() const;
 
   /// An old-level generalized force (6 values), keyed on the vehicle's old unknowns, the
   /// old unknowns of a cable end and the old time (core/old_level_cache.hpp).
@@ -175,7 +198,8 @@ class Vehicle6Dof final : public NodeElement {
   Eigen::Matrix<double, 6, 6> mass_;
   std::vector<double> quad_x_, quad_w_;      ///< nodes [m] and weights [m] on [-L/2, L/2]
   double crossflow_coef_ = 0.0;              ///< 1/2 rho CDv Dv [kg/m^3 * m]
-  std::vector<Eigen::Vector3d> tow_points_;  ///< r_T per port [m, body frame]
+  std::vector<Eigen::Vector3d> tow_points_;  ///< r_T per tow point [m, body frame]
+  std::vector<std::string> tow_point_ids_;   ///< their ids; empty for the anonymous one
   std::unique_ptr<ControlSurfaces> control_;
   Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
 
@@ -288,7 +312,7 @@ void Vehicle6Dof::tow_wrench(int i, const S* x, const S* y, S* f) const {
   // F_T = [E] port_pull (= -[E][D](T,0,0) at a cable end), M_T = r_T x F_T (model.md 4.4).
   const V3<S> pull = port_pull(ports()[i], y);
   const V3<S> fb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], pull);
-  const Eigen::Vector3d& rt = tow_points_[i];
+  const Eigen::Vector3d& rt = tow_point(i);
   const V3<double> rtv{rt.x(), rt.y(), rt.z()};
   const V3<S> mb = cross(rtv, fb);
   for (int k = 0; k < 3; ++k) {

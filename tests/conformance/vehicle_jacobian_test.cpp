@@ -1,6 +1,7 @@
 // Conformance of the 6-DOF vehicle (model.md 5, 4.4): autodiff Jacobian against central
 // differences, finite everywhere (zero cross-flow included, model.md 3.2), and no
-// dependence outside the declared couplings.
+// dependence outside the declared couplings; with one tow point or a bridle of two, and
+// through a steady closure that passes between the bridle's points.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -22,7 +23,7 @@ constexpr double kStretch = 1e-4;
 /// drive a steady closure through the vehicle's coupling block.
 class FakeCable final : public CableBase {
  public:
-  FakeCable() : CableBase("fake cable", "") {}
+  explicit FakeCable(std::string id = "fake cable") : CableBase(std::move(id), "") {}
   std::string_view type() const override { return "fake_cable"; }
   void declare(BlockRegistry& b) override {
     for (int i = 0; i < 2; ++i)
@@ -66,6 +67,11 @@ class FakeCable final : public CableBase {
 
 TimeLevels transient_levels() { return {Mode::kTransient, 1.0, 1.3, 1.0 / 0.3, 0.5, 0.5}; }
 TimeLevels steady_levels(double inv_dt) { return {Mode::kSteady, 0.0, 0.0, inv_dt, 1.0, 0.0}; }
+
+/// Two named tow points, off the axis and apart in x, y and z.
+std::vector<TowPoint> bridle_points() {
+  return {{"port", {-1.0, -0.2, 0.05}}, {"starboard", {-0.9, 0.25, -0.05}}};
+}
 
 VehicleParams offset_params(bool munk) {
   VehicleParams p = VehicleParams::defaults(2.0, 0.3, Environment{});
@@ -166,6 +172,22 @@ void expect_conformance(const Vehicle6Dof& v, const DenseEvaluator& ev, const Bl
   CHECK(worst < 1e-6);
 }
 
+/// expect_conformance in a transient step, the pure steady and the pseudo-transient problem.
+void expect_conformance_in_every_mode(const Vehicle6Dof& v, const DenseEvaluator& ev,
+                                      const BlockRegistry& blocks, const Eigen::VectorXd& x,
+                                      const Eigen::VectorXd& xo) {
+  expect_conformance(v, ev, blocks, transient_levels(), x, xo);
+  expect_conformance(v, ev, blocks, steady_levels(0.0), x, xo);
+  expect_conformance(v, ev, blocks, steady_levels(0.1), x, xo);
+}
+
+/// The steady residual of port 0's coupling block (a closure there).
+Eigen::Vector3d steady_coupling_rows(const Vehicle6Dof& v, const DenseEvaluator& ev, const Eigen::VectorXd& x,
+                                     const Eigen::VectorXd& xo) {
+  const Eigen::VectorXd r = ev.residual(steady_levels(0.0), Environment{}, x, xo);
+  return r.segment<3>(ev.dofs().equation_offsets()[v.coupling_block(0).id]);
+}
+
 /// An old level near the new one, as in a real step (a few per cent apart).
 Eigen::VectorXd nudged(const Eigen::VectorXd& x, std::mt19937& gen, double rel) {
   std::uniform_real_distribution<double> d(-1.0, 1.0);
@@ -187,18 +209,22 @@ void randomize(Rig& rig, Eigen::VectorXd& x, std::mt19937& gen) {
   s[kW] = 0.5 * one(gen);
   for (int i = kP; i <= kR; ++i) s[i] = 0.3 * one(gen);
   for (int i = kRoll; i <= kYaw; ++i) s[i] = 30 * kDeg * one(gen);
-  const CablePort& port = rig.vehicle.ports()[0];
-  const double a = 20 * kDeg * one(gen), b = 20 * kDeg * one(gen);
-  const V3<double> forward{-std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b)};
-  const Eigen::Vector3d pull_dir = to_eigen(body_to_inertial(s[kRoll], s[kPitch], s[kYaw], forward));
-  const Eigen::Vector3d t = port.frame.transpose() * (port.pull_sign() * pull_dir);
-  double* y = rig.node(x);
-  y[kTension] = rig.vehicle.params().x_uu * s[kU] * s[kU] * (1.0 + 0.2 * one(gen));
-  y[kTheta] = std::atan2(t.y(), t.x());
-  y[kPhi] = std::asin(t.z());
-  y[kVt] = -6.0 + one(gen);
-  y[kVn] = 0.5 * one(gen);
-  y[kVb] = 0.5 * one(gen);
+  // Several ports (a bridle) share the pull.
+  const int ports = static_cast<int>(rig.vehicle.ports().size());
+  for (int k = 0; k < ports; ++k) {
+    const CablePort& port = rig.vehicle.ports()[k];
+    const double a = 20 * kDeg * one(gen), b = 20 * kDeg * one(gen);
+    const V3<double> forward{-std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b)};
+    const Eigen::Vector3d pull_dir = to_eigen(body_to_inertial(s[kRoll], s[kPitch], s[kYaw], forward));
+    const Eigen::Vector3d t = port.frame.transpose() * (port.pull_sign() * pull_dir);
+    double* y = rig.node(x, k);
+    y[kTension] = rig.vehicle.params().x_uu * s[kU] * s[kU] * (1.0 + 0.2 * one(gen)) / ports;
+    y[kTheta] = std::atan2(t.y(), t.x());
+    y[kPhi] = std::asin(t.z());
+    y[kVt] = -6.0 + one(gen);
+    y[kVn] = 0.5 * one(gen);
+    y[kVb] = 0.5 * one(gen);
+  }
 }
 
 /// A rotation [C] far from the identity, as a near-vertical cable would use.
@@ -206,6 +232,33 @@ Eigen::Matrix3d tilted_frame() {
   Eigen::Matrix3d c;
   c << 0, 0, 1, 1, 0, 0, 0, 1, 0;
   return c;
+}
+
+/// The chord a FakeCable's add_chord adds with sign +1, computed independently from x.
+Eigen::Vector3d fake_chord(const FakeCable& cable, const DenseEvaluator& ev, const Eigen::VectorXd& x) {
+  Eigen::Vector3d chord = Eigen::Vector3d::Zero();
+  for (UnknownBlock b : cable.node_blocks()) {
+    const double* y = x.data() + ev.dofs().unknown_offsets()[b.id];
+    const auto f = cable_frame(y[kTheta], y[kPhi]);
+    chord += 0.5 * cable.length() * (1.0 + kStretch * y[kTension]) * to_eigen(f.t);
+  }
+  return chord;
+}
+
+/// A state and an old level uniform in (-0.5, 0.5), with the fake cables' tensions at 800 N.
+void random_closure_states(const DenseEvaluator& ev, const std::vector<const FakeCable*>& cables,
+                           unsigned seed, Eigen::VectorXd& x, Eigen::VectorXd& xo) {
+  const int n = ev.dofs().unknowns();
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> d(-0.5, 0.5);
+  x.resize(n);
+  xo.resize(n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = d(gen);
+    xo[i] = d(gen);
+  }
+  for (const FakeCable* c : cables)
+    for (UnknownBlock b : c->node_blocks()) x[ev.dofs().unknown_offsets()[b.id] + kTension] = 800.0;
 }
 
 }  // namespace
@@ -223,9 +276,7 @@ TEST_CASE("vehicle6dof Jacobian at random states, transient and steady", "[confo
       // Old level: a nearby state, as after one step (3% and 10% apart).
       xo = nudged(x, gen, trial == 2 ? 0.1 : 0.03);
       INFO("variant " << variant << " trial " << trial);
-      expect_conformance(rig.vehicle, *rig.ev, rig.blocks, transient_levels(), x, xo);
-      expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.0), x, xo);
-      expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.1), x, xo);
+      expect_conformance_in_every_mode(rig.vehicle, *rig.ev, rig.blocks, x, xo);
     }
   }
 }
@@ -285,30 +336,82 @@ TEST_CASE("vehicle6dof steady closure replaces the tow point coupling", "[confor
   const auto& reads = blocks.info(vehicle.coupling_block(0)).reads;
   REQUIRE(reads.size() == 3);
   DenseEvaluator ev(blocks, {&cable, &vehicle});
-  const int n = ev.dofs().unknowns();
-  std::mt19937 gen(11);
-  std::uniform_real_distribution<double> d(-0.5, 0.5);
-  Eigen::VectorXd x(n), xo(n);
-  for (int i = 0; i < n; ++i) {
-    x[i] = d(gen);
-    xo[i] = d(gen);
-  }
-  for (UnknownBlock b : cable.node_blocks()) x[ev.dofs().unknown_offsets()[b.id]] = 800.0;
-  expect_conformance(vehicle, ev, blocks, steady_levels(0.0), x, xo);
-  expect_conformance(vehicle, ev, blocks, steady_levels(0.1), x, xo);
-  expect_conformance(vehicle, ev, blocks, transient_levels(), x, xo);
+  Eigen::VectorXd x, xo;
+  random_closure_states(ev, {&cable}, 11, x, xo);
+  expect_conformance_in_every_mode(vehicle, ev, blocks, x, xo);
 
   // Steady: the coupling rows are the closure (chord - target), not the velocity match.
-  const Environment env;
-  const Eigen::VectorXd r = ev.residual(steady_levels(0.0), env, x, xo);
-  const int row0 = ev.dofs().equation_offsets()[vehicle.coupling_block(0).id];
-  Eigen::Vector3d chord = Eigen::Vector3d::Zero();
-  for (UnknownBlock b : cable.node_blocks()) {
-    const double* y = x.data() + ev.dofs().unknown_offsets()[b.id];
-    const auto f = cable_frame(y[kTheta], y[kPhi]);
-    chord += 2.5 * (1.0 + kStretch * y[kTension]) * to_eigen(f.t);
+  const Eigen::Vector3d r = steady_coupling_rows(vehicle, ev, x, xo);
+  const Eigen::Vector3d chord = fake_chord(cable, ev, x);
+  for (int k = 0; k < 3; ++k) CHECK(r[k] == Approx(chord[k] - closure.target[k]).margin(1e-12));
+}
+
+TEST_CASE("vehicle6dof with a bridle of two tow points: Jacobian at random states", "[conformance]") {
+  // Ports bound in the reverse order of the tow points, as the builder may bind them.
+  std::mt19937 gen(23);
+  for (int variant = 0; variant < 2; ++variant) {
+    VehicleParams p = offset_params(variant == 1);
+    p.tow_points = bridle_points();
+    Rig rig(p, CableEnd::kEnd, variant == 1 ? tilted_frame() : Eigen::Matrix3d::Identity(), {1, 0});
+    REQUIRE(rig.vehicle.ports().size() == 2);
+    for (int trial = 0; trial < 3; ++trial) {
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
+      randomize(rig, x, gen);
+      const Eigen::VectorXd xo = nudged(x, gen, trial == 2 ? 0.1 : 0.03);
+      INFO("variant " << variant << " trial " << trial);
+      expect_conformance_in_every_mode(rig.vehicle, *rig.ev, rig.blocks, x, xo);
+    }
   }
-  for (int k = 0; k < 3; ++k) CHECK(r[row0 + k] == Approx(chord[k] - closure.target[k]).margin(1e-12));
+}
+
+TEST_CASE("vehicle6dof bridle: a steady closure through the body adds [E]^T (r_T(to) - r_T(from))",
+          "[conformance]") {
+  // Loop ship -> cable a -> tow point "port" -> (through the body) -> tow point "starboard"
+  // -> cable b back to the ship: on cable b's end, the closure chord(a) + offset - chord(b).
+  BlockRegistry blocks;
+  FakeCable a("a"), b("b");
+  a.declare(blocks);
+  b.declare(blocks);
+  VehicleParams p = offset_params(true);
+  p.tow_points = bridle_points();
+  Vehicle6Dof vehicle("vehicle", "/nodes/0", p);
+  ClosurePath closure;
+  closure.legs = {{&a, 1.0}, {&b, -1.0}};
+  // Cable b is bound first (port 0, tow point "starboard"), cable a second (port 1, "port").
+  closure.bodies = {{&vehicle, 1, 0, 1.0}};
+  closure.target = {0.2, -0.1, 0.3};
+  CablePort pb = b.port(CableEnd::kEnd);
+  pb.attachment = 1;
+  pb.closure = &closure;
+  CablePort pa = a.port(CableEnd::kEnd);
+  pa.attachment = 0;
+  vehicle.attach(pb);
+  vehicle.attach(pa);
+  vehicle.declare(blocks);
+  REQUIRE(vehicle.attachment_points() == std::vector<std::string>{"port", "starboard"});
+  REQUIRE(vehicle.offset_reads() == std::vector<UnknownBlock>{vehicle.state_block()});
+  // The closure's coupling reads the state, b's end, a's two nodes and b's start: no duplicates.
+  CHECK(blocks.info(vehicle.coupling_block(0)).reads.size() == 5);
+  CHECK(blocks.info(vehicle.coupling_block(0)).name == "tow point coupling starboard");
+  CHECK(blocks.info(vehicle.coupling_block(1)).name == "tow point coupling port");
+  DenseEvaluator ev(blocks, {&a, &b, &vehicle});
+  Eigen::VectorXd x, xo;
+  random_closure_states(ev, {&a, &b}, 29, x, xo);
+  double* s = x.data() + ev.dofs().unknown_offsets()[vehicle.state_block().id];
+  s[kRoll] = 20 * kDeg;  // an attitude far from zero, so that [E] mixes all three components
+  s[kPitch] = -15 * kDeg;
+  s[kYaw] = 35 * kDeg;
+  expect_conformance_in_every_mode(vehicle, ev, blocks, x, xo);
+
+  // The closure rows: chord(a) - chord(b) + [E]^T (r_starboard - r_port) - target.
+  const Eigen::Vector3d r = steady_coupling_rows(vehicle, ev, x, xo);
+  Eigen::Vector3d expected = fake_chord(a, ev, x) - fake_chord(b, ev, x) - closure.target;
+  const Eigen::Vector3d offset = p.tow_points[1].position - p.tow_points[0].position;  // to - from
+  expected += to_eigen(
+      body_to_inertial(s[kRoll], s[kPitch], s[kYaw], V3<double>{offset.x(), offset.y(), offset.z()}));
+  for (int k = 0; k < 3; ++k) CHECK(r[k] == Approx(expected[k]).margin(1e-12));
+  // The offset is not trivial here: 0.46 m between the tow points.
+  CHECK(offset.norm() > 0.4);
 }
 
 }  // namespace cablenet

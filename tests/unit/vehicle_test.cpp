@@ -21,16 +21,8 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 using Rig = testing::VehicleRig;
 
-VehicleParams defaults() { return VehicleParams::defaults(2.0, 0.3, Environment{}); }
-
-Eigen::Matrix3d matrix_e(const double* a) {
-  Eigen::Matrix3d e;
-  for (int c = 0; c < 3; ++c) {
-    V3<double> unit{c == 0 ? 1.0 : 0.0, c == 1 ? 1.0 : 0.0, c == 2 ? 1.0 : 0.0};
-    e.col(c) = to_eigen(inertial_to_body(a[0], a[1], a[2], unit));
-  }
-  return e;
-}
+VehicleParams defaults() { return testing::default_vehicle(); }
+using testing::matrix_e;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
   Eigen::Matrix3d s;
