@@ -462,6 +462,12 @@ VehicleParams parse_vehicle_params(Params& p, const Environment& env) {
   parse_tow_points(p, vp);
   vp.quadrature_points = static_cast<int>(p.integer("quadrature_points", 16, 16, 256));
   vp.munk_terms = p.boolean("munk_terms", false);
+  const std::string form = p.choice("added_mass_form", {"potential", "inertial"}, "potential");
+  vp.added_mass_form = form == "inertial" ? AddedMassForm::kInertial : AddedMassForm::kPotential;
+  if (vp.munk_terms && vp.added_mass_form == AddedMassForm::kInertial)
+    p.diagnostics().add(p.pointer("munk_terms"),
+                        "munk_terms adds the potential-flow added-mass terms; with added_mass_form "
+                        "\"inertial\" the added mass already carries its own velocity terms (use one)");
   vp.control_forces = six_numbers(p, "control_forces", vp.control_forces);
   vp.steady_roll = p.number("steady_roll", 0.0) * kDeg;
   if (std::abs(vp.steady_roll) >= 0.5 * kPi)

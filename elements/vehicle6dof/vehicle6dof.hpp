@@ -33,6 +33,13 @@ struct TowPoint {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< r_T [m, body frame]
 };
 
+/// How the added mass enters the equations of motion (elements/vehicle6dof/README.md,
+/// "Added mass: two forms"). Both put it in M_tot; they differ in its velocity terms.
+enum class AddedMassForm {
+  kPotential,  ///< potential flow (Kirchhoff): only M_A nu_dot, plus -C_A(nu) nu if `munk_terms`
+  kInertial,   ///< like rigid mass at the origin: -A (omega x V), -omega x (A_rot omega) always
+};
+
 /// Everything that defines a vehicle, in SI units and body axes (model.md 1.3, 5).
 /// `defaults()` fills it from the geometry as model.md 5.5 does.
 struct VehicleParams {
@@ -53,8 +60,9 @@ struct VehicleParams {
   Eigen::Vector3d tow_point = Eigen::Vector3d(-1.0, 0.0, 0.0);  ///< r_T [m, body frame]
   /// Named tow points (a bridle), one cable end each; empty: the one anonymous `tow_point`.
   std::vector<TowPoint> tow_points;
+  AddedMassForm added_mass_form = AddedMassForm::kPotential;  ///< JSON `added_mass_form`
   int quadrature_points = 16;              ///< Gauss-Legendre points of the cross-flow integrals
-  bool munk_terms = false;                 ///< add -C_A(nu) nu (model.md 5.2)
+  bool munk_terms = false;                 ///< add -C_A(nu) nu (model.md 5.2; potential form)
   std::array<double, 6> control_forces{};  ///< constant (X_C, Y_C, Z_C) [N], (K_C, M_C, N_C) [N m]
   double steady_roll = 0.0;                ///< roll pinned by the steady solve [rad]
 
@@ -287,14 +295,19 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
   f[3] += gw.y() * (cth * cph) - gw.z() * (cth * sph);
   f[4] += -gw.x() * (cth * cph) - gw.z() * sth;
   f[5] += gw.x() * (cth * sph) + gw.y() * sth;
-  // Added-mass Coriolis / Munk terms, optional (model.md 5.2): -C_A(nu) nu.
-  if (params_.munk_terms) {
+  // Velocity terms of the added mass (README "Added mass: two forms"), with the added-mass
+  // momenta p1 = A_lin V, p2 = A_rot omega (a_i = -X_udot, ...):
+  //  potential, `munk_terms` (model.md 5.2): -C_A(nu) nu = -(omega x p1), -(V x p1 + omega x p2);
+  //  inertial, always: -A_lin (omega x V), -(omega x p2), as the rigid mass's -m (omega x V).
+  const bool inertial = params_.added_mass_form == AddedMassForm::kInertial;
+  if (params_.munk_terms || inertial) {
     const auto& am = params_.added_mass;
     const V3<S> vel{u, v, w}, om{p, q, r};
     const V3<S> p1{-am[0] * u, -am[1] * v, -am[2] * w};
     const V3<S> p2{-am[3] * p, -am[4] * q, -am[5] * r};
-    const V3<S> force = cross(om, p1);
-    const V3<S> moment = cross(vel, p1) + cross(om, p2);
+    const V3<S> turn = cross(om, vel);
+    const V3<S> force = inertial ? V3<S>{-am[0] * turn.x, -am[1] * turn.y, -am[2] * turn.z} : cross(om, p1);
+    const V3<S> moment = inertial ? cross(om, p2) : cross(vel, p1) + cross(om, p2);
     for (int i = 0; i < 3; ++i) {
       f[i] -= force[i];
       f[3 + i] -= moment[i];

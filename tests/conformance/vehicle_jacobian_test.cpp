@@ -1,7 +1,7 @@
 // Conformance of the 6-DOF vehicle (model.md 5, 4.4): autodiff Jacobian against central
 // differences, finite everywhere (zero cross-flow included, model.md 3.2), and no
-// dependence outside the declared couplings; with one tow point or a bridle of two, and
-// through a steady closure that passes between the bridle's points.
+// dependence outside the declared couplings; with one tow point or a bridle of two, in both
+// added-mass forms, and through a steady closure that passes between the bridle's points.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -265,9 +265,11 @@ void random_closure_states(const DenseEvaluator& ev, const std::vector<const Fak
 
 TEST_CASE("vehicle6dof Jacobian at random states, transient and steady", "[conformance]") {
   std::mt19937 gen(7);
-  for (int variant = 0; variant < 4; ++variant) {
-    const VehicleParams p =
-        variant == 0 ? VehicleParams::defaults(2.0, 0.3, Environment{}) : offset_params(variant >= 2);
+  // Variant 4: the inertial added-mass form on the offset vehicle.
+  for (int variant = 0; variant < 5; ++variant) {
+    VehicleParams p = variant == 0 ? VehicleParams::defaults(2.0, 0.3, Environment{})
+                                   : offset_params(variant == 2 || variant == 3);
+    if (variant == 4) p.added_mass_form = AddedMassForm::kInertial;
     const CableEnd end = variant == 3 ? CableEnd::kStart : CableEnd::kEnd;
     Rig rig(p, end, variant == 3 ? tilted_frame() : Eigen::Matrix3d::Identity());
     for (int trial = 0; trial < 3; ++trial) {
@@ -282,9 +284,12 @@ TEST_CASE("vehicle6dof Jacobian at random states, transient and steady", "[confo
 }
 
 TEST_CASE("vehicle6dof Jacobian at rest, in the steady tow and at small tension", "[conformance]") {
-  for (bool munk : {false, true}) {
+  // Potential form without and with the Munk terms, then the inertial form.
+  for (int form = 0; form < 3; ++form) {
+    const bool munk = form == 1;
     VehicleParams p = VehicleParams::defaults(2.0, 0.3, Environment{});
     p.munk_terms = munk;
+    if (form == 2) p.added_mass_form = AddedMassForm::kInertial;
     Rig rig(p);
     // At rest: zero velocities and rates, so the cross-flow is exactly zero everywhere.
     Eigen::VectorXd rest = Eigen::VectorXd::Zero(rig.n());
@@ -311,7 +316,7 @@ TEST_CASE("vehicle6dof Jacobian at rest, in the steady tow and at small tension"
       const Eigen::VectorXd near = nudged(*x, gen, 0.02);
       for (const Eigen::VectorXd* xo : {x, &near}) {
         const bool kink = x != &slack, at_rest = x == &rest;
-        INFO("munk " << munk << " rest " << at_rest << " kink " << kink);
+        INFO("form " << form << " rest " << at_rest << " kink " << kink);
         expect_conformance(rig.vehicle, *rig.ev, rig.blocks, transient_levels(), *x, *xo, kink, at_rest);
         expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.0), *x, *xo, kink, at_rest);
         expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.1), *x, *xo, kink, at_rest);
@@ -349,9 +354,10 @@ TEST_CASE("vehicle6dof steady closure replaces the tow point coupling", "[confor
 TEST_CASE("vehicle6dof with a bridle of two tow points: Jacobian at random states", "[conformance]") {
   // Ports bound in the reverse order of the tow points, as the builder may bind them.
   std::mt19937 gen(23);
-  for (int variant = 0; variant < 2; ++variant) {
+  for (int variant = 0; variant < 3; ++variant) {
     VehicleParams p = offset_params(variant == 1);
     p.tow_points = bridle_points();
+    if (variant == 2) p.added_mass_form = AddedMassForm::kInertial;
     Rig rig(p, CableEnd::kEnd, variant == 1 ? tilted_frame() : Eigen::Matrix3d::Identity(), {1, 0});
     REQUIRE(rig.vehicle.ports().size() == 2);
     for (int trial = 0; trial < 3; ++trial) {
