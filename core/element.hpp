@@ -90,6 +90,19 @@ struct ClosurePath {
   void evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq) const;
 };
 
+/// A cable's steady span between two placed ends (CableBase::steady_span, docs/model.md M11).
+struct SteadySpan {
+  Eigen::Vector3d start_force = Eigen::Vector3d::Zero();  ///< T t at the start [N]: the pull on what is there
+  Eigen::Vector3d end_force = Eigen::Vector3d::Zero();    ///< T t at the end; what is there is pulled by -end_force
+  Eigen::Matrix3d start_stiffness = Eigen::Matrix3d::Zero();  ///< d start_force / d chord [N/m]
+  Eigen::Matrix3d end_stiffness = Eigen::Matrix3d::Zero();    ///< d end_force / d chord [N/m]
+  int iterations = 0;                                         ///< Newton iterations of the search
+};
+
+/// Start of CableBase::steady_span's `why` when the span has no taut shape at all (a slack
+/// cable: no steady state this cable model can represent).
+inline constexpr const char* kSlackSpan = "slack: ";
+
 /// What a cable offers to nodes, to closures and to the builder.
 class CableBase : public Element {
  public:
@@ -97,6 +110,11 @@ class CableBase : public Element {
   virtual CablePort port(CableEnd end) const = 0;
   virtual const std::vector<UnknownBlock>& node_blocks() const = 0;
   virtual double length() const = 0;  ///< unstretched [m]
+  /// The longest the cable can be stretched before it breaks [m] (the steady start refuses a
+  /// span that needs more, topologies/loader/steady_feasibility.cpp).
+  virtual double max_length() const { return length(); }
+  /// Scale of the cable's tension [N] (the Newton scale of its T unknowns and force rows).
+  virtual double tension_scale() const { return 1000.0; }
   /// Unstretched length of every segment [m], start to end.
   virtual const std::vector<double>& segment_lengths() const = 0;
   /// Adds sign * (R_end - R_start) (trapezoidal shape, model.md 2.4) to rows 0..2 of eq.
@@ -113,6 +131,19 @@ class CableBase : public Element {
   /// Guess for a cable hanging between two known points at rest (a catenary).
   virtual void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                              const std::vector<int>& offsets) const = 0;
+  /// The steady shape of the cable between two placed ends in a rigid tow at U (docs/model.md
+  /// M11): the force T t at the start for which the steady equations, integrated from the
+  /// start, reach the end `chord` (end - start) [m] away, with the stiffness of the span.
+  /// `start_force_hint` warm-starts the search. nullopt (with `why` set, if given) where the
+  /// element offers no such solve or none was found.
+  virtual std::optional<SteadySpan> steady_span(const Eigen::Vector3d& /*chord*/, const Eigen::Vector3d& /*U*/,
+                                                const Eigen::Vector3d* /*start_force_hint*/,
+                                                std::string* /*why*/) const {
+    return std::nullopt;
+  }
+  /// Writes every node's unknowns for the span steady_span found (its start_force).
+  virtual void write_span(const Eigen::Vector3d& /*start_force*/, const Eigen::Vector3d& /*U*/, double* /*x*/,
+                          const std::vector<int>& /*offsets*/) const {}
   /// Slack check after a converged step (docs/reliability.md, "Slack cables"): T <= 0 makes
   /// the cable rows singular (T multiplies the angle derivatives, model.md 2.3). Describes the
   /// first mesh node whose tension is at or below `slack_tension` [N] (or not finite) as

@@ -74,16 +74,46 @@ SpanningForest build_forest(const Model& model) {
   return f;
 }
 
-std::vector<ClosurePath::Leg> path_from_root(const Model& model, const SpanningForest& forest, int n) {
-  std::vector<ClosurePath::Leg> legs;
-  while (forest.parent_link[n] >= 0) {
-    const CableLink& link = model.links[forest.parent_link[n]];
-    const bool n_is_end = link.end == model.nodes[n].get();
-    legs.push_back({link.cable, n_is_end ? 1.0 : -1.0});
-    n = node_index(model, n_is_end ? link.start : link.end);
+namespace {
+
+/// Port of node `n` through which `link` attaches.
+int port_at(const CableLink& link, const NodeElement* n) { return link.end == n ? link.end_port : link.start_port; }
+
+/// Adds to `closure`, with `sign`, the path from node n's root down to n that continues
+/// through n's port `exit_port`: the forest cables, and every passage through a body from
+/// the port it is entered by to the port it is left by.
+void add_root_path(const Model& model, const SpanningForest& forest, int n, int exit_port, double sign,
+                   ClosurePath& closure) {
+  while (true) {
+    const NodeElement* node = model.nodes[n].get();
+    const int l = forest.parent_link[n];
+    if (l < 0) return;  // a root: all its ports at its prescribed point
+    const CableLink& link = model.links[l];
+    const int entry_port = port_at(link, node);
+    if (!node->attachment_points().empty() &&
+        node->ports()[entry_port].attachment != node->ports()[exit_port].attachment)
+      closure.bodies.push_back({node, entry_port, exit_port, sign});
+    const bool n_is_end = link.end == node;
+    closure.legs.push_back({link.cable, n_is_end ? sign : -sign});
+    const NodeElement* up = n_is_end ? link.start : link.end;
+    exit_port = port_at(link, up);
+    n = node_index(model, up);
   }
-  std::reverse(legs.begin(), legs.end());
-  return legs;
+}
+
+}  // namespace
+
+std::unique_ptr<ClosurePath> loop_closure(const Model& model, const SpanningForest& forest, int l) {
+  // Root of a -> a -> (cable l) -> b -> root of b equals the separation of the two roots.
+  const CableLink& link = model.links[l];
+  const int a = node_index(model, link.start), b = node_index(model, link.end);
+  auto closure = std::make_unique<ClosurePath>();
+  closure->legs.push_back({link.cable, 1.0});
+  add_root_path(model, forest, a, link.start_port, 1.0, *closure);
+  add_root_path(model, forest, b, link.end_port, -1.0, *closure);
+  closure->target =
+      model.nodes[forest.root[b]]->prescribed_position(0.0) - model.nodes[forest.root[a]]->prescribed_position(0.0);
+  return closure;
 }
 
 }  // namespace cablenet

@@ -3,6 +3,7 @@
 // prescribed-motion node (ship, anchor) orders the steady-start guess (leaves first),
 // the placement of nodes (roots first), and tells which cables close a loop and so
 // need a geometric closure in the steady problem (docs/model.md, "Geometric closure").
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,9 @@ int node_index(const Model& model, const NodeElement* node);
 /// Multi-source breadth-first forest over model.links (needs links filled, not ports).
 SpanningForest build_forest(const Model& model);
 
-/// Signed cable legs from node `n`'s root down to `n` along the forest.
-std::vector<ClosurePath::Leg> path_from_root(const Model& model, const SpanningForest& forest, int n);
+/// The geometric closure (docs/model.md M9) of the loop that the closing link `l` makes with
+/// the forest: its cable, the forest paths from the roots of its two ends, and the passages
+/// through bodies whose ports attach at different points (a vehicle's bridle).
+std::unique_ptr<ClosurePath> loop_closure(const Model& model, const SpanningForest& forest, int l);
 
 }  // namespace cablenet

@@ -21,6 +21,7 @@ struct CableType {
   double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md 2.2)
   double normal_drag = 0.0;      ///< Cn
   double axial_stiffness = 0.0;  ///< EA [N]; e = 1/EA
+  double breaking_load = 0.0;    ///< [N]; 0: not given (docs/topology-format.md)
 };
 
 /// What a factory may use besides its own JSON object.

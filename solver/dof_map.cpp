@@ -35,7 +35,8 @@ std::pair<int, int> DofMap::unknown_at(int col) const { return locate(unknown_of
 std::string DofMap::describe_equation(const BlockRegistry& blocks, int row) const {
   auto [b, r] = equation_at(row);
   const auto& info = blocks.equations()[b];
-  return std::string(info.owner->type()) + " '" + info.owner->id() + "' " + info.name + ", " + info.rows[r];
+  return std::string(info.owner->type()) + " '" + info.owner->id() + "' " + info.name + ", " + info.rows[r] +
+         (info.owner->where().empty() ? "" : " (" + info.owner->where() + ")");
 }
 
 std::string DofMap::describe_unknown(const BlockRegistry& blocks, int col) const {

@@ -7,6 +7,7 @@
 #include "core/diagnostics.hpp"
 #include "core/network.hpp"
 #include "solver/simulation_checkpoint.hpp"
+#include "solver/network_statics.hpp"
 #include "solver/steady_start.hpp"
 
 namespace cablenet {
@@ -28,20 +29,55 @@ void Simulation::accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old
   for (auto& n : model_->nodes) n->accept(ctx);
 }
 
+namespace {
+
+/// One sentence on the first guess (docs/model.md 5.1) for a failure message.
+std::string guess_summary(const NetworkStaticsReport& s) {
+  if (s.core_cables == 0) return "The first guess integrated every cable from the bodies it carries.";
+  std::ostringstream m;
+  m << "The first guess placed " << s.core_nodes << " node" << (s.core_nodes == 1 ? "" : "s") << " between "
+    << s.core_cables << " spans";
+  if (s.converged)
+    m << " in force balance (" << s.iterations << " iterations).";
+  else
+    m << " but found no force balance: " << s.failure << ".";
+  return m.str();
+}
+
+/// Cables whose first guess turns through their angle frame's pole (phi = +-90 deg), where
+/// theta is undefined and the box scheme's angle differences break down (docs/model.md 5.1).
+std::string near_pole_hint(const Model& model, const StateView& state) {
+  constexpr double kNearPole = 80.0 * 3.14159265358979323846 / 180.0;
+  std::string names;
+  for (const auto& c : model.cables)
+    for (UnknownBlock b : c->node_blocks())
+      if (std::abs(state.cur(b)[kPhi]) > kNearPole) {
+        names += (names.empty() ? "" : ", ") + ("cable '" + c->id() + "' (" + c->where() + ")");
+        break;
+      }
+  if (names.empty()) return "";
+  return " The first guess of " + names +
+         " turns through the pole of its angle frame (vertical by default), where its azimuth is undefined; give "
+         "it an \"angle_frame\": {\"pole\": [...]} along a direction its shape does not take (e.g. [0, 1, 0] for "
+         "a cable that bends in the x-z plane).";
+}
+
+}  // namespace
+
 SteadyReport Simulation::solve_steady() {
   SteadyReport report;
   const double t0 = time_;
   const SpanningForest forest = build_forest(*model_);
   x_.setZero();
-  guess_steady_state(*model_, forest, assembler_.dofs(), x_);
-  place_nodes(*model_, forest, view(), t0);
-  for (int l : forest.closing_links) {
-    const CableLink& link = model_->links[l];
-    link.cable->guess_between(link.start->port_position(link.start_port),
-                              link.end->port_position(link.end_port), x_.data(),
-                              assembler_.dofs().unknown_offsets());
-  }
+  report.statics = guess_steady_state(*model_, forest, assembler_.dofs(), x_, t0);
+  if (!report.statics.slack.empty())
+    throw SolverError("slack cable in the steady state: " + report.statics.slack +
+                      ". This cable model cannot represent slack (T multiplies the angle derivatives and there is no "
+                      "regularisation).");
+  if (!report.statics.above_surface.empty())
+    throw SolverError("no steady state under water: " + report.statics.above_surface + ".");
 
+  const std::string pole_hint = near_pole_hint(*model_, view());
   const TimeLevels pure{Mode::kSteady, t0, t0, 0.0, 1.0, 0.0};
   const double tol = settings_.newton.tolerance;
   int row = -1;
@@ -51,8 +87,8 @@ SteadyReport Simulation::solve_steady() {
     report.residual = r.residual;
     if (!r.converged)
       throw SolverError("steady state (plain Newton): " + r.failure + "; largest residual in " +
-                        describe_row(r.worst_row) +
-                        ". The steady Jacobian may be singular; try \"method\": \"pseudo_transient\".");
+                        describe_row(r.worst_row) + ". " + guess_summary(report.statics) +
+                        " The steady Jacobian may be singular; try \"method\": \"pseudo_transient\".");
   } else {
     // Pseudo-transient continuation with switched evolution relaxation: the pseudo
     // step grows as the steady residual falls (model.md 6).
@@ -64,7 +100,13 @@ SteadyReport Simulation::solve_steady() {
         std::ostringstream m;
         m << "steady state (pseudo-transient continuation) did not converge after " << report.pseudo_steps
           << " pseudo-time steps (last pseudo step " << tau << " s); scaled residual " << r_prev
-          << ", largest in " << describe_row(row);
+          << ", largest in " << describe_row(row) << ". " << guess_summary(report.statics)
+          << " Tried: pseudo-time steps from " << settings_.steady.initial_pseudo_step
+          << " s, grown by the fall of the residual and cut to a quarter when Newton failed, down to 1e-9 s. "
+          << "You can: check that each cable can reach between the points it joins and that the loads can be "
+             "carried (a float held down, a weight held up); give the cables more segments; raise "
+             "simulation.steady.max_pseudo_steps (now "
+          << settings_.steady.max_pseudo_steps << ")." << pole_hint;
         throw SolverError(m.str());
       }
       x_old_ = x_;

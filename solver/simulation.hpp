@@ -9,6 +9,7 @@
 
 #include "core/model.hpp"
 #include "solver/assembler.hpp"
+#include "solver/network_statics.hpp"
 #include "solver/newton.hpp"
 
 namespace cablenet {
@@ -29,6 +30,7 @@ struct SolverSettings {
 };
 
 struct SteadyReport {
+  NetworkStaticsReport statics;  ///< the first guess (docs/model.md 5.1)
   int pseudo_steps = 0;
   int newton_iterations = 0;
   double residual = 0.0;  ///< scaled max residual of the steady equations

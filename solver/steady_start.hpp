@@ -1,7 +1,6 @@
 #pragma once
-// The steady start's first guess and the placing of nodes in space (model.md 6):
-// leaves first, each cable integrates the steady equations from the body it carries
-// up to the node that carries it; then positions from the roots down.
+// Placing nodes in space along the forest's cables, roots first (the steady start's guess
+// itself is solver/network_statics.hpp).
 #include <Eigen/Core>
 
 #include "core/model.hpp"
@@ -9,10 +8,6 @@
 #include "solver/dof_map.hpp"
 
 namespace cablenet {
-
-/// Writes a first guess of every unknown into x for the steady tow of each root's velocity.
-void guess_steady_state(const Model& model, const SpanningForest& forest, const DofMap& dofs,
-                        Eigen::VectorXd& x);
 
 /// Places every node from its root's position along the forest's cables.
 void place_nodes(Model& model, const SpanningForest& forest, const StateView& state, double t0);

@@ -286,6 +286,12 @@ Cable::Cable(std::string id, std::string where, CableProperties props, std::vect
 
 Cable::~Cable() = default;
 
+double Cable::max_length() const {
+  const double strain =
+      props_.breaking_load > 0.0 ? props_.breaking_load / props_.axial_stiffness : kDefaultBreakingStrain;
+  return length_ * (1.0 + strain);
+}
+
 double Cable::tension_scale() const { return std::max(1000.0, std::abs(w_) * length_); }
 
 void Cable::declare(BlockRegistry& blocks) {

@@ -5,6 +5,7 @@
 // weights of core/eval.hpp); the compatibility rows use the inertial (vector) form of
 // model.md 3.1, so rigid translation is an exact discrete steady state.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,7 +24,12 @@ struct CableProperties {
   double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md 2.2) [-]
   double normal_drag = 0.0;      ///< Cn [-]
   double axial_stiffness = 0.0;  ///< EA [N]; e = 1/EA
+  double breaking_load = 0.0;    ///< [N]; 0: not given (max_length() then assumes kDefaultBreakingStrain)
 };
+
+/// Strain at break assumed where a cable type gives no breaking load: generous (synthetic
+/// ropes break at 15-25%, steel wire at 1-2%), so that no feasible span is refused.
+inline constexpr double kDefaultBreakingStrain = 0.25;
 
 /// Model variants of model.md 2.3 and the angle reference frame of model.md 1.2.
 struct CableOptions {
@@ -55,6 +61,8 @@ class Cable final : public CableBase {
   CablePort port(CableEnd end) const override;
   const std::vector<UnknownBlock>& node_blocks() const override { return nodes_; }
   double length() const override { return length_; }
+  /// L (1 + breaking_load / EA), or L (1 + kDefaultBreakingStrain) without a breaking load.
+  double max_length() const override;
   void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double sign) const override;
   void shape(const StateView& state, const Eigen::Vector3d& start, std::vector<Eigen::Vector3d>& positions,
              std::vector<double>& tensions) const override;
@@ -62,6 +70,11 @@ class Cable final : public CableBase {
                              const std::vector<int>& offsets) const override;
   void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                      const std::vector<int>& offsets) const override;
+  /// Shooting on the steady force ODE (cable_span.cpp, docs/model.md M11).
+  std::optional<SteadySpan> steady_span(const Eigen::Vector3d& chord, const Eigen::Vector3d& U,
+                                        const Eigen::Vector3d* start_force_hint, std::string* why) const override;
+  void write_span(const Eigen::Vector3d& start_force, const Eigen::Vector3d& U, double* x,
+                  const std::vector<int>& offsets) const override;
   /// Slack check over every mesh node (cable_slack.cpp, docs/reliability.md).
   std::optional<std::string> slack_report(const StateView& state, double slack_tension) const override;
 
@@ -75,7 +88,7 @@ class Cable final : public CableBase {
   /// Submerged weight per unit unstretched length w = (m - rho A) g [N/m] (> 0 sinks).
   double submerged_weight() const { return w_; }
   /// Reference tension T_ref = max(1000 N, |w| L) [N]: scale of T and of the momentum rows.
-  double tension_scale() const;
+  double tension_scale() const override;
 
  private:
   /// Right side of the steady force ODE dF/ds = -(w k + F_D(U; t, T)), F = T t inertial.
@@ -87,6 +100,18 @@ class Cable final : public CableBase {
                     const double* theta_prev, double* x, const std::vector<int>& offsets) const;
   void guess_straight(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                       const std::vector<int>& offsets) const;
+  /// Where an integration of the steady equations (docs/model.md M11) ends.
+  struct MarchResult {
+    Eigen::Vector3d force;  ///< T t at the other end [N]
+    Eigen::Vector3d chord;  ///< other end minus `from` end [m]
+  };
+  /// RK4 of the steady force ODE and of dR/ds = (1 + eT) t from end `from`, where T t = F
+  /// (t pointing towards increasing s); writes every node's unknowns when x is given.
+  MarchResult march(CableEnd from, Eigen::Vector3d F, const Eigen::Vector3d& U, double* x,
+                    const std::vector<int>* offsets) const;
+  /// A first start force for steady_span: the inextensible catenary in still water (its
+  /// vertical mirror for a buoyant cable), or a straight taut cable carrying its weight.
+  Eigen::Vector3d span_start_force(const Eigen::Vector3d& chord) const;
 
   CableProperties props_;
   CableOptions opts_;

@@ -2,6 +2,7 @@
 // tow, integrated by RK4 from a body's end, and the catenary between two points at rest.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/frames.hpp"
 #include "elements/cable/cable.hpp"
@@ -28,6 +29,33 @@ double solve_sinhc(double r) {
       hi = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+/// Inextensible catenary of length L from the origin through d, in the vertical plane of
+/// the two points, for a weight per length w > 0. In that plane u is horizontal (towards
+/// d) and y = -z points up: y(u) = a [cosh((u-u0)/a) - cosh(u0/a)], s(u) = a [sinh((u-u0)/a)
+/// + sinh(u0/a)], tension T = w a cosh((u-u0)/a) (horizontal tension H = w a).
+struct InextensibleCatenary {
+  double a = 0.0, u0 = 0.0;
+  Eigen::Vector3d e_h = Eigen::Vector3d::UnitX();
+  /// T t / w at arclength s (t along increasing s) [m].
+  Eigen::Vector3d force_per_weight(double s) const {
+    const double q = std::asinh(s / a - std::sinh(u0 / a));  // s(u) inverted for q = (u - u0)/a
+    return a * (e_h - std::sinh(q) * Eigen::Vector3d::UnitZ());
+  }
+};
+
+/// The catenary through d, or nullopt where there is none (L <= |d|: taut; no horizontal span).
+std::optional<InextensibleCatenary> catenary_through(const Eigen::Vector3d& d, double L) {
+  const double h = std::hypot(d.x(), d.y());
+  const double dy = -d.z();
+  if (L <= d.norm() * (1.0 + 1e-12) || h < 1e-9 * L) return std::nullopt;
+  InextensibleCatenary c;
+  const double xi = solve_sinhc(std::sqrt(L * L - dy * dy) / h);
+  c.a = h / (2.0 * xi);
+  c.u0 = 0.5 * h - c.a * std::asinh(dy / (2.0 * c.a * std::sinh(xi)));
+  c.e_h = Eigen::Vector3d(d.x() / h, d.y() / h, 0.0);
+  return c;
 }
 
 }  // namespace
@@ -71,12 +99,10 @@ double Cable::write_node(int j, double T, const Eigen::Vector3d& t, const Eigen:
   return theta;
 }
 
-Eigen::Vector3d Cable::guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
-                                  double* x, const std::vector<int>& offsets) const {
+Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::Vector3d& U, double* x,
+                                const std::vector<int>* offsets) const {
   const int n = segments();
   const bool forward = from == CableEnd::kStart;
-  // At a start the cable pulls with +T t, at an end with -T t (model.md 4).
-  Eigen::Vector3d F = forward ? pull : Eigen::Vector3d(-pull);
   // Direction used while |F| is below the clamp. Seen from the towed body, the cable
   // leads towards the tow point (+U) or, at rest, rises above (w > 0) or sinks below
   // (w < 0) it. t points that way when s increases away from the body (body at the
@@ -90,24 +116,42 @@ Eigen::Vector3d Cable::guess_from(CableEnd from, const Eigen::Vector3d& pull, co
     if (T < kMinGuessTension) f = kMinGuessTension * (T > 1e-12 ? Eigen::Vector3d(f / T) : t_last);
     t_last = f.normalized();
   };
+  // dR/ds = (1 + eT) t = (1 + |F|/EA) F/|F| (model.md 2.2).
+  auto tangent = [&](const Eigen::Vector3d& f) {
+    const double T = f.norm();
+    return T > 1e-12 ? Eigen::Vector3d((1.0 + T / props_.axial_stiffness) / T * f) : t_last;
+  };
   clamp_force(F);
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
   int j = forward ? 0 : n;
-  double theta = write_node(j, F.norm(), t_last, U, nullptr, x, offsets);
+  double theta = x ? write_node(j, F.norm(), t_last, U, nullptr, x, *offsets) : 0.0;
   for (int step = 0; step < n; ++step) {
     const int seg = forward ? j : j - 1;
     const int m = substeps(segment_lengths_[seg]);
     const double h = (forward ? 1.0 : -1.0) * segment_lengths_[seg] / m;
     for (int i = 0; i < m; ++i) {
       const Eigen::Vector3d k1 = steady_rhs(F, U, t_last);
-      const Eigen::Vector3d k2 = steady_rhs(F + 0.5 * h * k1, U, t_last);
-      const Eigen::Vector3d k3 = steady_rhs(F + 0.5 * h * k2, U, t_last);
-      const Eigen::Vector3d k4 = steady_rhs(F + h * k3, U, t_last);
+      const Eigen::Vector3d F2 = F + 0.5 * h * k1;
+      const Eigen::Vector3d k2 = steady_rhs(F2, U, t_last);
+      const Eigen::Vector3d F3 = F + 0.5 * h * k2;
+      const Eigen::Vector3d k3 = steady_rhs(F3, U, t_last);
+      const Eigen::Vector3d F4 = F + h * k3;
+      const Eigen::Vector3d k4 = steady_rhs(F4, U, t_last);
+      r += (h / 6.0) * (tangent(F) + 2.0 * tangent(F2) + 2.0 * tangent(F3) + tangent(F4));
       F += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       clamp_force(F);
     }
     j += forward ? 1 : -1;
-    theta = write_node(j, F.norm(), t_last, U, &theta, x, offsets);
+    if (x) theta = write_node(j, F.norm(), t_last, U, &theta, x, *offsets);
   }
+  return {F, r};
+}
+
+Eigen::Vector3d Cable::guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
+                                  double* x, const std::vector<int>& offsets) const {
+  const bool forward = from == CableEnd::kStart;
+  // At a start the cable pulls with +T t, at an end with -T t (model.md 4).
+  const Eigen::Vector3d F = march(from, forward ? pull : Eigen::Vector3d(-pull), U, x, &offsets).force;
   // Pull on what is attached at the other end: +T t at a start, -T t at an end.
   return forward ? Eigen::Vector3d(-F) : F;
 }
@@ -125,31 +169,35 @@ void Cable::guess_straight(const Eigen::Vector3d& start, const Eigen::Vector3d& 
 
 void Cable::guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                           const std::vector<int>& offsets) const {
-  // Inextensible catenary of length L in the vertical plane through the two points. In
-  // that plane u is horizontal (from start towards end) and y = -z points up:
-  // y(u) = a [cosh((u-u0)/a) - cosh(u0/a)], s(u) = a [sinh((u-u0)/a) + sinh(u0/a)],
-  // T = w a cosh((u-u0)/a) (horizontal tension H = w a).
-  const Eigen::Vector3d d = end - start;
-  const double h = std::hypot(d.x(), d.y());
-  const double dy = -d.z();
-  if (!(w_ > 0.0) || length_ <= d.norm() * (1.0 + 1e-12) || h < 1e-9 * length_) {
+  const std::optional<InextensibleCatenary> c = w_ > 0.0 ? catenary_through(end - start, length_) : std::nullopt;
+  if (!c) {
     guess_straight(start, end, x, offsets);
     return;
   }
-  const double xi = solve_sinhc(std::sqrt(length_ * length_ - dy * dy) / h);
-  const double a = h / (2.0 * xi);
-  const double u0 = 0.5 * h - a * std::asinh(dy / (2.0 * a * std::sinh(xi)));
-  const Eigen::Vector3d e_h(d.x() / h, d.y() / h, 0.0);
-  const Eigen::Vector3d up = -Eigen::Vector3d::UnitZ();
   double s = 0.0, theta = 0.0;
   for (int j = 0; j <= segments(); ++j) {
     if (j > 0) s += segment_lengths_[j - 1];
-    // Invert s(u) for the scaled abscissa q = (u - u0)/a.
-    const double q = std::asinh(s / a - std::sinh(u0 / a));
-    const Eigen::Vector3d t = (e_h + std::sinh(q) * up) / std::cosh(q);
-    const double T = std::max(kMinGuessTension, w_ * a * std::cosh(q));
-    theta = write_node(j, T, t, Eigen::Vector3d::Zero(), j ? &theta : nullptr, x, offsets);
+    const Eigen::Vector3d f = c->force_per_weight(s);
+    const double T = std::max(kMinGuessTension, w_ * f.norm());
+    theta = write_node(j, T, f.normalized(), Eigen::Vector3d::Zero(), j ? &theta : nullptr, x, offsets);
   }
+}
+
+Eigen::Vector3d Cable::span_start_force(const Eigen::Vector3d& chord) const {
+  // A buoyant cable (w < 0) hangs upwards: the catenary of |w| through the mirrored chord,
+  // mirrored back.
+  const double sz = w_ < 0.0 ? -1.0 : 1.0;
+  const Eigen::Vector3d mirror(1.0, 1.0, sz);
+  if (w_ != 0.0) {
+    if (const std::optional<InextensibleCatenary> c = catenary_through(mirror.cwiseProduct(chord), length_))
+      return std::abs(w_) * mirror.cwiseProduct(c->force_per_weight(0.0));
+  }
+  // Taut (or weightless): straight, stretched by the chord, the start carrying half the
+  // weight (dF/ds = -w k, model.md 2.2).
+  const double d = chord.norm();
+  const Eigen::Vector3d t = d > 0.0 ? Eigen::Vector3d(chord / d) : Eigen::Vector3d::UnitZ();
+  const double T = props_.axial_stiffness * std::max(d / length_ - 1.0, 1e-4) + 0.5 * std::abs(w_) * length_;
+  return T * t + 0.5 * w_ * length_ * Eigen::Vector3d::UnitZ();
 }
 
 }  // namespace cablenet

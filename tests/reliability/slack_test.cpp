@@ -101,18 +101,17 @@ TEST_CASE("A ship reversing towards its drogue slackens the rope: clean stop, ex
 }
 
 TEST_CASE("A steady state with a slack cable is refused before any step", "[reliability]") {
-  // A weightless 100 m cable between anchors 80 m apart: the steady solve converges to a
-  // straight rod compressed to the chord, T = EA (80/100 - 1) = -4 MN at every node. A real
-  // cable would just hang slack; this model cannot represent that and must say so.
+  // A weightless 100 m cable between anchors 80 m apart in still water: nothing pulls it taut,
+  // so it has no steady shape with tension (a real cable would hang slack, which this model
+  // cannot represent). The steady start's first guess finds that before any Newton iteration.
   cablenet::testing::TempDir dir;
   const std::string out = (dir.path / "res").string();
   const std::string topology = cablenet::testing::source_path("tests/reliability/cases/steady_slack.json");
   const auto r = cablenet::testing::run_cablenet("run " + topology + " --quiet --out " + out);
   CAPTURE(r.output);
   CHECK(r.exit_code == 3);
-  CHECK_THAT(r.output, Catch::Contains("slack cable in the steady state: cable 'loose' mesh node "));
-  CHECK_THAT(r.output, Catch::Contains("11 of its 11 nodes are at or below 0.001 N"));
+  CHECK_THAT(r.output, Catch::Contains("slack cable in the steady state: cable 'loose' (/cables/0): it weighs "
+                                       "nothing in water and is longer (100 m) than the 80 m between its ends"));
   CHECK_THAT(r.output, Catch::Contains("no regularisation"));
-  CHECK(number_after(r.output, " m) has tension ") == Approx(-4e6).epsilon(1e-3));
   CHECK_FALSE(std::filesystem::exists(out));  // nothing was written, so nothing non-finite either
 }

@@ -54,7 +54,7 @@ TEST_CASE("An impossible manoeuvre stops the run with exit 3, a precise message 
   CHECK_THAT(r.output, Catch::Contains(c.failure));
   // "largest residual in cable 'tow' segment 4, tangential momentum (scaled ...)".
   CHECK(std::regex_search(r.output, std::regex("largest residual in (cable|ball_depressor) '(tow|depressor)' "
-                                               "[a-z0-9 ]+, [a-z ]*[a-z] \\((scaled [0-9]|not finite\\))")));
+                                               "[a-z0-9 ]+, [a-z ]*[a-z]( \\(/[a-z0-9/]+\\))? \\((scaled [0-9]|not finite\\))")));
   CHECK_THAT(r.output, !Catch::Contains("scaled inf") && !Catch::Contains("scaled nan"));
   CHECK_THAT(r.output, Catch::Contains("Tried dt = 0.2 0.1 0.05 0.025 0.0125 0.00625 0.003125 s"));
   CHECK_THAT(r.output, Catch::Contains("Results up to t = "));

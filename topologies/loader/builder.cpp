@@ -1,11 +1,14 @@
 #include "topologies/loader/builder.hpp"
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "core/network.hpp"
 #include "topologies/loader/memory_estimate.hpp"
+#include "topologies/loader/steady_feasibility.hpp"
 
 namespace cablenet {
 
@@ -49,6 +52,7 @@ std::map<std::string, CableType> read_cable_types(Params& root, double root_env_
     t.tangential_drag = p.non_negative("tangential_drag");
     t.normal_drag = p.non_negative("normal_drag");
     t.axial_stiffness = p.positive("axial_stiffness");
+    if (p.has("breaking_load")) t.breaking_load = p.positive("breaking_load");
     p.finish();
     out[t.name] = t;
   }
@@ -72,6 +76,31 @@ std::string quoted_list(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "\"" : ", \"") + x + "\"";
   return s;
+}
+
+/// The attachment point a cable end names (`from_point` / `to_point` at `where`) on node n:
+/// its index, 0 for a node whose ends all meet at one point, -1 (reported) when wrong.
+int bind_attachment(const NodeElement& n, const std::optional<std::string>& name, const std::string& where,
+                    Diagnostics& diag) {
+  const std::vector<std::string> points = n.attachment_points();
+  if (points.empty()) {
+    if (name)
+      diag.add(where, "node \"" + n.id() + "\" of type \"" + std::string(n.type()) +
+                          "\" has one attachment point; remove this key");
+    return name ? -1 : 0;
+  }
+  if (!name) {
+    if (points.size() == 1) return 0;
+    diag.add(where, "missing; node \"" + n.id() + "\" has the attachment points " + quoted_list(points) +
+                        ": say which this cable end takes");
+    return -1;
+  }
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (points[k] == *name) return static_cast<int>(k);
+  const std::string hint = did_you_mean(*name, points);
+  diag.add(where, "node \"" + n.id() + "\" has no attachment point \"" + *name + "\"" +
+                      (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") + "; it has " + quoted_list(points));
+  return -1;
 }
 
 }  // namespace
@@ -126,11 +155,21 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
   // cable allocates its mesh (memory_estimate.hpp, docs/reliability.md "Memory").
   const bool fits = check_memory(root);
   // Cables and the links they make.
+  struct AttachmentKeys {
+    std::optional<std::string> from, to;
+    std::string cable_pointer;
+  };
+  std::vector<AttachmentKeys> attachment_keys;  // per cable, in JSON order
+  std::vector<int> link_cable;                  // per link: index into attachment_keys
   if (const Json* cables = fits ? read_array(root, "cables") : nullptr) {
     for (std::size_t i = 0; i < cables->size(); ++i) {
       Params p((*cables)[i], "/cables/" + std::to_string(i), diag);
       const std::string id = claim_id(p, "cable");
       const std::string from = p.string("from"), to = p.string("to");
+      // Which attachment point of a node with several (a vehicle's tow points) each end takes.
+      attachment_keys.push_back({p.has("from_point") ? std::optional(p.string("from_point")) : std::nullopt,
+                                 p.has("to_point") ? std::optional(p.string("to_point")) : std::nullopt,
+                                 p.pointer()});
       const std::string element = p.string("element", "cable");
       NodeElement* a = nullptr;
       NodeElement* b = nullptr;
@@ -158,7 +197,10 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
       }
       std::unique_ptr<CableBase> cable = (*f)(id, p, ctx);
       if (!cable) continue;
-      if (a && b && a != b) model->links.push_back({cable.get(), a, -1, b, -1});
+      if (a && b && a != b) {
+        model->links.push_back({cable.get(), a, -1, b, -1});
+        link_cable.push_back(static_cast<int>(attachment_keys.size()) - 1);
+      }
       model->cables.push_back(std::move(cable));
     }
   }
@@ -191,11 +233,24 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
         m << n->min_ports() << " to " << n->max_ports();
       diag.add(node_pointer[n->id()], m.str());
     }
+    std::map<int, std::string> taken;  // attachment index -> the cable end's pointer
     for (int l : links_of[i]) {
       CableLink& link = model->links[l];
       const bool at_start = link.start == n;
+      const AttachmentKeys& keys = attachment_keys[link_cable[l]];
+      const std::string key = at_start ? "from_point" : "to_point";
+      const std::string where = keys.cable_pointer + "/" + key;
+      const int attachment = bind_attachment(*n, at_start ? keys.from : keys.to, where, diag);
+      if (attachment >= 0 && !n->attachment_points().empty()) {
+        auto [it, fresh] = taken.emplace(attachment, where);
+        if (!fresh)
+          diag.add(where, "attachment point \"" + n->attachment_points()[attachment] + "\" of node \"" + n->id() +
+                              "\" already holds the cable end at " + it->second + "; each takes one cable end");
+      }
       (at_start ? link.start_port : link.end_port) = static_cast<int>(n->ports().size());
-      n->attach(link.cable->port(at_start ? CableEnd::kStart : CableEnd::kEnd));
+      CablePort port = link.cable->port(at_start ? CableEnd::kStart : CableEnd::kEnd);
+      port.attachment = std::max(attachment, 0);
+      n->attach(port);
     }
   }
   for (const auto& comp : forest.unreached_components) {
@@ -211,17 +266,13 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
   // Each cable that closes a loop replaces the velocity condition at its end node by
   // the geometric closure of the loop in the steady problem.
   for (int l : forest.closing_links) {
+    std::unique_ptr<ClosurePath> closure = loop_closure(*model, forest, l);
     const CableLink& link = model->links[l];
-    const int a = node_index(*model, link.start), b = node_index(*model, link.end);
-    auto closure = std::make_unique<ClosurePath>();
-    closure->legs.push_back({link.cable, 1.0});
-    for (const auto& leg : path_from_root(*model, forest, a)) closure->legs.push_back(leg);
-    for (const auto& leg : path_from_root(*model, forest, b)) closure->legs.push_back({leg.cable, -leg.sign});
-    closure->target = model->nodes[forest.root[b]]->prescribed_position(0.0) -
-                      model->nodes[forest.root[a]]->prescribed_position(0.0);
-    model->nodes[b]->ports_mutable()[link.end_port].closure = closure.get();
+    link.end->ports_mutable()[link.end_port].closure = closure.get();
     model->closures.push_back(std::move(closure));
   }
+  check_steady_feasibility(*model, forest, diag);
+  if (!diag.ok()) return nullptr;
 
   for (auto& n : model->nodes) n->declare(model->blocks);
 

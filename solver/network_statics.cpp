@@ -1,0 +1,349 @@
+#include "solver/network_statics.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <sstream>
+
+#include "solver/steady_start.hpp"
+
+namespace cablenet {
+
+namespace {
+
+constexpr int kMaxStaticsIterations = 200;
+constexpr double kStaticsTolerance = 1e-10;  ///< force imbalance / force scale of every core node
+constexpr double kMaxMoveFraction = 0.5;     ///< a Newton step moves a node at most this part of its shortest cable
+
+std::string cable_name(const CableBase& c) { return "cable '" + c.id() + "' (" + c.where() + ")"; }
+std::string node_name(const NodeElement& n) {
+  return std::string(n.type()) + " '" + n.id() + "' (" + n.where() + ")";
+}
+
+/// One cable of the core: both its ends are core nodes or prescribed nodes.
+struct CoreCable {
+  int link = -1;
+  int start = -1, end = -1;  ///< node indices
+  Eigen::Vector3d U = Eigen::Vector3d::Zero();
+  std::optional<SteadySpan> span;
+};
+
+class NetworkStatics {
+ public:
+  NetworkStatics(Model& model, const SpanningForest& forest, double t0)
+      : model_(model), forest_(forest), t0_(t0), n_(static_cast<int>(model.nodes.size())) {}
+
+  /// Steps 1-2 of docs/model.md 5.1: the tree guess of every cable from the leaves (as for a
+  /// tow), node positions along the forest, and which nodes and cables form the core.
+  void tree_guess(const DofMap& dofs, Eigen::VectorXd& x) {
+    const auto& offsets = dofs.unknown_offsets();
+    std::vector<Eigen::Vector3d> child_pull(n_, Eigen::Vector3d::Zero());
+    on_parent_.assign(n_, Eigen::Vector3d::Zero());
+    for (int i = 0; i < n_; ++i) model_.nodes[i]->guess(velocity(i), x.data(), offsets);
+    // Leaves first: every non-root node needs its parent cable to balance its own load
+    // and the pull of the cables it carries.
+    for (auto it = forest_.order.rbegin(); it != forest_.order.rend(); ++it) {
+      const int i = *it;
+      const int l = forest_.parent_link[i];
+      if (l < 0) continue;
+      const CableLink& link = model_.links[l];
+      const NodeElement* node = model_.nodes[i].get();
+      const Eigen::Vector3d U = velocity(i);
+      const Eigen::Vector3d needed = -(node->steady_external_force(U) + child_pull[i]);
+      const CableEnd from = link.end == node ? CableEnd::kEnd : CableEnd::kStart;
+      on_parent_[i] = link.cable->guess_from(from, needed, U, x.data(), offsets);
+      child_pull[parent(i)] += on_parent_[i];
+    }
+    place_nodes(model_, forest_, StateView(offsets, x.data(), x.data()), t0_);
+    classify();
+  }
+
+  bool has_core() const { return !cables_.empty(); }
+  int core_nodes() const { return static_cast<int>(core_.size()); }
+  int core_cables() const { return static_cast<int>(cables_.size()); }
+
+  /// Steps 3-4: Newton on the core nodes' positions (M12) from the tree guess shifted by the
+  /// harmonic placement between the fixed points. Writes the core cables' unknowns.
+  NetworkStaticsReport solve(const DofMap& dofs, Eigen::VectorXd& x) {
+    NetworkStaticsReport report;
+    report.core_nodes = core_nodes();
+    report.core_cables = core_cables();
+    Eigen::VectorXd X = initial_positions();
+    Eigen::VectorXd R;
+    std::string why;
+    if (!evaluate(X, R, &why)) {
+      report.converged = false;
+      report.failure = "at the first placement of the core nodes, " + why;
+      report.slack = slack_;
+      return report;
+    }
+    double merit = scaled_merit(R);
+    for (int it = 0;; ++it) {
+      report.iterations = it;
+      report.residual = scaled_max(R);
+      if (report.residual < kStaticsTolerance) break;
+      if (it == kMaxStaticsIterations) {
+        report.converged = false;
+        report.failure = "the core nodes found no force balance in " + std::to_string(it) +
+                         " iterations; largest imbalance at " + worst_node(R);
+        break;
+      }
+      Eigen::VectorXd step = newton_step(R);
+      limit_step(step);
+      bool improved = false;
+      double lambda = 1.0;
+      for (int ls = 0; ls < 30 && !improved; ++ls, lambda *= 0.5) {
+        const Eigen::VectorXd trial = X + lambda * step;
+        Eigen::VectorXd r;
+        const std::vector<std::optional<SteadySpan>> kept = spans();
+        if (evaluate(trial, r, &why) && scaled_merit(r) < merit) {
+          X = trial;
+          R = r;
+          merit = scaled_merit(r);
+          improved = true;
+        } else {
+          restore(kept);
+        }
+      }
+      if (!improved) {
+        report.converged = false;
+        report.residual = scaled_max(R);
+        report.failure = "the core nodes' force balance stalled after " + std::to_string(it) +
+                         " iterations; largest imbalance at " + worst_node(R) + (why.empty() ? "" : "; " + why);
+        break;
+      }
+    }
+    // Write what was found (the best positions even when not converged: the full Newton
+    // solve may still get there).
+    const auto& offsets = dofs.unknown_offsets();
+    for (const CoreCable& c : cables_)
+      if (c.span) model_.links[c.link].cable->write_span(c.span->start_force, c.U, x.data(), offsets);
+    place_nodes(model_, forest_, StateView(offsets, x.data(), x.data()), t0_);
+    if (report.converged) report.above_surface = buoyant_above_surface();
+    return report;
+  }
+
+ private:
+  /// The model has no free surface: a float held by lines too long for where they are
+  /// anchored, or too buoyant for its lines, would settle above it (z < 0).
+  std::string buoyant_above_surface() const {
+    for (int i : core_) {
+      const NodeElement& node = *model_.nodes[i];
+      const double lift = -node.steady_external_force(velocity(i)).z();
+      if (lift > 0.0 && node.position().z() < 0.0) {
+        std::ostringstream m;
+        m << node_name(node) << " would float " << -node.position().z() << " m above the surface in the steady "
+          << "state (its net buoyancy " << lift << " N pulls its cables up until they hold it there); the model has "
+          << "no free surface: shorten its lines, reduce its buoyancy or anchor it deeper";
+        return m.str();
+      }
+    }
+    return "";
+  }
+
+  Eigen::Vector3d velocity(int i) const { return model_.nodes[forest_.root[i]]->steady_velocity(); }
+  int parent(int i) const {
+    const CableLink& link = model_.links[forest_.parent_link[i]];
+    return node_index(model_, link.end == model_.nodes[i].get() ? link.start : link.end);
+  }
+  bool prescribed(int i) const { return model_.nodes[i]->prescribed(); }
+
+  /// Core nodes: free nodes on a path between two fixed points or on a loop, i.e. those
+  /// whose forest subtree holds an end of a loop-closing cable. Everything else hangs from
+  /// one node and only pulls on it (on_parent_).
+  void classify() {
+    std::vector<bool> marked(n_, false);
+    for (int l : forest_.closing_links)
+      for (NodeElement* e : {model_.links[l].start, model_.links[l].end}) marked[node_index(model_, e)] = true;
+    for (auto it = forest_.order.rbegin(); it != forest_.order.rend(); ++it)
+      if (marked[*it] && forest_.parent_link[*it] >= 0) marked[parent(*it)] = true;
+    core_index_.assign(n_, -1);
+    for (int i : forest_.order)
+      if (marked[i] && !prescribed(i)) {
+        core_index_[i] = static_cast<int>(core_.size());
+        core_.push_back(i);
+      }
+    pendant_pull_.assign(n_, Eigen::Vector3d::Zero());
+    for (int i = 0; i < n_; ++i)
+      if (!prescribed(i) && core_index_[i] < 0 && forest_.parent_link[i] >= 0) pendant_pull_[parent(i)] += on_parent_[i];
+    for (std::size_t l = 0; l < model_.links.size(); ++l) {
+      const int a = node_index(model_, model_.links[l].start), b = node_index(model_, model_.links[l].end);
+      const bool in_a = prescribed(a) || core_index_[a] >= 0, in_b = prescribed(b) || core_index_[b] >= 0;
+      if (!in_a || !in_b) continue;
+      CoreCable c;
+      c.link = static_cast<int>(l);
+      c.start = a;
+      c.end = b;
+      c.U = velocity(a);
+      cables_.push_back(c);
+    }
+    offsets_.resize(n_);
+    scale_.assign(core_.size(), 1000.0);
+    for (int i : core_) {
+      const NodeElement& node = *model_.nodes[i];
+      for (std::size_t p = 0; p < node.ports().size(); ++p)
+        offsets_[i].push_back(node.port_position(static_cast<int>(p)) - node.position());
+      double& s = scale_[core_index_[i]];
+      s = std::max(s, (node.steady_external_force(velocity(i)) + pendant_pull_[i]).norm());
+    }
+    for (const CoreCable& c : cables_) {
+      const double w = model_.links[c.link].cable->tension_scale();
+      for (int i : {c.start, c.end})
+        if (core_index_[i] >= 0) scale_[core_index_[i]] = std::max(scale_[core_index_[i]], w);
+    }
+  }
+
+  /// The tree guess shifted by the harmonic placement of the core between its fixed points
+  /// (weights 1/L): a node between two anchors starts between them, a body towed by two
+  /// ships starts behind both; a core with one fixed point keeps the tree guess.
+  Eigen::VectorXd initial_positions() const {
+    const int m = core_nodes();
+    Eigen::VectorXd X(3 * m);
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 3);
+    for (const CoreCable& c : cables_) {
+      const double weight = 1.0 / model_.links[c.link].cable->length();
+      const int a = core_index_[c.start], b = core_index_[c.end];
+      for (auto [i, j, other] : {std::tuple{a, b, c.end}, std::tuple{b, a, c.start}}) {
+        if (i < 0) continue;
+        entries.emplace_back(i, i, weight);
+        if (j >= 0)
+          entries.emplace_back(i, j, -weight);
+        else
+          rhs.row(i) += weight * model_.nodes[other]->prescribed_position(t0_).transpose();
+      }
+    }
+    Eigen::SparseMatrix<double> A(m, m);
+    A.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+    const Eigen::MatrixXd H = ldlt.solve(rhs);
+    for (int k = 0; k < m; ++k) {
+      const int i = core_[k];
+      const Eigen::Vector3d root = model_.nodes[forest_.root[i]]->prescribed_position(t0_);
+      const Eigen::Vector3d harmonic = ldlt.info() == Eigen::Success ? Eigen::Vector3d(H.row(k).transpose()) : root;
+      X.segment<3>(3 * k) = model_.nodes[i]->position() + (harmonic - root);
+    }
+    return X;
+  }
+
+  Eigen::Vector3d attachment(const Eigen::VectorXd& X, int node, int port) const {
+    if (core_index_[node] < 0) return model_.nodes[node]->prescribed_position(t0_);
+    return Eigen::Vector3d(X.segment<3>(3 * core_index_[node])) + offsets_[node][port];
+  }
+
+  /// Force imbalance of every core node (M12) at positions X; false (with why) when a span
+  /// has no steady shape there.
+  bool evaluate(const Eigen::VectorXd& X, Eigen::VectorXd& R, std::string* why) {
+    R = Eigen::VectorXd::Zero(X.size());
+    for (int k = 0; k < core_nodes(); ++k) {
+      const int i = core_[k];
+      R.segment<3>(3 * k) = model_.nodes[i]->steady_external_force(velocity(i)) + pendant_pull_[i];
+    }
+    for (CoreCable& c : cables_) {
+      const CableLink& link = model_.links[c.link];
+      const Eigen::Vector3d chord = attachment(X, c.end, link.end_port) - attachment(X, c.start, link.start_port);
+      std::string reason;
+      const Eigen::Vector3d* hint = c.span ? &c.span->start_force : nullptr;
+      std::optional<SteadySpan> span = link.cable->steady_span(chord, c.U, hint, &reason);
+      if (!span && hint) span = link.cable->steady_span(chord, c.U, nullptr, &reason);
+      if (!span) {
+        if (reason.rfind(kSlackSpan, 0) == 0) slack_ = cable_name(*link.cable) + ": " + reason.substr(std::strlen(kSlackSpan));
+        if (why) *why = cable_name(*link.cable) + ": " + reason;
+        return false;
+      }
+      c.span = span;
+      // The cable pulls on what is at its start with +T t, at its end with -T t (model.md 4).
+      if (core_index_[c.start] >= 0) R.segment<3>(3 * core_index_[c.start]) += span->start_force;
+      if (core_index_[c.end] >= 0) R.segment<3>(3 * core_index_[c.end]) -= span->end_force;
+    }
+    return true;
+  }
+
+  /// Newton step from the spans' stiffnesses (d force / d chord, chord = end - start).
+  Eigen::VectorXd newton_step(const Eigen::VectorXd& R) const {
+    const int m = core_nodes();
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(3 * m, 3 * m);
+    for (const CoreCable& c : cables_) {
+      const int a = core_index_[c.start], b = core_index_[c.end];
+      const Eigen::Matrix3d& S0 = c.span->start_stiffness;
+      const Eigen::Matrix3d& SL = c.span->end_stiffness;
+      if (a >= 0) {
+        J.block<3, 3>(3 * a, 3 * a) -= S0;
+        if (b >= 0) J.block<3, 3>(3 * a, 3 * b) += S0;
+      }
+      if (b >= 0) {
+        J.block<3, 3>(3 * b, 3 * b) -= SL;
+        if (a >= 0) J.block<3, 3>(3 * b, 3 * a) += SL;
+      }
+    }
+    return Eigen::FullPivLU<Eigen::MatrixXd>(J).solve(-R);
+  }
+
+  void limit_step(Eigen::VectorXd& step) const {
+    double factor = 1.0;
+    for (const CoreCable& c : cables_) {
+      const double reach = kMaxMoveFraction * model_.links[c.link].cable->length();
+      for (int i : {c.start, c.end})
+        if (core_index_[i] >= 0) {
+          const double move = step.segment<3>(3 * core_index_[i]).norm();
+          if (move > reach) factor = std::min(factor, reach / move);
+        }
+    }
+    if (std::isfinite(factor)) step *= factor;
+  }
+
+  double scaled_merit(const Eigen::VectorXd& R) const {
+    double sum = 0.0;
+    for (int k = 0; k < core_nodes(); ++k) sum += R.segment<3>(3 * k).squaredNorm() / (scale_[k] * scale_[k]);
+    return sum;
+  }
+  double scaled_max(const Eigen::VectorXd& R) const {
+    double worst = 0.0;
+    for (int k = 0; k < core_nodes(); ++k) worst = std::max(worst, R.segment<3>(3 * k).norm() / scale_[k]);
+    return worst;
+  }
+  std::string worst_node(const Eigen::VectorXd& R) const {
+    int worst = 0;
+    for (int k = 1; k < core_nodes(); ++k)
+      if (R.segment<3>(3 * k).norm() / scale_[k] > R.segment<3>(3 * worst).norm() / scale_[worst]) worst = k;
+    std::ostringstream m;
+    m << node_name(*model_.nodes[core_[worst]]) << " (" << R.segment<3>(3 * worst).norm() << " N)";
+    return m.str();
+  }
+  std::vector<std::optional<SteadySpan>> spans() const {
+    std::vector<std::optional<SteadySpan>> out;
+    for (const CoreCable& c : cables_) out.push_back(c.span);
+    return out;
+  }
+  void restore(const std::vector<std::optional<SteadySpan>>& kept) {
+    for (std::size_t k = 0; k < cables_.size(); ++k) cables_[k].span = kept[k];
+  }
+
+  Model& model_;
+  const SpanningForest& forest_;
+  double t0_;
+  int n_;
+  std::vector<Eigen::Vector3d> on_parent_;     ///< per node: its parent cable's pull on the parent (tree guess)
+  std::vector<Eigen::Vector3d> pendant_pull_;  ///< per node: pull of the parts hanging from it
+  std::vector<int> core_;                      ///< core node indices
+  std::vector<int> core_index_;                ///< per node: index in core_ or -1
+  std::vector<CoreCable> cables_;
+  std::vector<std::vector<Eigen::Vector3d>> offsets_;  ///< per core node and port: attachment - position
+  std::vector<double> scale_;                          ///< per core node: force scale [N]
+  std::string slack_;                                  ///< the last span found slack, named
+};
+
+}  // namespace
+
+NetworkStaticsReport guess_steady_state(Model& model, const SpanningForest& forest, const DofMap& dofs,
+                                        Eigen::VectorXd& x, double t0) {
+  NetworkStatics statics(model, forest, t0);
+  statics.tree_guess(dofs, x);
+  if (!statics.has_core()) return {};
+  return statics.solve(dofs, x);
+}
+
+}  // namespace cablenet

@@ -1,0 +1,113 @@
+// Validation: every network of the layout table (tests/validation/network_layouts.hpp)
+// reaches its steady state from the default settings (docs/model.md 5.1). Anchored spans in
+// still water against the independent elastic catenary (reference/catenary.hpp) at second
+// order in the segment length; every layout by the force balance of each of its bodies and
+// junctions, written here from the cable tensions, and by the closure of every cable on the
+// node at its far end.
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "elements/point_body/point_body.hpp"
+#include "tests/validation/network_layouts.hpp"
+#include "tests/validation/reference/catenary.hpp"
+
+namespace {
+
+using cablenet::CableEnd;
+using cablenet::testing::Run;
+using cablenet::testing::layouts::Layout;
+
+/// Closure: each cable's shape, rebuilt from the node at its start, ends on the node at its
+/// end (forest cables by construction, loop-closing cables by the steady closure M9).
+double worst_closure(Run& run) {
+  double worst = 0.0;
+  std::vector<Eigen::Vector3d> p;
+  std::vector<double> t;
+  for (const auto& link : run.topology.model->links) {
+    link.cable->shape(run.sim->view(), link.start->port_position(link.start_port), p, t);
+    worst = std::max(worst, (p.back() - link.end->port_position(link.end_port)).norm());
+  }
+  return worst;
+}
+
+/// Force balance of every point body (junction, depressor, float, clump) from the tensions
+/// and angles at its cable ends: sum of T t pulls + W k - drag = 0, relative to the largest
+/// force acting on it.
+double worst_imbalance(Run& run) {
+  double worst = 0.0;
+  for (const auto& n : run.topology.model->nodes) {
+    const auto* body = dynamic_cast<const cablenet::PointBody*>(n.get());
+    if (!body) continue;
+    const auto& ports = body->ports();
+    const double* y0 = run.sim->view().cur(ports[0].node);
+    const auto v = cablenet::port_velocity(ports[0], y0);
+    auto f = body->body_force(v);
+    double scale = std::max(1000.0, std::abs(body->params().weight_in_water));
+    for (const auto& port : ports) {
+      const auto pull = cablenet::port_pull(port, run.sim->view().cur(port.node));
+      f = f + pull;
+      scale = std::max(scale, cablenet::to_eigen(pull).norm());
+    }
+    worst = std::max(worst, cablenet::to_eigen(f).norm() / scale);
+  }
+  return worst;
+}
+
+/// Largest relative error of the tension at the span's two anchors against the elastic
+/// catenary of its whole length (massless junctions do not change the curve).
+double catenary_end_error(const Layout& l, Run& run) {
+  const double w = l.line.weight();
+  // A buoyant line hangs upwards: the catenary of |w| through the vertically mirrored chord.
+  const Eigen::Vector3d d = l.b - l.a;
+  const ref::CatenaryResult c =
+      ref::solve_catenary(l.length, std::abs(w), l.line.ea, {d.x(), d.y(), w > 0.0 ? d.z() : -d.z()});
+  const double ta = run.tension(l.chain.front(), CableEnd::kStart);
+  const double tb = run.tension(l.chain.back(), CableEnd::kEnd);
+  return std::max(std::abs(ta / c.tension(0.0) - 1.0), std::abs(tb / c.tension(l.length) - 1.0));
+}
+
+}  // namespace
+
+TEST_CASE("steady states of the network table from the default settings", "[validation]") {
+  // Closure to the steady closure rows' resolution (tolerance 1e-8 on metres, M9); force
+  // balance to the Newton tolerance on force rows scaled by at least 1000 N (docs/model.md 7).
+  constexpr double kClosureTolerance = 1e-6;    // [m]
+  constexpr double kBalanceTolerance = 1e-7;    // relative to the largest force on the body
+  constexpr double kCatenaryTolerance = 1e-3;   // the bound at the table's meshes
+  // Second order in dS (box scheme, trapezoidal shape): error ratio 4 per halving of dS.
+  constexpr double kMinOrder = 1.8, kMaxOrder = 2.2;
+  const auto table = cablenet::testing::layouts::table();
+  REQUIRE(table.size() >= 25);
+  for (const Layout& l : table) {
+    INFO("layout " << l.name);
+    std::unique_ptr<Run> run;
+    REQUIRE_NOTHROW(run = std::make_unique<Run>(l.topology, l.name + ".json"));
+    CHECK(worst_closure(*run) < kClosureTolerance);
+    CHECK(worst_imbalance(*run) < kBalanceTolerance);
+    if (!l.catenary) continue;
+    const double coarse = catenary_end_error(l, *run);
+    CHECK(coarse < kCatenaryTolerance);
+    Run fine(cablenet::testing::layouts::refined(l, 2).topology, l.name + "_fine.json");
+    const double order = std::log2(coarse / catenary_end_error(l, fine));
+    INFO("end tension error " << coarse << ", observed order " << order);
+    CHECK(order > kMinOrder);
+    CHECK(order < kMaxOrder);
+  }
+}
+
+TEST_CASE("steady start of every layout: wall time (benchmark)", "[.bench]") {
+  for (const Layout& l : cablenet::testing::layouts::table()) {
+    cablenet::Topology topology = cablenet::testing::build(l.topology, l.name + ".json");
+    const auto start = std::chrono::steady_clock::now();
+    cablenet::Simulation sim(*topology.model, topology.settings.solver);
+    const cablenet::SteadyReport r = sim.solve_steady();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%-26s %8.4f s  core nodes %2d, spans %2d, statics iterations %3d, pseudo steps %3d, Newton %3d\n",
+                l.name.c_str(), s, r.statics.core_nodes, r.statics.core_cables, r.statics.iterations,
+                r.pseudo_steps, r.newton_iterations);
+  }
+}
