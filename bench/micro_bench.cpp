@@ -1,7 +1,7 @@
 // Micro-benchmarks (Google Benchmark) of the three things a Newton iteration is made of
 // (docs/performance.md, "What the time goes on"):
 //  - one cable segment: the box-scheme residual rows with their exact autodiff Jacobian
-//    (model.md 3, 3.1) scattered through the slot tables;
+//    (model.md M2, M4) scattered through the slot tables;
 //  - a full assembly (residual + Jacobian) of the paper's two-part tow, and residual only;
 //  - one KLU refactorisation + solve of the two-part tow's Jacobian, and the solve alone.
 // All at the converged steady state of the shipped files, advanced one step, so the states
@@ -50,7 +50,7 @@ PaperCase& paper() {
 }
 
 void BM_CableSegment(benchmark::State& state) {
-  // A one-segment cable of the paper's steel (paper-case.md), on its own slot tables.
+  // A one-segment cable of the paper's steel (docs/model.md section 11), on its own slot tables.
   Environment env;
   BlockRegistry blocks;
   Cable cable("c", "/bench", CableProperties{2.7, 0.02, 0.02, 2.0, 2.0e7}, {10.0}, env);

@@ -220,7 +220,7 @@ Dual<W> atan2(const Dual<W>& y, const Dual<W>& x) {
   return r;
 }
 
-// ---- functions whose value and derivative are finite at zero (model.md 3.2) ----
+// ---- functions whose value and derivative are finite at zero (model.md M16) ----
 
 /// x|x|: derivative 2|x|, zero at zero.
 template <class S>

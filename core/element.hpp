@@ -44,7 +44,7 @@ class Element {
   std::string where_;
 };
 
-/// Local layout of a cable node's unknowns (model.md 2.1).
+/// Local layout of a cable node's unknowns (model.md section 2.1).
 enum CableUnknown : int { kTension = 0, kVt, kVn, kVb, kTheta, kPhi, kCableUnknowns };
 
 enum class CableEnd { kStart, kEnd };
@@ -62,7 +62,7 @@ struct CablePort {
   /// Which of the node's named attachment points (NodeElement::attachment_points) this end
   /// is bound to; 0 for nodes whose cable ends all meet at one point.
   int attachment = 0;
-  /// The cable pulls on what is at its start with +T t, at its end with -T t (model.md 4).
+  /// The cable pulls on what is at its start with +T t, at its end with -T t (model.md M20).
   double pull_sign() const { return end == CableEnd::kStart ? 1.0 : -1.0; }
 };
 
@@ -99,7 +99,7 @@ class CableBase : public Element {
   virtual double length() const = 0;  ///< unstretched [m]
   /// Unstretched length of every segment [m], start to end.
   virtual const std::vector<double>& segment_lengths() const = 0;
-  /// Adds sign * (R_end - R_start) (trapezoidal shape, model.md 2.4) to rows 0..2 of eq.
+  /// Adds sign * (R_end - R_start) (trapezoidal shape, model.md M5) to rows 0..2 of eq.
   virtual void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double sign) const = 0;
   /// Positions [m] and tensions [N] of every mesh node, from the start position.
   virtual void shape(const StateView& state, const Eigen::Vector3d& start,
@@ -114,7 +114,7 @@ class CableBase : public Element {
   virtual void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                              const std::vector<int>& offsets) const = 0;
   /// Slack check after a converged step (docs/reliability.md, "Slack cables"): T <= 0 makes
-  /// the cable rows singular (T multiplies the angle derivatives, model.md 2.3). Describes the
+  /// the cable rows singular (T multiplies the angle derivatives, model.md M14). Describes the
   /// first mesh node whose tension is at or below `slack_tension` [N] (or not finite) as
   /// "cable 'ID' mesh node J (s = S m of L m) has tension T N", or nullopt when none is.
   virtual std::optional<std::string> slack_report(const StateView& /*state*/,
@@ -181,7 +181,7 @@ class NodeElement : public Element {
   virtual std::vector<std::string> extra_columns() const { return {}; }
   virtual void extra_values(const StateView& /*state*/, std::vector<double>& /*out*/) const {}
 
-  /// Integrates the position trapezoidally with the scheme's weights (model.md 2.4).
+  /// Integrates the position trapezoidally with the scheme's weights (model.md M5).
   void accept(const EvalContext& ctx) override;
   /// The integrated position (3 values); bodies with more state extend both.
   void save_state(std::vector<double>& out) const override {
@@ -199,7 +199,7 @@ class NodeElement : public Element {
   std::vector<CablePort> ports_;
 };
 
-/// Inertial velocity of a port's cable end: [C][D](vt, vn, vb) (model.md 1.2, 4).
+/// Inertial velocity of a port's cable end: [C][D](vt, vn, vb) (model.md M11, M20).
 template <class S>
 V3<S> port_velocity(const CablePort& p, const S* y) {
   const CableFrame<S> f = cable_frame(y[kTheta], y[kPhi]);

@@ -1,6 +1,6 @@
 #pragma once
 // sin and cos of one angle in one call, for the hot paths (the cable frame of every mesh node
-// at every residual evaluation, model.md 1.2, and the vehicle rotation [E], model.md 1.3).
+// at every residual evaluation, model.md M11, and the vehicle rotation [E], model.md M12).
 //
 // Method (the fdlibm / musl one, re-implemented here from the published constants):
 //  - argument reduction x = k pi/2 + (y0 + y1) with k the nearest integer to x 2/pi, by

@@ -1,6 +1,6 @@
 #pragma once
 // Reference frames of model.md section 1: the cable frame (t, n, b) from the angles
-// (theta, phi) [model.md 1.2] and the vehicle rotation [E] [model.md 1.3].
+// (theta, phi) [model.md M11] and the vehicle rotation [E] [model.md M12].
 #include <cmath>
 
 #include "core/fast_trig.hpp"
@@ -8,7 +8,7 @@
 
 namespace cablenet {
 
-/// Cable frame vectors in the cable's angle reference frame (model.md 1.2):
+/// Cable frame vectors in the cable's angle reference frame (model.md M11):
 /// t = (c_th c_ph, s_th c_ph, s_ph), n = (-c_th s_ph, -s_th s_ph, c_ph), b = (s_th, -c_th, 0).
 template <class S>
 struct CableFrame {
@@ -29,7 +29,7 @@ V3<S> from_local(const CableFrame<S>& f, const S& at, const S& an, const S& ab) 
   return at * f.t + an * f.n + ab * f.b;
 }
 
-/// Vehicle inertial-to-body rotation [E] (model.md 1.3) applied to an inertial vector.
+/// Vehicle inertial-to-body rotation [E] (model.md M12) applied to an inertial vector.
 template <class S>
 V3<S> inertial_to_body(const S& phi, const S& theta, const S& psi, const V3<S>& a) {
   S sph, cph, sth, cth, sps, cps;

@@ -18,7 +18,7 @@ struct CableType {
   std::string name;
   double mass_per_length = 0.0;  ///< m [kg/m] per unit unstretched length
   double diameter = 0.0;         ///< d [m]
-  double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md 2.2)
+  double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md M3)
   double normal_drag = 0.0;      ///< Cn
   double axial_stiffness = 0.0;  ///< EA [N]; e = 1/EA
 };

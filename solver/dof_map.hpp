@@ -17,7 +17,7 @@ class DofMap {
   /// Block and row of a global equation index, for messages.
   std::pair<int, int> equation_at(int row) const;
   std::pair<int, int> unknown_at(int col) const;
-  /// Scale of each unknown / equation (model.md 3.3).
+  /// Scale of each unknown / equation (model.md section 7).
   const std::vector<double>& unknown_scales() const { return unknown_scales_; }
   const std::vector<double>& equation_scales() const { return equation_scales_; }
   /// "cable 'primary' segment 12, normal momentum"

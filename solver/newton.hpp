@@ -1,6 +1,6 @@
 #pragma once
 // Newton's method on the assembled system with KLU, and the scaled convergence test
-// of model.md 3.3: both the scaled update and the scaled residual below tolerance.
+// of model.md section 7: both the scaled update and the scaled residual below tolerance.
 // By default the factorised Jacobian is kept across iterations and time steps while
 // the residual contracts fast (modified Newton, docs/performance.md); it is refreshed
 // the moment convergence slows, the step size changes, or a step fails. Exact Newton

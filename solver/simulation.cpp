@@ -55,7 +55,7 @@ SteadyReport Simulation::solve_steady() {
                         ". The steady Jacobian may be singular; try \"method\": \"pseudo_transient\".");
   } else {
     // Pseudo-transient continuation with switched evolution relaxation: the pseudo
-    // step grows as the steady residual falls (model.md 6).
+    // step grows as the steady residual falls (model.md section 5).
     double tau = settings_.steady.initial_pseudo_step;
     double r_prev = newton_.scaled_residual(pure, x_, x_, &row);
     report.residual = r_prev;
@@ -107,7 +107,7 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
   result = newton_.solve(tl, x_guess_, x_);
   if (!result.converged) return false;
   // slack check (docs/reliability.md): a converged state with a non-finite value or a slack
-  // cable (T <= 0 makes its rows singular, model.md 2.3) is not accepted; the run stops with
+  // cable (T <= 0 makes its rows singular, model.md M14) is not accepted; the run stops with
   // its results ending at the last good step.
   if (!x_guess_.allFinite())
     throw SolverError("Newton returned a non-finite state at t = " + std::to_string(tl.t_new) +

@@ -1,6 +1,6 @@
 #pragma once
 // The solver's front: a steady start (pseudo-transient continuation by default,
-// model.md 6) and one Newton solve per time step of the box scheme (model.md 3), with
+// model.md section 5) and one Newton solve per time step of the box scheme (model.md M2), with
 // step halving when Newton fails. Owns the state vectors; elements stay stateless
 // apart from the positions they integrate in accept().
 #include <Eigen/Core>

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Per-cable constants of the residual kernels (plain doubles, model.md 2.1-2.3).
+/// Per-cable constants of the residual kernels (plain doubles, model.md section 2.1, M13, M14).
 struct Coefficients {
   double m = 0.0;   ///< mass per length [kg/m]
   double m1 = 0.0;  ///< m + rho A [kg/m]
@@ -29,12 +29,12 @@ struct Coefficients {
   bool normal_acc = false;
 };
 
-/// What the segment rows need from one node's unknowns y (model.md 2.3).
+/// What the segment rows need from one node's unknowns y (model.md M14).
 template <class S>
 struct NodeTerms {
   CableFrame<S> f;  ///< t, n, b in the angle frame
   V3<S> v;          ///< velocity [D](vt, vn, vb), angle frame [m/s]
-  V3<S> g;          ///< (1 + eT) t, angle frame (geometry, model.md 2.2)
+  V3<S> g;          ///< (1 + eT) t, angle frame (geometry, model.md M13)
   S q[3];           ///< rows 1, 5, 6 of Q (tangential, binormal, normal) [N/m]
 };
 
@@ -46,8 +46,8 @@ NodeTerms<S> node_terms(const Coefficients& c, const S* y) {
   out.v = from_local(out.f, y[kVt], y[kVn], y[kVb]);
   const S stretch = 1.0 + c.e * y[kTension];
   out.g = stretch * out.f.t;
-  // Drag of model.md 2.2 with the zero-safe functions of model.md 3.2; the weight's
-  // local components use k_c so that a rotated angle frame is handled (model.md 1.2).
+  // Drag of model.md M3 with the zero-safe functions of model.md M16; the weight's
+  // local components use k_c so that a rotated angle frame is handled (model.md M11).
   const S sq = sqrt(stretch);
   const S un = hypot_safe(y[kVn], y[kVb]);
   out.q[0] = -c.w * dot(out.f.t, c.k_c) + c.ct * signed_square(y[kVt]) * sq;
@@ -56,14 +56,14 @@ NodeTerms<S> node_terms(const Coefficients& c, const S* y) {
   return out;
 }
 
-/// Rows 1, 5, 6 of N(y) applied to dy (model.md 2.3, with the two flags).
-/// `f` is the node's frame (its n_z = cos phi and t_z = sin phi, model.md 1.2).
+/// Rows 1, 5, 6 of N(y) applied to dy (model.md M14, with the two flags).
+/// `f` is the node's frame (its n_z = cos phi and t_z = sin phi, model.md M11).
 template <class A, class S>
 void n_apply(const Coefficients& c, const A* y, const CableFrame<A>& f, const S* dy, S* out) {
   const A cp = f.n.z, sp = f.t.z;
   const A vt = y[kVt], vn = y[kVn], vb = y[kVb];
   // Momentum form (default): d/dt(m V + rho A V_N); the normal-acceleration form puts
-  // the added mass on the normal acceleration only (model.md 2.3), changing 4 entries.
+  // the added mass on the normal acceleration only (model.md M14), changing 4 entries.
   const double a_tan = c.normal_acc ? c.m : c.m1;
   const A n15 = a_tan * vb * cp;
   const A n16 = -(a_tan * vn);
@@ -73,7 +73,7 @@ void n_apply(const Coefficients& c, const A* y, const CableFrame<A>& f, const S*
   out[1] = c.m1 * dy[kVb] + n55 * dy[kTheta];
   out[2] = c.m1 * dy[kVn] - c.m1 * vb * sp * dy[kTheta] + n66 * dy[kPhi];
   if (c.paper_tdot) {
-    // Paper's T-dot column (model.md 2.3 / 11.1): -e (m vt, m1 vb, m1 vn) / (1 + eT).
+    // Paper's T-dot column (model.md M14 / section 12.1): -e (m vt, m1 vb, m1 vn) / (1 + eT).
     const A k = -c.e / (1.0 + c.e * y[kTension]);
     out[0] += k * c.m * vt * dy[kTension];
     out[1] += k * c.m1 * vb * dy[kTension];
@@ -81,7 +81,7 @@ void n_apply(const Coefficients& c, const A* y, const CableFrame<A>& f, const S*
   }
 }
 
-/// What one node contributes to the rows of its two adjacent segments (model.md 2.3, 3
+/// What one node contributes to the rows of its two adjacent segments (model.md M14, M2
 /// and 3.1): everything that depends on that node's unknowns alone, so that it is
 /// computed once per node (and differentiated in Dual<6>) instead of once per segment end.
 template <class S>
@@ -138,7 +138,7 @@ void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, 
 }
 
 /// Steady-state part of one time level of the momentum rows: Mbar dY - dS Qbar
-/// (rows 1, 5, 6 of model.md 2.3; Mbar, Qbar averaged over the two nodes).
+/// (rows 1, 5, 6 of model.md M14; Mbar, Qbar averaged over the two nodes).
 template <class S>
 V3<S> momentum_level(const NodeContribution<S>& a, const NodeContribution<S>& b, double ds) {
   const double h = 0.5 * ds;
@@ -158,7 +158,7 @@ NodeContribution<double> old_contribution(const OldNode& o) {
   return out;
 }
 
-/// Residual of one segment (model.md 3 and 3.1) from its end nodes' contributions, rows
+/// Residual of one segment (model.md M2 and M4) from its end nodes' contributions, rows
 /// in the order declared: tangential momentum, compatibility x, y, z (angle frame),
 /// binormal, normal momentum.
 template <class S>
@@ -173,7 +173,7 @@ void segment_residual(const TimeLevels& tl, double ds, const NodeContribution<S>
   }
   if (tl.inv_dt != 0.0) {
     // - dS/(2 dt) [Nbar_{j+1} (Y_{j+1}^new - Y_{j+1}^old) + Nbar_j (Y_j^new - Y_j^old)], and
-    // the inertial-form compatibility: the time difference of (1+eT) t (model.md 3.1).
+    // the inertial-form compatibility: the time difference of (1+eT) t (model.md M4).
     const double k = 0.5 * ds * tl.inv_dt;
     mom = mom - k * (a.nd + b.nd);
     comp = comp - k * (a.dg + b.dg);
@@ -366,7 +366,7 @@ CablePort Cable::port(CableEnd end) const {
 
 void Cable::add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double sign) const {
   // sum_j dS_j/2 (G_j + G_{j+1}) = sum_k W_k G_k with trapezoid weights
-  // W_k = (dS_{k-1} + dS_k)/2, G = [C] (1 + eT) t inertial (model.md 2.4).
+  // W_k = (dS_{k-1} + dS_k)/2, G = [C] (1 + eT) t inertial (model.md M5).
   const double e = 1.0 / props_.axial_stiffness;
   const Eigen::Matrix3d& C = opts_.angle_frame;
   const int n = segments();

@@ -1,9 +1,9 @@
 #pragma once
 // The Ablow & Schechter cable (model.md sections 2, 3, 3.1, 3.2): N segments, N+1 mesh
 // nodes of 6 unknowns (T, vt, vn, vb, theta, phi), one 6-row box-scheme equation block
-// per segment. Momentum rows keep the box form of model.md 3 (with the off-centring
+// per segment. Momentum rows keep the box form of model.md M2 (with the off-centring
 // weights of core/eval.hpp); the compatibility rows use the inertial (vector) form of
-// model.md 3.1, so rigid translation is an exact discrete steady state.
+// model.md M4, so rigid translation is an exact discrete steady state.
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
@@ -16,20 +16,20 @@ namespace cablenet {
 
 class ElementRegistry;
 
-/// Physical properties of a cable (model.md 2.1), per unit UNSTRETCHED length.
+/// Physical properties of a cable (model.md section 2.1), per unit UNSTRETCHED length.
 struct CableProperties {
   double mass_per_length = 0.0;  ///< m [kg/m]
   double diameter = 0.0;         ///< d [m]; A = pi d^2 / 4
-  double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md 2.2) [-]
+  double tangential_drag = 0.0;  ///< Ct (multiplies pi d, model.md M3) [-]
   double normal_drag = 0.0;      ///< Cn [-]
   double axial_stiffness = 0.0;  ///< EA [N]; e = 1/EA
 };
 
-/// Model variants of model.md 2.3 and the angle reference frame of model.md 1.2.
+/// Model variants of model.md M14 and the angle reference frame of model.md M11.
 struct CableOptions {
-  /// Paper's T-dot column of N (Ntt, Nbt, Nnt != 0), model.md 2.3 / 11.1.
+  /// Paper's T-dot column of N (Ntt, Nbt, Nnt != 0), model.md M14 / section 12.1.
   bool paper_tdot_terms = false;
-  /// Added mass on the normal acceleration instead of d/dt(rho A V_N), model.md 2.3.
+  /// Added mass on the normal acceleration instead of d/dt(rho A V_N), model.md M14.
   bool normal_acceleration_added_mass = false;
   /// [C]: columns are the angle frame's axes in inertial components (proper rotation).
   Eigen::Matrix3d angle_frame = Eigen::Matrix3d::Identity();

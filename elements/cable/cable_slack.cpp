@@ -1,5 +1,5 @@
 // Slack detection for the Ablow & Schechter cable (docs/reliability.md, "Slack cables").
-// Rows 5 and 6 of model.md 2.3 carry T as the coefficient of the angle derivatives
+// Rows 5 and 6 of model.md M14 carry T as the coefficient of the angle derivatives
 // (det M = -T^2 cos(phi)): at T = 0 the angles of a segment are undetermined, and below
 // it the equations describe a rope in compression, which is not physics. The scheme has
 // no regularisation for it, so the solver stops at the first step that has a slack node.

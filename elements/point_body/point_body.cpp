@@ -52,7 +52,7 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   if (ports.empty()) return;
   const TimeLevels& tl = ctx.time;
 
-  // Velocity continuity against port 0, at the new level only (model.md 4.2, 3.3).
+  // Velocity continuity against port 0, at the new level only (model.md M7, section 1).
   for (std::size_t a = 1; a < ports.size(); ++a) {
     const CablePort& pa = ports[a];
     const CablePort& p0 = ports[0];
@@ -69,7 +69,7 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   }
 
   // Force balance. A massless body is algebraic (new level only); a body with mass is
-  // integrated trapezoidally with the scheme's weights (model.md 3.3). In a steady
+  // integrated trapezoidally with the scheme's weights (model.md section 1). In a steady
   // evaluation w_new = 1, w_old = 0 and inv_dt is the pseudo-time term (0: none).
   const double inertia = params_.mass + params_.added_mass;
   const bool dynamic = inertia > 0.0;

@@ -1,7 +1,7 @@
 #pragma once
-// Point bodies on cable ends: a ball depressor (model.md 4.3), a junction of k cables with an
-// optional lumped body (model.md 4.2; a clump weight or a float is the same element) and a
-// drogue that ends a cable's free tail (model.md 4.5). One class, three registered types.
+// Point bodies on cable ends: a ball depressor (model.md M23), a junction of k cables with an
+// optional lumped body (model.md M7; a clump weight or a float is the same element) and a
+// drogue that ends a cable's free tail (model.md section 3.5). One class, three registered types.
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
@@ -45,18 +45,18 @@ class PointBody : public NodeElement {
   /// "port a continuity" for each port a >= 1 (reads ports a and 0, plus a's closure path)
   /// and "force balance" (reads every port), scale max(1000 N, |W|).
   void declare(BlockRegistry& blocks) override;
-  /// Velocity continuity V_a(new) - V_0(new) = 0 (model.md 4.2; steady closure instead when
-  /// the port has one) and the force balance (model.md 4.2, 4.3, 3.3):
+  /// Velocity continuity V_a(new) - V_0(new) = 0 (model.md M7; steady closure instead when
+  /// the port has one) and the force balance (model.md M7, M23, section 1):
   ///   (m + ma) (V_0(new) - V_0(old)) / dt - [w_new f(new) + w_old f(old)] = 0,
   ///   f = sum_a port_pull(a) + W k - 1/2 rho CdA |V_0| V_0,
-  /// or -f(new) = 0 when m + ma = 0 (algebraic, model.md 3.3).
+  /// or -f(new) = 0 when m + ma = 0 (algebraic, model.md section 1).
   void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
 
   EquationBlock force_equation() const { return force_eq_; }
   /// Continuity block of port a >= 1 (valid after declare()).
   EquationBlock continuity_equation(int a) const { return continuity_eqs_.at(a - 1); }
 
-  /// W k - 1/2 rho CdA |V| V for any scalar (model.md 3.2: finite derivative at V = 0).
+  /// W k - 1/2 rho CdA |V| V for any scalar (model.md M16: finite derivative at V = 0).
   template <class S>
   V3<S> body_force(const V3<S>& v) const {
     const S speed = norm3_safe(v.x, v.y, v.z);

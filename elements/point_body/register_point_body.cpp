@@ -13,7 +13,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 Environment env_of(const BuildContext& ctx) { return ctx.env ? *ctx.env : Environment{}; }
 
-/// model.md 4.3: sphere of diameter D; drag on pi D^2/4, added mass C1 rho pi D^3/6.
+/// model.md M23: sphere of diameter D; drag on pi D^2/4, added mass C1 rho pi D^3/6.
 std::unique_ptr<NodeElement> make_ball_depressor(const std::string& id, Params& p, const BuildContext& ctx) {
   const Environment env = env_of(ctx);
   const double diameter = p.positive("diameter");
@@ -40,7 +40,7 @@ std::unique_ptr<NodeElement> make_ball_depressor(const std::string& id, Params& 
   return std::make_unique<PointBody>(id, p.pointer(), "ball_depressor", b, 1, 1);
 }
 
-/// model.md 4.2: optional lumped body at a junction of 2..64 cable ends.
+/// model.md M7: optional lumped body at a junction of 2..64 cable ends.
 std::unique_ptr<NodeElement> make_junction(const std::string& id, Params& p, const BuildContext& ctx) {
   PointBodyParams b;
   b.water_density = env_of(ctx).water_density;
@@ -52,7 +52,7 @@ std::unique_ptr<NodeElement> make_junction(const std::string& id, Params& p, con
   return std::make_unique<PointBody>(id, p.pointer(), "junction", b, 2, PointBody::kMaxPorts);
 }
 
-/// model.md 4.5: the tail of a cable ends on a drag body with little or no mass.
+/// model.md section 3.5: the tail of a cable ends on a drag body with little or no mass.
 std::unique_ptr<NodeElement> make_drogue(const std::string& id, Params& p, const BuildContext& ctx) {
   PointBodyParams b;
   b.water_density = env_of(ctx).water_density;

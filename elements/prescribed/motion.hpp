@@ -28,11 +28,11 @@ class MotionLaw {
   virtual std::string_view name() const = 0;
   /// True when the user gave the velocity itself (a velocity series): it is then imposed
   /// pointwise at the new level. A path (analytic or a position series) is imposed so that
-  /// the trapezoidal track follows it exactly (model.md 4.1); for a velocity with kinks
+  /// the trapezoidal track follows it exactly (model.md M6); for a velocity with kinks
   /// inside a step that recursion would ring at the Nyquist frequency instead.
   virtual bool imposes_velocity() const { return false; }
   /// Angular frequency [rad/s] of the path's wave-frequency motion, when it has one: the
-  /// encounter frequency of a wave path with waves (model.md 7). The results summary fits
+  /// encounter frequency of a wave path with waves (model.md M21). The results summary fits
   /// every body's heave at it (docs/outputs.md). None for paths without waves.
   virtual std::optional<double> excitation_frequency() const { return std::nullopt; }
 };
@@ -60,11 +60,11 @@ class ConstantVelocityMotion : public MotionLaw {
 enum class Sea { kHead, kFollowing };
 
 /// Encounter frequency omega_e [rad/s] of a ship at speed V0 [m/s] in deep-water waves of
-/// period T0 [s] (model.md 7): k = (2 pi/T0)^2/g; head sea k V0 + 2 pi/T0, following
+/// period T0 [s] (model.md M21): k = (2 pi/T0)^2/g; head sea k V0 + 2 pi/T0, following
 /// sea |2 pi/T0 - k V0|.
 double encounter_frequency(double speed, double wave_period, Sea sea, double gravity);
 
-/// Parameters of the wave path of model.md 7, eq. 37. Angles in radians here.
+/// Parameters of the wave path of model.md M21, eq. 37. Angles in radians here.
 struct WavePathParams {
   double speed = 0.0;                ///< V0 [m/s]; the ship moves towards -i
   double wave_amplitude = 0.0;       ///< eta0 [m]
@@ -83,7 +83,7 @@ struct WavePathParams {
 ///          + rho(t) eta0 rh cos(we t + phi_h) k,
 /// where the ramp rho(t) = 0.5 (1 - cos(pi t/ramp_time)) for 0 <= t < ramp_time, 0 before,
 /// 1 after (rho = 1 when ramp_time = 0). rho is C1, so the wave part and its velocity
-/// start from zero and a nonzero phase does not jolt the steady start (model.md 7).
+/// start from zero and a nonzero phase does not jolt the steady start (model.md M21).
 /// The sway is not ramped: its velocity is zero at t = 0 anyway.
 class WavePathMotion : public MotionLaw {
  public:

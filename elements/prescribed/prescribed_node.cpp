@@ -54,7 +54,7 @@ void PrescribedNode::evaluate(const EvalContext& ctx, ResidualSink& sink) const 
     if (!tl.steady() && motion_->imposes_velocity()) {
       c = -motion_->velocity(tl.t_new);
     } else if (!tl.steady()) {
-      // model.md 4.1: the trapezoidal integral of the tow-point velocity reproduces the path.
+      // model.md M6: the trapezoidal integral of the tow-point velocity reproduces the path.
       wn = tl.w_new;
       const Eigen::Vector3d v_old = to_eigen(port_velocity(port, ctx.state.old(port.node)));
       c = tl.w_old * v_old - (motion_->position(tl.t_new) - motion_->position(tl.t_old)) * tl.inv_dt;

@@ -1,8 +1,8 @@
 #pragma once
 // Prescribed-motion topology nodes: a ship's tow point (types "ship") and a fixed point
 // ("anchor"). The node owns no unknowns; per attached cable end it imposes the end's
-// velocity (model.md 4.1), or in a steady solve between fixed points the geometric
-// closure that replaces it (model.md 6).
+// velocity (model.md M6), or in a steady solve between fixed points the geometric
+// closure that replaces it (model.md section 5).
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
@@ -43,7 +43,7 @@ class PrescribedNode : public NodeElement {
 
   /// One 3-row block per port, reading the port's end node (and its closure path, if any).
   void declare(BlockRegistry& blocks) override;
-  /// Transient (model.md 4.1, path-consistent):
+  /// Transient (model.md M6, path-consistent):
   ///   w_new V(new) + w_old V(old) - (r(t_new) - r(t_old)) / dt = 0,  V = [C][D](vt, vn, vb);
   /// steady: V(new) - steady_velocity() = 0, or the port's closure residual when it has one.
   void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
