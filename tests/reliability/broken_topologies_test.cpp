@@ -139,7 +139,7 @@ TEST_CASE("every shipped topology and example and the every-key file pass valida
 namespace {
 
 /// A plug-in node that binds one cable end but declares no equations: the cable's end then
-/// lacks the three conditions a body must supply (model.md 4.5).
+/// lacks the three conditions a body must supply (model.md section 3.5).
 class MuteNode final : public cablenet::NodeElement {
  public:
   using NodeElement::NodeElement;

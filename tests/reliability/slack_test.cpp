@@ -1,5 +1,5 @@
 // Slack cables (docs/reliability.md, "Slack cables"): T <= 0 makes the cable equations
-// singular (T multiplies the angle derivatives, model.md 2.3), and the scheme has no
+// singular (T multiplies the angle derivatives, model.md M14), and the scheme has no
 // regularisation, so a run stops cleanly at the first step with a slack node: exit 3, a
 // message naming cable, node, arclength, time and tension, and outputs free of NaN/Inf.
 #include <catch2/catch.hpp>

@@ -1,7 +1,7 @@
 // Unit tests of the cable element (elements/cable): the residual against an independent
-// transcription of model.md 2.3 / 3 / 3.1, rigid translation as an exact discrete steady
-// state (model.md 3.1), the steady guess against the critical angle of model.md 6 and
-// against the discrete residual, positions (model.md 2.4), the catenary guess and the
+// transcription of model.md M14 / M2 / M4, rigid translation as an exact discrete steady
+// state (model.md M4), the steady guess against the critical angle of model.md M18 and
+// against the discrete residual, positions (model.md M5), the catenary guess and the
 // JSON factory.
 #include "elements/cable/cable.hpp"
 
@@ -27,9 +27,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kRho = 1025.0, kG = 9.81;
 
-/// The paper's primary cable (paper-case.md, model.md 8).
+/// The paper's primary cable (model.md section 11).
 CableProperties primary() { return {2.7, 0.02, 0.02, 2.0, 2.0e7}; }
-/// The paper's tow speed and the depressor ball's load (model.md 8): drag 1/2 rho C_DD S_D V0^2.
+/// The paper's tow speed and the depressor ball's load (model.md section 11): drag 1/2 rho C_DD S_D V0^2.
 constexpr double kV0 = 6.28;
 const double kBallDrag = 0.5 * kRho * 0.5 * (kPi * 0.425 * 0.425) * kV0 * kV0;
 constexpr double kBallWeight = 19620.0;
@@ -77,7 +77,7 @@ TimeLevels transient(double alpha, double dt) {
 }
 TimeLevels steady() { return {Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0}; }
 
-// ---- independent transcription of model.md 2.3 (C = I) ------------------------------
+// ---- independent transcription of model.md M14 (C = I) ------------------------------
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -87,7 +87,7 @@ struct ModelMatrices {
   Vec6 Q;
 };
 
-/// M, N, Q of model.md 2.3 at one node, as printed there (rows in the paper's order).
+/// M, N, Q of model.md M14 at one node, as printed there (rows in the paper's order).
 ModelMatrices model_matrices(const CableProperties& p, const double* y, bool paper, bool normal_acc) {
   const double A = kPi * p.diameter * p.diameter / 4.0, m = p.mass_per_length, m1 = m + kRho * A;
   const double w = (m - kRho * A) * kG, e = 1.0 / p.axial_stiffness;
@@ -121,7 +121,7 @@ ModelMatrices model_matrices(const CableProperties& p, const double* y, bool pap
   return out;
 }
 
-/// Velocity [D](vt, vn, vb) with [D] as printed in model.md 1.2, and (1+eT) t.
+/// Velocity [D](vt, vn, vb) with [D] as printed in model.md M11, and (1+eT) t.
 Eigen::Vector3d model_velocity(const double* y) {
   const double ct = std::cos(y[4]), st = std::sin(y[4]), cp = std::cos(y[5]), sp = std::sin(y[5]);
   Eigen::Matrix3d D;
@@ -133,7 +133,7 @@ Eigen::Vector3d model_stretched_tangent(const CableProperties& p, const double* 
   return (1.0 + y[0] / p.axial_stiffness) * Eigen::Vector3d(ct * cp, st * cp, sp);
 }
 
-/// Segment residual of paper eq. 33 times dS/4 (rows 1, 5, 6) and model.md 3.1 times dS/2
+/// Segment residual of paper eq. 33 times dS/4 (rows 1, 5, 6) and model.md M4 times dS/2
 /// (compatibility), alpha = 0.5, in the element's row order.
 Vec6 model_segment(const CableProperties& p, double ds, double dt, const double* y0, const double* y1,
                    const double* o0, const double* o1, bool paper, bool na) {
@@ -168,7 +168,7 @@ Eigen::VectorXd random_state(int n, std::mt19937& rng) {
   return x;
 }
 
-/// Test-side boundary conditions at the cable's end node (model.md 4): the body there needs
+/// Test-side boundary conditions at the cable's end node (model.md M20): the body there needs
 /// the cable to pull on it with `pull` (3 rows) and moves with velocity U (3 rows).
 class TowedEnd final : public Element {
  public:
@@ -227,7 +227,7 @@ Eigen::Vector3d ball_pull() { return {-kBallDrag, 0.0, -kBallWeight}; }
 
 }  // namespace
 
-TEST_CASE("cable residual equals paper eq. 33 and model.md 3.1 (alpha 0.5) and the steady form", "[unit]") {
+TEST_CASE("cable residual equals paper eq. 33 and model.md M4 (alpha 0.5) and the steady form", "[unit]") {
   CableProperties props = primary();
   props.axial_stiffness = 2e5;  // make the elastic terms visible
   const std::vector<double> ds{12.0, 30.0, 7.0};
@@ -275,7 +275,7 @@ TEST_CASE("cable angle frame from a pole is a proper rotation, identity for +k",
   CHECK_THROWS(angle_frame_from_pole(Eigen::Vector3d::Zero()));
 }
 
-TEST_CASE("cable: rigid translation is an exact discrete steady state (model.md 3.1)", "[unit]") {
+TEST_CASE("cable: rigid translation is an exact discrete steady state (model.md M4)", "[unit]") {
   const Eigen::Vector3d U(-kV0, 0.8, 0.3);  // oblique: every angle and velocity component nonzero
   for (int frame = 0; frame < 2; ++frame) {
     CableOptions o;
@@ -310,7 +310,7 @@ TEST_CASE("cable: rigid translation is an exact discrete steady state (model.md 
     }
 }
 
-TEST_CASE("cable guess_from: the no-current tow reaches the critical angle (model.md 6)", "[unit]") {
+TEST_CASE("cable guess_from: the no-current tow reaches the critical angle (model.md M18)", "[unit]") {
   // Ship at the start (s = 0), the body at the end: the cable pulls the body with -T_N t_N,
   // so -T_N t_N + drag + weight = 0 with drag along +i (tow towards -i) and weight along +k.
   // A light body (500 N drag, 1000 N weight) leaves 300 m to settle onto the critical angle;
@@ -349,7 +349,7 @@ TEST_CASE("cable guess_from: the no-current tow reaches the critical angle (mode
     }
 }
 
-TEST_CASE("cable guess_from: Ct = 0 inextensible tow matches the closed form of model.md 6", "[unit]") {
+TEST_CASE("cable guess_from: Ct = 0 inextensible tow matches the closed form of model.md M18", "[unit]") {
   // ln(T/T_N) = -(r/(c1-c2)) [ln|(c-c1)/(c-c2)|]_{c_N}^{c}, c = cos phi, r = w / (1/2 rho d Cn V0^2).
   CableProperties p = primary();
   p.tangential_drag = 0.0;
@@ -428,7 +428,7 @@ TEST_CASE("cable guess_from: the discrete steady residual is the truncation erro
   }
 }
 
-TEST_CASE("cable shape: straight cable with stretch, in any angle frame (model.md 2.4)", "[unit]") {
+TEST_CASE("cable shape: straight cable with stretch, in any angle frame (model.md M5)", "[unit]") {
   CableProperties p = primary();
   p.axial_stiffness = 1e5;  // stretch of several per cent
   const std::vector<double> ds{3.0, 5.0, 2.0, 10.0};

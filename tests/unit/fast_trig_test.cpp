@@ -203,7 +203,7 @@ TEST_CASE("cable_frame and vehicle rotation with sincos_fast stay orthonormal an
   for (int i = 0; i < 2000; ++i) {
     const double th = u(rng), ph = u(rng), ps = u(rng);
     const auto f = cablenet::cable_frame(th, ph);
-    // The model.md 1.2 formulas with glibc's sin/cos.
+    // The model.md M11 formulas with glibc's sin/cos.
     const double ct = std::cos(th), st = std::sin(th), cp = std::cos(ph), sp = std::sin(ph);
     CHECK(f.t.x == Approx(ct * cp).margin(1e-15));
     CHECK(f.t.z == Approx(sp).margin(1e-15));
@@ -216,7 +216,7 @@ TEST_CASE("cable_frame and vehicle rotation with sincos_fast stay orthonormal an
     CHECK(back.x == Approx(a.x).margin(1e-14));
     CHECK(back.y == Approx(a.y).margin(1e-14));
     CHECK(back.z == Approx(a.z).margin(1e-14));
-    // [E] (1,0,0) = first column of [E] (model.md 1.3).
+    // [E] (1,0,0) = first column of [E] (model.md M12).
     const V3<double> e1 = cablenet::inertial_to_body(ph, th, ps, V3<double>{1.0, 0.0, 0.0});
     CHECK(e1.x == Approx(std::cos(th) * std::cos(ps)).margin(1e-15));
     CHECK(e1.z ==

@@ -1,5 +1,5 @@
-// Motion laws of prescribed nodes: the wave path of model.md 7 (eq. 37), time series, and
-// the path-consistent tow-point velocity of model.md 4.1.
+// Motion laws of prescribed nodes: the wave path of model.md M21 (eq. 37), time series, and
+// the path-consistent tow-point velocity of model.md M6.
 #include "elements/prescribed/motion.hpp"
 
 #include <Eigen/Geometry>
@@ -27,7 +27,7 @@ std::unique_ptr<MotionLaw> motion_from(const Json& j, Diagnostics& diag, const s
   return parse_motion(p, ctx);
 }
 
-/// Table 1 of model.md 7, with phases and a ramp so that every term is exercised.
+/// Table 1 of model.md M21, with phases and a ramp so that every term is exercised.
 const Json kTable1 = {{"type", "wave_path"}, {"speed", 6.28},         {"wave_amplitude", 1.0},
                       {"wave_period", 6.0},  {"sway_amplitude", 8.0}, {"sway_period", 150.0},
                       {"surge_ratio", 0.1},  {"heave_ratio", 0.9}};
@@ -44,7 +44,7 @@ struct TempFile {
 
 }  // namespace
 
-TEST_CASE("wave path: encounter frequencies of model.md 7", "[unit]") {
+TEST_CASE("wave path: encounter frequencies of model.md M21", "[unit]") {
   CHECK(encounter_frequency(6.28, 6.0, Sea::kHead, 9.81) == Approx(1.749).margin(5e-4));
   CHECK(encounter_frequency(6.28, 6.0, Sea::kFollowing, 9.81) == Approx(0.345).margin(5e-4));
   Diagnostics diag;
@@ -74,7 +74,7 @@ TEST_CASE("wave path: positions follow eq. 37", "[unit]") {
     CHECK(r.y() == Approx(8.0 * std::cos(2 * kPi * t / 150.0)).margin(1e-12));
     CHECK(r.z() == Approx(0.9 * std::cos(we * t - kPi / 3)).margin(1e-12));
   }
-  // model.md 7: with zero phases S(0) = -V0 i and r(0) = (0.1, 8, 0.9).
+  // model.md M21: with zero phases S(0) = -V0 i and r(0) = (0.1, 8, 0.9).
   auto plain = motion_from(kTable1, diag);
   CHECK((plain->position(0.0) - Eigen::Vector3d(0.1, 8.0, 0.9)).norm() < 1e-12);
   CHECK((plain->velocity(0.0) - Eigen::Vector3d(-6.28, 0.0, 0.0)).norm() < 1e-12);
@@ -107,7 +107,7 @@ TEST_CASE("wave path: velocity is the derivative of the position, ramp included"
 }
 
 TEST_CASE("ship: path-consistent tow-point velocity reproduces the path", "[unit]") {
-  // model.md 4.1: from V(0) = steady_velocity, solve w_new V_new + w_old V_old = dr/dt for
+  // model.md M6: from V(0) = steady_velocity, solve w_new V_new + w_old V_old = dr/dt for
   // each step; the trapezoidal integral of V is then r(t_n) - r(0) to round-off.
   Diagnostics diag;
   const Json spec = {{"position", {0.0, 0.0, 0.0}}, {"motion", kTable1}};

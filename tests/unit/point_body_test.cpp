@@ -1,4 +1,4 @@
-// Point bodies (model.md 4.2, 4.3, 4.5): the sphere defaults of the paper's depressor, the
+// Point bodies (model.md M7, M23, section 3.5): the sphere defaults of the paper's depressor, the
 // steady force balance of a rigid tow, the junction sign rule, velocity continuity and the
 // trapezoidal momentum update of a body with mass.
 #include "elements/point_body/point_body.hpp"
@@ -31,7 +31,7 @@ std::unique_ptr<NodeElement> build(const Json& j, Diagnostics& diag) {
 }
 
 /// Cable-end unknowns whose end pulls `pull` [N, inertial] on the body and moves at V,
-/// for a port with angle frame C at the given end: pull = sign T [C] t (model.md 4).
+/// for a port with angle frame C at the given end: pull = sign T [C] t (model.md M20).
 Eigen::Matrix<double, 6, 1> end_state(const Eigen::Vector3d& pull, const Eigen::Vector3d& V,
                                       const CablePort& port) {
   const Eigen::Vector3d t = port.frame.transpose() * (port.pull_sign() * pull.normalized());
@@ -87,7 +87,7 @@ TEST_CASE("ball depressor: the paper's sphere defaults", "[unit]") {
   auto node = build(kBall, diag);
   REQUIRE(diag.ok());
   const auto& b = dynamic_cast<const PointBody&>(*node).params();
-  // model.md 8: Vol = 0.32156 m^3, m0 = w0/g + rho Vol = 2329.6 kg, added mass 0.5 rho Vol = 164.8 kg.
+  // model.md M23: Vol = 0.32156 m^3, m0 = w0/g + rho Vol = 2329.6 kg, added mass 0.5 rho Vol = 164.8 kg.
   CHECK(b.mass == Approx(2329.6).margin(0.05));
   CHECK(b.added_mass == Approx(164.8).margin(0.05));
   CHECK(b.drag_area == Approx(0.5 * 0.56745).margin(1e-5));
@@ -102,7 +102,7 @@ TEST_CASE("ball depressor: rigid tow is a steady force balance", "[unit]") {
   REQUIRE(diag.ok());
   const auto& ball = dynamic_cast<const PointBody&>(*node);
   const Eigen::Vector3d U(-6.28, 0.4, 0.0);
-  // External force W k - 1/2 rho CdA |U| U (model.md 6: T_DN t_DN = 1/2 rho C_DD S_D V0^2 i + w0 k).
+  // External force W k - 1/2 rho CdA |U| U (model.md M17: T_DN t_DN = 1/2 rho C_DD S_D V0^2 i + w0 k).
   const Eigen::Vector3d F = ball.steady_external_force(U);
   const double c = 0.5 * 1025.0 * 0.5 * 0.56745;
   CHECK((F - Eigen::Vector3d(c * U.norm() * 6.28, -c * U.norm() * 0.4, 19620.0)).norm() < 0.2);
@@ -127,7 +127,7 @@ TEST_CASE("ball depressor: rigid tow is a steady force balance", "[unit]") {
 }
 
 TEST_CASE("junction: force balance sign rule and velocity continuity", "[unit]") {
-  // model.md 4.2: T_D0 t_D0 + T_S0 t_S0 - T_PN t_PN = 0 for the massless two-part junction.
+  // model.md M7: T_D0 t_D0 + T_S0 t_S0 - T_PN t_PN = 0 for the massless two-part junction.
   Diagnostics diag;
   auto j = build({{"type", "junction"}}, diag);
   REQUIRE(diag.ok());

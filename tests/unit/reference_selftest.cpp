@@ -1,5 +1,5 @@
 // Self-tests of the independent reference solutions in tests/validation/reference/.
-// They check the references against closed forms of model.md 6 and textbook catenaries, and
+// They check the references against closed forms of model.md section 5 and textbook catenaries, and
 // against each other (a drag-free tow is an elastic catenary), so that the validation tests
 // can trust them. No framework code is involved.
 #include <catch2/catch.hpp>
@@ -17,7 +17,7 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kRho = 1025.0, kG = 9.81;
 const double kArea = M_PI * 0.02 * 0.02 / 4.0;
 
-/// The paper's primary cable (paper-case.md), length set by the caller.
+/// The paper's primary cable (docs/model.md section 11), length set by the caller.
 ref::RefCable primary_cable(double length, double EA = 2.0e7, double Ct = 0.02) {
   return {length, 2.7, 0.02, Ct, 2.0, EA};
 }
@@ -29,12 +29,12 @@ TEST_CASE("reference: critical angle and gradient of the paper's primary cable",
   const double w = primary_weight();
   CHECK(w == Approx(23.328).epsilon(1e-4));
   const double phi_c = ref::critical_angle(w, kRho, 0.02, 2.0, 6.28);
-  CHECK(phi_c / kDeg == Approx(9.709).margin(5e-4));  // model.md 6
+  CHECK(phi_c / kDeg == Approx(9.709).margin(5e-4));  // model.md M18
   // Definition: w c = q s^2 at the critical angle.
   const double q = 0.5 * kRho * 0.02 * 2.0 * 6.28 * 6.28;
   CHECK(w * std::cos(phi_c) == Approx(q * std::sin(phi_c) * std::sin(phi_c)).epsilon(1e-12));
   const double dT = ref::critical_tension_gradient(w, kRho, 0.02, 0.02, 2.0, 6.28);
-  CHECK(dT == Approx(-28.61).margin(5e-3));  // model.md 6
+  CHECK(dT == Approx(-28.61).margin(5e-3));  // model.md section 5
   // Weightless cable: horizontal; buoyant cable: rises by the mirror angle.
   CHECK(ref::critical_angle(0.0, kRho, 0.02, 2.0, 6.28) == 0.0);
   CHECK(ref::critical_angle(-w, kRho, 0.02, 2.0, 6.28) == Approx(-phi_c).epsilon(1e-14));
@@ -214,7 +214,7 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
   const ref::RefCable S{20.0, kRho * kArea, 0.02, 0.02, 2.0, 2.0e7};
   const ref::RefBall ball = ref::sphere_ball(0.85, 19620.0, 0.5);
   CHECK(ball.area == Approx(0.56745).epsilon(1e-4));
-  const double Xuu = 0.5 * kRho * 0.85 * M_PI * 0.3 * 0.3 / 4.0;  // model.md 5.5
+  const double Xuu = 0.5 * kRho * 0.85 * M_PI * 0.3 * 0.3 / 4.0;  // model.md section 10.7
   CHECK(Xuu == Approx(30.79).epsilon(1e-4));
   const auto r = ref::two_part_tow(P, D, S, env, V0, ball, Xuu);
 
@@ -229,7 +229,7 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
   WARN(msg.str());
 
   // Vehicle end: T_SN = X_uu V0^2 = 1214 N, horizontal; the weightless secondary stays
-  // horizontal all along (phi = 0 is an equilibrium of its phi-equation, model.md 6).
+  // horizontal all along (phi = 0 is an equilibrium of its phi-equation, model.md section 5).
   CHECK(r.T_SN == Approx(Xuu * V0 * V0).epsilon(1e-14));
   CHECK(r.T_SN == Approx(1214.0).margin(1.0));
   double max_phi_S = 0.0;
@@ -243,7 +243,7 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
   const double ball_drag = 0.5 * kRho * 0.5 * ball.area * V0 * V0;
   CHECK(r.T_DN == Approx(std::hypot(ball_drag, 19620.0)).epsilon(1e-14));
   CHECK(std::tan(r.phi_DN) == Approx(19620.0 / ball_drag).epsilon(1e-12));
-  // Junction force balance (model.md 4.2): T_PN t_PN = T_D0 t_D0 + T_S0 t_S0.
+  // Junction force balance (model.md M7): T_PN t_PN = T_D0 t_D0 + T_S0 t_S0.
   CHECK(r.T_PN * std::cos(r.phi_PN) ==
         Approx(r.T_D0 * std::cos(r.phi_D0) + r.T_S0 * std::cos(r.phi_S0)).epsilon(1e-13));
   CHECK(r.T_PN * std::sin(r.phi_PN) ==
@@ -256,7 +256,7 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
   // Ball below the junction by about the depressor cable's vertical extent (< 6 m).
   CHECK(r.ball_depth > r.junction_depth);
   CHECK(r.ball_depth - r.junction_depth < 6.0 * (1.0 + 2e-3));
-  // model.md 11.7: with the defaults, 300 m of primary puts the vehicle near the paper's
+  // model.md section 12.7: with the defaults, 300 m of primary puts the vehicle near the paper's
   // 86.3 m (the length for 86.3 m is within about 1 % of 300 m).
   CHECK(r.vehicle_depth == Approx(86.3).epsilon(0.02));
   const double L_86 = ref::primary_length_for_vehicle_depth(P, D, S, env, V0, ball, Xuu, 86.3, 200.0, 400.0);

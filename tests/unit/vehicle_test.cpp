@@ -1,4 +1,4 @@
-// Physics of the 6-DOF vehicle (model.md 5): the steady tow balance, the 5.5 defaults,
+// Physics of the 6-DOF vehicle (model.md section 10): the steady tow balance, the 5.5 defaults,
 // kinematics against dE/dt = -S(omega) E, closed-form cross-flow integrals, the rigid-body
 // terms against Newton-Euler, the trapezoidal surge step, position bookkeeping and JSON.
 #include <Eigen/LU>
@@ -52,12 +52,12 @@ VehicleParams rigid_only(bool munk) {
 
 }  // namespace
 
-TEST_CASE("vehicle6dof steady tow balance (model.md 6)", "[unit]") {
+TEST_CASE("vehicle6dof steady tow balance (model.md section 5)", "[unit]") {
   const VehicleParams p = defaults();
   Rig rig(p);
   const double v0 = 6.28;
   const double tension = p.x_uu * v0 * v0;
-  CHECK(tension == Approx(1214.0).margin(1.0));  // model.md 5.5: 1214 N at 6.28 m/s
+  CHECK(tension == Approx(1214.0).margin(1.0));  // model.md section 10.7: 1214 N at 6.28 m/s
 
   // The element's own steady guess: u = -V0, rates and angles zero, external force X_uu V0^2 i.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
@@ -87,7 +87,7 @@ TEST_CASE("vehicle6dof steady tow balance (model.md 6)", "[unit]") {
   CHECK(std::abs(r[rig.row(rig.vehicle.dynamics_block(), 0)]) == Approx(0.01 * tension).epsilon(1e-9));
   for (int k = 1; k < 6; ++k) CHECK(std::abs(r[rig.row(rig.vehicle.dynamics_block(), k)]) < 1e-9);
 
-  // A pinned roll (model.md 6): the guess carries it; in steady mode the roll-moment row is
+  // A pinned roll (model.md section 5): the guess carries it; in steady mode the roll-moment row is
   // 1000 (roll - steady_roll) and the kinematic roll row still reads p + ...; in transient
   // mode both rows are the equations of motion again.
   VehicleParams rolled = p;
@@ -136,7 +136,7 @@ TEST_CASE("vehicle6dof steady guess: force and body velocity at a pinned roll", 
 
 TEST_CASE("vehicle6dof pure steady Jacobian: the roll pin leaves no vehicle unknown unconstrained",
           "[unit]") {
-  // model.md 6: the default vehicle's roll-moment row is identically zero in a steady tow;
+  // model.md section 5: the default vehicle's roll-moment row is identically zero in a steady tow;
   // the pin replaces it, and p keeps its kinematic row, so every vehicle column is non-empty
   // and the vehicle rows lose only the two pitch/yaw modes of zero drag slope.
   const VehicleParams p = defaults();
@@ -154,7 +154,7 @@ TEST_CASE("vehicle6dof pure steady Jacobian: the roll pin leaves no vehicle unkn
   CHECK(lu.rank() == 10);
 }
 
-TEST_CASE("vehicle6dof defaults equal the model.md 5.5 table", "[unit]") {
+TEST_CASE("vehicle6dof defaults equal the model.md section 10.7 table", "[unit]") {
   const Environment env;
   Diagnostics diag;
   const Json empty = Json::object();
@@ -187,7 +187,7 @@ TEST_CASE("vehicle6dof defaults equal the model.md 5.5 table", "[unit]") {
         0.0);
 }
 
-TEST_CASE("vehicle6dof Euler rates give dE/dt = -S(omega) E (model.md 5.4)", "[unit]") {
+TEST_CASE("vehicle6dof Euler rates give dE/dt = -S(omega) E (model.md M28)", "[unit]") {
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> ang(-70 * kDeg, 70 * kDeg), rate(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
@@ -206,7 +206,7 @@ TEST_CASE("vehicle6dof Euler rates give dE/dt = -S(omega) E (model.md 5.4)", "[u
   }
 }
 
-TEST_CASE("vehicle6dof cross-flow integrals against closed forms (model.md 5.2)", "[unit]") {
+TEST_CASE("vehicle6dof cross-flow integrals against closed forms (model.md M25)", "[unit]") {
   VehicleParams p = defaults();
   const double c = 0.5 * p.water_density * p.crossflow_cd * p.diameter, half = 0.5 * p.length;
   Vehicle6Dof v("v", "", p);
@@ -242,7 +242,7 @@ TEST_CASE("vehicle6dof cross-flow integrals against closed forms (model.md 5.2)"
   CHECK(f[1] == 0.0);
 }
 
-TEST_CASE("vehicle6dof rigid-body terms match Newton-Euler about the origin (model.md 5.1)", "[unit]") {
+TEST_CASE("vehicle6dof rigid-body terms match Newton-Euler about the origin (model.md M24)", "[unit]") {
   const VehicleParams p = rigid_only(false);
   Vehicle6Dof v("v", "", p);
   const Eigen::Vector3d rg = p.centre_of_gravity;
@@ -328,7 +328,7 @@ TEST_CASE("vehicle6dof position bookkeeping: place, port_position and accept", "
   CHECK((v.position() - Eigen::Vector3d(6.0, 1.0, 80.0)).norm() < 1e-12);  // roll about x: r_T unchanged
 
   // A transient step: the tow point moves with the cable end's velocity, trapezoidally
-  // (docs/model.md 4), and the centre follows from the new attitude. Cable end along +i
+  // (docs/model.md section 4), and the centre follows from the new attitude. Cable end along +i
   // (theta = phi = 0) moving at vt = -2 (new level) and 1 (old level).
   Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
   double* s = rig.state(x);
@@ -363,7 +363,7 @@ TEST_CASE("vehicle6dof position bookkeeping: place, port_position and accept", "
   CHECK(out[8] == Approx(90.0));
 }
 
-TEST_CASE("vehicle6dof hydrostatics: moments of W at G and B at B in the body frame (model.md 5.3)",
+TEST_CASE("vehicle6dof hydrostatics: moments of W at G and B at B in the body frame (model.md M27)",
           "[unit]") {
   VehicleParams p = rigid_only(false);
   p.weight = 1500.0;
@@ -398,7 +398,7 @@ TEST_CASE("vehicle6dof hydrostatics: moments of W at G and B at B in the body fr
   CHECK(f[4] < 0.0);
 }
 
-TEST_CASE("vehicle6dof Munk terms equal -C_A(nu) nu of Fossen's added-mass matrix (model.md 5.2)", "[unit]") {
+TEST_CASE("vehicle6dof Munk terms equal -C_A(nu) nu of Fossen's added-mass matrix (model.md M25)", "[unit]") {
   const VehicleParams with = rigid_only(true);
   VehicleParams without = with;
   without.munk_terms = false;
@@ -430,7 +430,7 @@ TEST_CASE("vehicle6dof Munk terms equal -C_A(nu) nu of Fossen's added-mass matri
   CHECK(fa[4] - fb[4] == Approx((with.added_mass[0] - with.added_mass[2]) * -6.28 * 0.1).epsilon(1e-12));
 }
 
-TEST_CASE("vehicle6dof tow force and moment: r_T x [E] pull, restoring in yaw (model.md 4.4)", "[unit]") {
+TEST_CASE("vehicle6dof tow force and moment: r_T x [E] pull, restoring in yaw (model.md M29)", "[unit]") {
   const VehicleParams p = defaults();
   Rig rig(p);
   const Vehicle6Dof& v = rig.vehicle;
@@ -459,7 +459,7 @@ TEST_CASE("vehicle6dof tow force and moment: r_T x [E] pull, restoring in yaw (m
   CHECK(f[5] == Approx(-t * std::sin(psi)).epsilon(1e-12));
 }
 
-TEST_CASE("vehicle6dof tow point coupling is the rigid-body velocity of the tow point (model.md 4.4, 5.4)",
+TEST_CASE("vehicle6dof tow point coupling is the rigid-body velocity of the tow point (model.md M29, M28)",
           "[unit]") {
   // d/dt (R + [E]^T r_T) along the Euler rates K must equal [E]^T ((u,v,w) + omega x r_T):
   // a cable end moving with that velocity leaves the coupling rows at zero.

@@ -1,9 +1,9 @@
 // Validation: the steady state of a cable between two anchors in still water is the
-// elastic catenary (model.md 6, "drag-free cable"; geometric closure between fixed points),
+// elastic catenary (model.md section 5, "drag-free cable"; geometric closure between fixed points),
 // compared with the independent closed form of tests/validation/reference/catenary.hpp.
 // The anchors are at different depths and out of each other's vertical x-z plane, so the
 // azimuth theta is nonzero and the closure works in 3-D. The box scheme and the
-// trapezoidal shape (model.md 2.4, 3) are second order in dS: the error must fall by ~4
+// trapezoidal shape (model.md M5, M2) are second order in dS: the error must fall by ~4
 // per halving of the segments.
 #include "tests/validation/reference/catenary.hpp"
 

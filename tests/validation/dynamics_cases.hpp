@@ -1,7 +1,7 @@
 #pragma once
 // JSON builders and small helpers for the dynamic validation tests (dynamics_test.cpp).
 // The cases copy the structure of examples/single_tow.json (the paper's single tow,
-// paper-case.md) but are written out here, so the tests do not depend on the example file.
+// docs/model.md section 11) but are written out here, so the tests do not depend on the example file.
 #include <Eigen/Core>
 #include <chrono>
 #include <cmath>
@@ -18,10 +18,10 @@
 namespace cablenet::testing::dynamics {
 
 inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kRho = 1025.0;       ///< water density [kg/m^3] (model.md 8)
-inline constexpr double kPaperSpeed = 6.28;  ///< V0 [m/s] (model.md 7, Table 1)
+inline constexpr double kRho = 1025.0;       ///< water density [kg/m^3] (model.md section 11)
+inline constexpr double kPaperSpeed = 6.28;  ///< V0 [m/s] (model.md M21, Table 1)
 
-/// The paper's primary cable (model.md 8): steel, 20 mm.
+/// The paper's primary cable (model.md section 11): steel, 20 mm.
 inline Json steel_20mm() {
   return {{"mass_per_length", 2.7},
           {"diameter", 0.02},
@@ -30,7 +30,7 @@ inline Json steel_20mm() {
           {"axial_stiffness", 2.0e7}};
 }
 
-/// The wave-and-sway path of model.md 7 (eq. 37, Table 1), head sea.
+/// The wave-and-sway path of model.md M21 (eq. 37, Table 1), head sea.
 inline Json paper_wave_path() {
   return {{"type", "wave_path"},  {"speed", kPaperSpeed}, {"wave_amplitude", 1.0},
           {"wave_period", 6.0},   {"sea", "head"},        {"sway_amplitude", 8.0},
@@ -47,7 +47,7 @@ inline Json time_series(const std::string& file, const std::string& quantity) {
   return {{"type", "time_series"}, {"file", file}, {"quantity", quantity}};
 }
 
-/// The paper's single tow: ship -> 300 m primary cable -> ball depressor (model.md 8).
+/// The paper's single tow: ship -> 300 m primary cable -> ball depressor (model.md section 11).
 inline Json single_tow(int segments, const Json& motion, double alpha = 0.5) {
   Json j = {{"name", "dynamics_single_tow"},
             {"environment", {{"water_density", kRho}, {"gravity", 9.81}}},
@@ -140,7 +140,7 @@ inline void write_series(const std::string& path, const std::vector<double>& t,
 }
 
 /// Inertial velocity [m/s] of mesh node j of a cable with the default angle frame ([C] = I):
-/// [D](vt, vn, vb), model.md 1.2.
+/// [D](vt, vn, vb), model.md M11.
 inline Eigen::Vector3d mesh_velocity(Run& run, const std::string& cable, int j) {
   const double* y = run.sim->view().cur(run.cable(cable).node_blocks()[static_cast<std::size_t>(j)]);
   const CableFrame<double> f = cable_frame(y[kTheta], y[kPhi]);

@@ -1,15 +1,15 @@
-// Dynamic validation of the framework's spine: box scheme (model.md 3, 3.1) + boundary
-// conditions (model.md 4) + Newton (model.md 3.3), run end to end through the JSON loader and
+// Dynamic validation of the framework's spine: box scheme (model.md M2, M4) + boundary
+// conditions (model.md M20) + Newton (model.md section 7), run end to end through the JSON loader and
 // the Simulation (tests/support/fixtures.hpp). Each test asserts a property of the physics or
 // of the discretisation that a wrong implementation breaks:
-//   1. observed second order in dt and in dS (model.md 3: the box scheme is Taylor-consistent
+//   1. observed second order in dt and in dS (model.md M2: the box scheme is Taylor-consistent
 //      to second order in both);
 //   2. a speed step at dt = 20 s: bounded ringing with alpha = 0.5, decay to the new steady
-//      tow with alpha = 0.55 (model.md 3);
-//   3. transverse waves on a taut line travel at sqrt(T/m1) (model.md 2.3, rows 3 and 6);
-//   4. rigid translation is an exact discrete steady state (model.md 3.1);
+//      tow with alpha = 0.55 (model.md M2);
+//   3. transverse waves on a taut line travel at sqrt(T/m1) (model.md M14, rows 3 and 6);
+//   4. rigid translation is an exact discrete steady state (model.md M4);
 //   5. the integrated body position equals the position reconstructed along the cable
-//      (model.md 2.4, 3.1).
+//      (model.md M5, M4).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -28,7 +28,7 @@ namespace {
 constexpr double kOrderLow = 1.8;
 constexpr double kOrderHigh = 2.2;
 
-/// Depressor depth [m] of the single tow on the eq. 37 path (model.md 7), sampled every
+/// Depressor depth [m] of the single tow on the eq. 37 path (model.md M21), sampled every
 /// `sample_dt` seconds (a multiple of dt) over (0, horizon].
 std::vector<double> depth_history(int segments, double dt, double horizon, double sample_dt) {
   Run run(single_tow(segments, paper_wave_path()));
@@ -125,7 +125,7 @@ double ringing(const std::vector<double>& T, std::size_t from, std::size_t to) {
 
 TEST_CASE("Speed step at dt = 20 s: bounded with alpha = 0.5, settles with alpha = 0.55", "[validation]") {
   // Still-water tow at 6.28 m/s; the speed drops to 3 m/s within the first second
-  // (model.md 3: the paper's dt = 20-30 s for slow manoeuvres).
+  // (model.md M2: the paper's dt = 20-30 s for slow manoeuvres).
   TempDir dir("speed_step");
   const std::string csv = dir.file("speed.csv");
   write_series(csv, {0.0, 1.0}, {{-kPaperSpeed, 0.0, 0.0}, {-3.0, 0.0, 0.0}});
@@ -147,7 +147,7 @@ TEST_CASE("Speed step at dt = 20 s: bounded with alpha = 0.5, settles with alpha
                            << " N; smallest tension " << r.min_tension << " N");
     REQUIRE(r.finite);
     CHECK(r.min_tension > 0.0);
-    // Non-vacuous: the centred scheme does not damp the axial ringing (model.md 3 expects
+    // Non-vacuous: the centred scheme does not damp the axial ringing (model.md M2 expects
     // several per cent of the change), so there is something to bound.
     CHECK(first > 0.01 * change);
     CHECK(last <= first);
@@ -167,10 +167,11 @@ TEST_CASE("Speed step at dt = 20 s: bounded with alpha = 0.5, settles with alpha
     constexpr double kRingingDecay = 1e-3;
     CHECK(last < kRingingDecay * first);
     // Steady states do not depend on alpha (no time-derivative terms survive), so the
-    // settled transient must reach the 3 m/s steady tow; 1 cm of ~200 m depth and 0.1 % of
-    // the tension are far above what a 3000 s relaxation leaves.
-    constexpr double kDepthTolerance = 0.01;    // [m]
-    constexpr double kTensionTolerance = 1e-3;  // relative
+    // settled transient must reach the 3 m/s steady tow. After 3000 s the depth is 1.2e-6 m
+    // and the top tension 1.2e-9 (relative) from it (docs/validation.md); the bounds are these,
+    // rounded up: a slower decay, or a steady state that depends on alpha, fails.
+    constexpr double kDepthTolerance = 2e-6;    // [m]
+    constexpr double kTensionTolerance = 1e-8;  // relative
     CHECK(std::abs(r.final_depth - depth_3) < kDepthTolerance);
     CHECK(std::abs(r.tension.back() - tension_3) < kTensionTolerance * tension_3);
   }
@@ -192,7 +193,7 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) 
   return sxy / sxx;
 }
 
-// Linear theory of rows 3 and 6 (model.md 2.3) for a straight, weightless, drag-free line:
+// Linear theory of rows 3 and 6 (model.md M14) for a straight, weightless, drag-free line:
 // m1 dv_n/dt = T dphi/ds and dv_n/ds = (1+eT) dphi/dt, so v_n travels at
 // sqrt(T / (m1 (1+eT))) in unstretched s, i.e. sqrt(T (1+eT) / m1) in space.
 TEST_CASE("A transverse pulse on a taut line travels at sqrt(T/m1)", "[validation]") {
@@ -275,9 +276,9 @@ TEST_CASE("Rigid translation at constant tow speed is an exact discrete steady s
     const Eigen::Vector3d offset = run.node("depressor").position() - run.node("ship").position();
     offset_change = std::max(offset_change, (offset - offset0).norm());
   }
-  // The steady solve and every step converge to the Newton tolerance 1e-8 (model.md 3.3);
+  // The steady solve and every step converge to the Newton tolerance 1e-8 (model.md section 7);
   // the state may relax by that much and no more. With the local-form compatibility rows
-  // the tow would drift by mm/s (model.md 2.4: ~5 m in 600 s), i.e. ~1e-3 scaled.
+  // the tow would drift by mm/s (model.md M4: ~5 m in 600 s), i.e. ~1e-3 scaled.
   constexpr double kStateTolerance = 1e-8;   // scaled by each unknown's scale
   constexpr double kOffsetTolerance = 1e-6;  // [m] over 30 s
   INFO("largest scaled change of the state " << state_change << "; of the depressor-ship offset "
@@ -290,7 +291,7 @@ TEST_CASE("Rigid translation at constant tow speed is an exact discrete steady s
 
 TEST_CASE("Single tow in waves: integrated depressor position = cable shape end, every step",
           "[validation]") {
-  // model.md 2.4 / 3.1: with the inertial-form compatibility rows the trapezoidal shape and
+  // model.md M5 / M4: with the inertial-form compatibility rows the trapezoidal shape and
   // the trapezoidal time integration of the end velocity agree to solver tolerance forever.
   Run run(single_tow(30, paper_wave_path()));
   constexpr double kGapTolerance = 1e-6;  // [m]

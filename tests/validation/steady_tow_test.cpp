@@ -1,10 +1,10 @@
-// Validation of the discrete steady tow (model.md 6) against the independent references of
+// Validation of the discrete steady tow (model.md section 5) against the independent references of
 // tests/validation/reference/ (they share no code with the framework):
 //  1. the paper's primary cable with the ball depressor vs an RK4 integration of the steady
 //     ODEs (ref::single_tow), and the error's second-order fall under mesh refinement
-//     (the box scheme is second order in dS, model.md 3);
+//     (the box scheme is second order in dS, model.md M2);
 //  2. a long cable without tangential drag: far from the body it lies at the critical angle
-//     (model.md 6), and its tension follows the closed-form tension ratio (Ct = 0, e ~ 0).
+//     (model.md M18), and its tension follows the closed-form tension ratio (Ct = 0, e ~ 0).
 // The framework runs through tests/support/fixtures.hpp, i.e. the JSON loader and the
 // default steady solver (pseudo-transient continuation). Frame: z down, ship towards -x.
 #include "tests/validation/reference/steady_tow.hpp"
@@ -78,13 +78,13 @@ TEST_CASE("steady single tow matches the RK4 reference and converges at second o
   // Within 0.5% at the paper's 30 segments (brief). The discretisation error there is
   // 1.8e-3 in depth, 7e-4 in layback, 1.3e-4 in T0; a 2% change of Cn already breaks it.
   constexpr double kPaperTolerance = 5e-3;
-  // Second-order box scheme (model.md 3): each halving of dS divides the error by ~4.
+  // Second-order box scheme (model.md M2): each halving of dS divides the error by ~4.
   // Bounds leave room for the pre-asymptotic 15-segment mesh.
   constexpr double kMinOrder = 1.7, kMaxOrder = 2.3;
   // The 120-segment solution must be far closer than the tolerance (errors ~1.1e-4 in
   // depth, ~5e-5 in layback, ~8e-6 in T0: the 30-segment error / 16).
   constexpr double kFineTolerance = 2e-4;
-  // The end tension is the ball's steady force (model.md 6), mesh independent: equal to the
+  // The end tension is the ball's steady force (model.md M17), mesh independent: equal to the
   // reference up to the solver tolerance (scaled residual 1e-8 on a 19620 N force scale).
   constexpr double kSolverLevel = 1e-7;
 
@@ -102,7 +102,7 @@ TEST_CASE("steady single tow matches the RK4 reference and converges at second o
     const Eigen::Vector3d ball_pos = run.node("depressor").position();
     const TowErrors e{(ball_pos.z() - ship.z()) / r.depth - 1.0, (ball_pos.x() - ship.x()) / r.layback - 1.0,
                       run.tension("primary", CableEnd::kStart) / r.T0 - 1.0};
-    // The end tension is the ball's steady force exactly (model.md 6): mesh independent.
+    // The end tension is the ball's steady force exactly (model.md M17): mesh independent.
     const double TN = run.tension("primary", CableEnd::kEnd);
     CHECK(std::fabs(TN / r.TN - 1.0) < kSolverLevel);
     // In-line tow: nothing leaves the x-z plane.
@@ -145,7 +145,7 @@ TEST_CASE("steady tow without tangential drag: critical angle and closed-form te
           "[validation]") {
   // A 2000 m cable, Ct = 0, nearly inextensible (e T ~ 3e-8), with the ball depressor on its
   // end (73.7 deg there). Upward from the body the angle relaxes to the critical angle over
-  // ~90 m (the linearised phi equation of model.md 6), so the upper part is at phi_c.
+  // ~90 m (the linearised phi equation of model.md M18), so the upper part is at phi_c.
   constexpr double kLength = 2000.0;
   constexpr int kSegments = 200;  // 10 m segments: the relaxation length is resolved
   constexpr double kStiff = 1e12;
@@ -155,7 +155,7 @@ TEST_CASE("steady tow without tangential drag: critical angle and closed-form te
   // <= ~4e-8 rad, then round-off (~1e-9) near the ship.
   constexpr double kAngleTolerance = 1e-7;
   constexpr double kFarFraction = 0.3;
-  // On the critical part T' = -w sin(phi_c) exactly (constant integrand, model.md 6);
+  // On the critical part T' = -w sin(phi_c) exactly (constant integrand, model.md M18);
   // the relative error there follows the angle's (~2e-7 at s = 0.3 L).
   constexpr double kGradientTolerance = 1e-6;
   // Closed-form ln(T/T_N) evaluated at the framework's own phi_j: the box scheme's O(dS^2)

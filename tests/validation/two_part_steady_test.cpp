@@ -1,11 +1,13 @@
-// Validation: the steady state of the paper's two-part tow (paper-case.md, model.md 4, 6)
+// Validation: the steady state of the paper's two-part tow (model.md sections 5, 11)
 // at 6.28 m/s against the independent RK4 reference ref::two_part_tow: depressor ball on a
 // 6 m cable, neutrally buoyant 20 m secondary to the vehicle's tow point, massless junction
-// (model.md 4.2), all hung on the 300 m primary. The topology is that of
+// (model.md M7), all hung on the 300 m primary. The topology is that of
 // topologies/two_part_tow.json with a constant-velocity ship, built inline.
-// Checks: the pseudo-transient steady solve (model.md 6) reaches the solver tolerance; the
+// Checks: the pseudo-transient steady solve (model.md section 5) reaches the solver tolerance; the
 // vehicle and depressor depths and laybacks and the tensions at P0, DN and SN are within
-// 0.5% at the paper's 30/3/5 segments; and the errors fall at second order on x2 and x4 meshes.
+// 0.2% at the paper's 30/3/5 segments and within 0.1% (in fact 0.0125%) at 120/12/20; the
+// errors fall at second order on x2 and x4 meshes; and the reference's own figures (documented
+// in docs/validation.md) are asserted at the digits printed there.
 #include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
@@ -31,49 +33,14 @@ void note(const std::string& line) {
   if (std::getenv("CABLENET_VALIDATION_VERBOSE")) std::printf("%s\n", line.c_str());
 }
 
-/// The shipped two-part tow with the ship at constant velocity -V0 i; segments x `refine`.
+/// The shipped topology file itself (its steady state is that of the ship's tow velocity at
+/// t = 0, -V0 i), every cable's segment count times `refine`. The reference below is written
+/// from the paper's values, so a change of any coefficient or dimension in the shipped file
+/// that moves a steady figure by more than its tolerance fails here.
 Json two_part_json(int refine) {
-  const Json steel = {{"mass_per_length", 2.7},
-                      {"diameter", kD},
-                      {"tangential_drag", kCt},
-                      {"normal_drag", kCn},
-                      {"axial_stiffness", kEA}};
-  const Json neutral = {{"neutrally_buoyant", true},
-                        {"diameter", kD},
-                        {"tangential_drag", kCt},
-                        {"normal_drag", kCn},
-                        {"axial_stiffness", kEA}};
-  auto cable = [&](const char* id, const char* type, const char* from, const char* to, double length,
-                   int segments) {
-    return Json{{"id", id}, {"cable_type", type}, {"from", from},
-                {"to", to}, {"length", length},   {"segments", segments * refine}};
-  };
-  return Json{
-      {"name", "validation_two_part_tow"},
-      {"environment", {{"water_density", kRho}, {"gravity", kG}}},
-      {"cable_types", {{"steel_20mm", steel}, {"neutral_20mm", neutral}}},
-      {"nodes", Json::array({{{"id", "ship"},
-                              {"type", "ship"},
-                              {"position", {0.0, 0.0, 0.0}},
-                              {"motion", {{"type", "constant_velocity"}, {"velocity", {-kV0, 0.0, 0.0}}}}},
-                             {{"id", "junction"}, {"type", "junction"}},
-                             {{"id", "depressor"},
-                              {"type", "ball_depressor"},
-                              {"diameter", 0.85},
-                              {"weight_in_water", 19620.0},
-                              {"drag_coefficient", 0.5},
-                              {"added_mass_coefficient", 0.5}},
-                             {{"id", "vehicle"},
-                              {"type", "vehicle6dof"},
-                              {"length", 2.0},
-                              {"diameter", kVehicleDiameter},
-                              {"tow_point", {-1.0, 0.0, 0.0}},
-                              {"crossflow_drag_coefficient", 1.2},
-                              {"axial_drag_coefficient", kVehicleCdx}}})},
-      {"cables", Json::array({cable("primary", "steel_20mm", "ship", "junction", 300.0, 30),
-                              cable("depressor_cable", "steel_20mm", "junction", "depressor", 6.0, 3),
-                              cable("secondary", "neutral_20mm", "junction", "vehicle", 20.0, 5)})},
-      {"simulation", {{"duration", 10.0}, {"dt", 0.3}, {"alpha", 0.51}}}};
+  Json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
+  for (auto& c : j["cables"]) c["segments"] = c["segments"].get<int>() * refine;
+  return j;
 }
 
 /// The seven compared quantities, in the order of kNames.
@@ -84,12 +51,16 @@ const char* const kNames[kQuantities] = {
 }  // namespace
 
 TEST_CASE("steady two-part tow matches the RK4 reference and converges at second order", "[validation]") {
-  constexpr double kResidualTolerance = 1e-8;  // the steady solve's scaled residual (brief, model.md 3.3)
-  constexpr double kPaperTolerance = 5e-3;     // 0.5% at 30/3/5 segments (brief)
-  // Second order in dS (model.md 3): each error must fall by 2^1.7 to 2^2.3 per halving.
+  constexpr double kResidualTolerance =
+      1e-8;  // the steady solve's scaled residual (brief, model.md section 7)
+  // Largest error at 30/3/5 segments 0.19% (the vehicle depth); second order makes it 1/16 of
+  // that at 120/12/20. The bounds: 0.2% and 0.0125%, the latter inside the issue's 0.1%.
+  constexpr double kPaperTolerance = 2e-3;
+  constexpr double kFineTolerance = 1.25e-4;
+  // Second order in dS (model.md M2): each error must fall by 2^1.7 to 2^2.3 per halving.
   constexpr double kMinOrder = 1.7, kMaxOrder = 2.3;
   // T_DN (the ball's steady force) and T_SN (the vehicle's axial drag X_uu V0^2) are mesh
-  // independent (model.md 6): equal to the reference up to the solver tolerance (scaled
+  // independent (model.md section 5): equal to the reference up to the solver tolerance (scaled
   // residual 1e-8 on force scales of 1e3-2e4 N, i.e. ~1e-8 relative), and left out of the
   // order check.
   constexpr double kMeshIndependent = 1e-7;
@@ -121,6 +92,7 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
     auto tension = [&](const char* cable, CableEnd end) {
       return sim.view().cur(topo.model->find_cable(cable)->port(end).node)[cablenet::kTension];
     };
+    // The ship's tow point at t = 0 (the wave path's offset r(0) = (0.1, 8, 0.9) m).
     const Eigen::Vector3d ship = topo.model->find_node("ship")->position();
     const Eigen::Vector3d tow_point = topo.model->find_node("vehicle")->port_position(0);
     const Eigen::Vector3d ball = topo.model->find_node("depressor")->position();
@@ -150,11 +122,10 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
     CHECK(std::fabs(ball.y() - ship.y()) < 1e-6);
     CHECK(std::fabs(e[5]) < kMeshIndependent);
     CHECK(std::fabs(e[6]) < kMeshIndependent);
-    if (refine == 1)
-      for (int q = 0; q < kQuantities; ++q) {
-        INFO(kNames[q]);
-        CHECK(std::fabs(e[q]) < kPaperTolerance);
-      }
+    for (int q = 0; q < kQuantities && refine != 2; ++q) {
+      INFO(kNames[q]);
+      CHECK(std::fabs(e[q]) < (refine == 1 ? kPaperTolerance : kFineTolerance));
+    }
     errors.push_back(e);
   }
   for (std::size_t k = 0; k + 1 < errors.size(); ++k) {
@@ -169,4 +140,35 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
       CHECK(p < kMaxOrder);
     }
   }
+}
+
+TEST_CASE("steady two-part tow reference: the figures of docs/validation.md", "[validation]") {
+  // The RK4 reference with 20000 steps per cable is converged far below the printed digits:
+  // 5000 steps agree with it to 1e-9.
+  const ref::RefEnv env{kRho, kG};
+  const double area = M_PI * kD * kD / 4.0;
+  const ref::RefCable primary{300.0, 2.7, kD, kCt, kCn, kEA};
+  const ref::RefCable depressor_cable{6.0, 2.7, kD, kCt, kCn, kEA};
+  const ref::RefCable secondary{20.0, kRho * area, kD, kCt, kCn, kEA};
+  const double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
+  const ref::RefBall ball = ref::sphere_ball(0.85, 19620.0, 0.5);
+  const ref::RefTwoPartTow r =
+      ref::two_part_tow(primary, depressor_cable, secondary, env, kV0, ball, x_uu, 20000);
+  const ref::RefTwoPartTow c =
+      ref::two_part_tow(primary, depressor_cable, secondary, env, kV0, ball, x_uu, 5000);
+  CHECK(std::fabs(c.vehicle_depth / r.vehicle_depth - 1.0) < 1e-9);
+  CHECK(std::fabs(c.T_P0 / r.T_P0 - 1.0) < 1e-9);
+  CHECK(r.T_P0 == Approx(30289.0).margin(0.5));
+  CHECK(r.T_DN == Approx(20441.0).margin(0.5));
+  CHECK(r.T_SN == Approx(1214.0).margin(0.5));
+  CHECK(r.vehicle_depth == Approx(86.65).margin(0.005));
+  CHECK(r.vehicle_layback == Approx(303.2).margin(0.05));
+  // Paper Fig. 12: the primary length that puts the vehicle's tow point at 86.3 m (bisection
+  // to 1e-10 on 4000 RK4 steps per cable, converged like the above).
+  const double length = ref::primary_length_for_vehicle_depth(primary, depressor_cable, secondary, env, kV0,
+                                                              ball, x_uu, 86.3, 200.0, 400.0);
+  char line[120];
+  std::snprintf(line, sizeof line, "primary length for a vehicle tow point at 86.3 m: %.4f m", length);
+  note(line);
+  CHECK(length == Approx(298.1).margin(0.05));
 }

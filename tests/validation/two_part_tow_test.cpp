@@ -1,12 +1,16 @@
-// The paper's two-part tow in time (Wu & Chwang 2000, section 4; model.md 9): the shipped
+// The paper's two-part tow in time (Wu & Chwang 2000, section 4; docs/validation.md): the shipped
 // topology as a user runs it, against what the paper reports.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <tuple>
 
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "io/harmonic_fit.hpp"
@@ -87,7 +91,7 @@ History run_history(const Json& topology, double duration, double dt, bool summa
 }
 
 /// Half the peak-to-peak over [t0, t1] after a least-squares linear trend is removed:
-/// the paper's heave amplitude (model.md 11.6).
+/// the paper's heave amplitude (model.md section 12.6).
 double amplitude(const std::vector<double>& t, const std::vector<double>& v, double t0, double t1) {
   double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
@@ -133,12 +137,34 @@ double max_abs(const std::vector<double>& v) {
 
 Json shipped() { return cablenet::testing::read_json_file("topologies/two_part_tow.json"); }
 
-const History& head_sea() {
-  static const History h = run_history(shipped(), 600.0, 0.3, /*summary=*/true);
-  return h;
+/// The shipped topology in the given sea ("head" or "following"), every cable's segment
+/// count times `refine` (30/3/5 -> 60/6/10 -> 120/12/20).
+Json variant(const std::string& sea, int refine) {
+  Json j = shipped();
+  for (auto& n : j["nodes"])
+    if (n["id"] == "ship") n["motion"]["sea"] = sea;
+  for (auto& c : j["cables"]) c["segments"] = c["segments"].get<int>() * refine;
+  return j;
 }
 
-constexpr double kHeadSeaOmega = 1.749;  // encounter frequency, model.md 7 [rad/s]
+/// Each run of the study once per test process: the shipped head sea (dt 0.3 s, 30/3/5,
+/// through the results writer), and its refinements in dt and in segments.
+const History& run_of(const std::string& sea, double dt, int refine) {
+  static std::map<std::tuple<std::string, double, int>, History> runs;
+  const auto key = std::make_tuple(sea, dt, refine);
+  auto it = runs.find(key);
+  if (it == runs.end()) {
+    const bool shipped_run = sea == "head" && dt == 0.3 && refine == 1;
+    it = runs.emplace(key, run_history(variant(sea, refine), 600.0, dt, /*summary=*/shipped_run)).first;
+  }
+  return it->second;
+}
+
+const History& head_sea() { return run_of("head", 0.3, 1); }
+const History& following_sea() { return run_of("following", 0.3, 1); }
+
+constexpr double kHeadSeaOmega = 1.749;  // encounter frequencies, model.md M22 [rad/s]
+constexpr double kFollowingSeaOmega = 0.345;
 
 /// Samples of v at t >= t0.
 std::vector<double> from(const History& h, const std::vector<double>& v, double t0) {
@@ -148,45 +174,127 @@ std::vector<double> from(const History& h, const std::vector<double>& v, double 
   return out;
 }
 
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+/// The figures docs/validation.md documents for one run, over the window 300-600 s.
+struct Figures {
+  double heave_vehicle, heave_depressor, heave_ratio;  ///< half peak-to-peak, trend removed [m]
+  double wave_vehicle, wave_depressor, wave_ratio;     ///< at the encounter frequency [m]
+  double max_pitch, pitch_wave;                        ///< [deg]
+  double pitch_per_tow_point_heave;                    ///< wave-frequency parts [rad/m]
+  double p0_mean, p0_amplitude, dn_mean, dn_amplitude, sn_mean, sn_amplitude;  ///< [kN]
+  double newton_mean;                                                          ///< iterations per step
+};
+
+Figures figures_of(const History& h, double omega) {
+  Figures f{};
+  const std::vector<double> t = from(h, h.t, 300);
+  f.heave_vehicle = amplitude(h.t, h.vehicle_z, 300, 600);
+  f.heave_depressor = amplitude(h.t, h.depressor_z, 300, 600);
+  f.heave_ratio = f.heave_vehicle / f.heave_depressor;
+  f.wave_vehicle = fitted_amplitude(h.t, h.vehicle_z, omega, 300, 600);
+  f.wave_depressor = fitted_amplitude(h.t, h.depressor_z, omega, 300, 600);
+  f.wave_ratio = f.wave_vehicle / f.wave_depressor;
+  f.max_pitch = max_abs(from(h, h.pitch, 300));
+  f.pitch_wave = fitted_amplitude(h.t, h.pitch, omega, 300, 600);
+  f.pitch_per_tow_point_heave =
+      f.pitch_wave * kPi / 180.0 / fitted_amplitude(h.t, h.tow_point_z, omega, 300, 600);
+  auto kn = [](std::vector<double> v) {
+    for (double& x : v) x *= 1e-3;
+    return v;
+  };
+  f.p0_mean = mean(kn(from(h, h.t_p0, 300)));
+  f.dn_mean = mean(kn(from(h, h.t_dn, 300)));
+  f.sn_mean = mean(kn(from(h, h.t_sn, 300)));
+  f.p0_amplitude = amplitude(h.t, kn(h.t_p0), 300, 600);
+  f.dn_amplitude = amplitude(h.t, kn(h.t_dn), 300, 600);
+  f.sn_amplitude = amplitude(h.t, kn(h.t_sn), 300, 600);
+  f.newton_mean = double(h.stats.newton_iterations) / h.stats.steps;
+  return f;
+}
+
+/// A documented figure: its value for the shipped run (dt 0.3 s, 30/3/5 segments) and its
+/// tolerance, the largest change of the figure over the convergence study (dt 0.1 and 0.05 s
+/// at 30/3/5; 60/6/10 and 120/12/20 segments at dt 0.3 s), rounded up. `mesh_only`: a
+/// solver figure that depends on dt by nature (iterations per step), studied in segments only.
+struct Claim {
+  const char* name;
+  double Figures::*field;
+  double value, tolerance;
+  bool mesh_only = false;
+};
+
+// docs/validation.md, "The paper's case in time": one row per claim.
+const Claim kHeadSeaClaims[] = {
+    {"vehicle heave amplitude [m]", &Figures::heave_vehicle, 0.0796, 0.002},
+    {"depressor heave amplitude [m]", &Figures::heave_depressor, 0.2907, 0.005},
+    {"heave ratio vehicle/depressor", &Figures::heave_ratio, 0.274, 0.008},
+    {"vehicle heave at the wave frequency [m]", &Figures::wave_vehicle, 0.0311, 0.0005},
+    {"depressor heave at the wave frequency [m]", &Figures::wave_depressor, 0.2476, 0.006},
+    {"heave ratio at the wave frequency", &Figures::wave_ratio, 0.126, 0.002},
+    {"max |pitch| over 300-600 s [deg]", &Figures::max_pitch, 1.06, 0.15},
+    {"pitch at the wave frequency [deg]", &Figures::pitch_wave, 1.01, 0.02},
+    {"pitch / tow point heave at the wave frequency [rad/m]", &Figures::pitch_per_tow_point_heave, 0.463,
+     0.01},
+    {"T_P0 mean [kN]", &Figures::p0_mean, 30.32, 0.01},
+    {"T_P0 amplitude [kN]", &Figures::p0_amplitude, 3.57, 0.16},
+    {"T_DN mean [kN]", &Figures::dn_mean, 20.45, 0.01},
+    {"T_DN amplitude [kN]", &Figures::dn_amplitude, 2.23, 0.1},
+    {"T_SN mean [kN]", &Figures::sn_mean, 1.216, 0.001},
+    {"T_SN amplitude [kN]", &Figures::sn_amplitude, 0.117, 0.008},
+    {"Newton iterations per step", &Figures::newton_mean, 4.97, 0.05, true},
+};
+const Claim kFollowingSeaClaims[] = {
+    {"vehicle heave amplitude [m]", &Figures::heave_vehicle, 0.1401, 0.0005},
+    {"depressor heave amplitude [m]", &Figures::heave_depressor, 0.2614, 0.0005},
+    {"vehicle heave at the wave frequency [m]", &Figures::wave_vehicle, 0.0952, 0.0002},
+    {"Newton iterations per step", &Figures::newton_mean, 4.34, 0.3, true},
+};
+/// Following over head sea, total and wave-frequency parts of the vehicle's heave.
+constexpr double kFollowingOverHead = 1.76, kFollowingOverHeadTolerance = 0.05;
+constexpr double kFollowingOverHeadWave = 3.06, kFollowingOverHeadWaveTolerance = 0.05;
+/// The max |pitch| converged in dt (dt 0.05 s, 30/3/5 segments) and its tolerance: its change
+/// from dt 0.1 s (0.004 deg) plus the change of the shipped figure from 30 to 120 segments
+/// (0.024 deg), rounded up.
+constexpr double kConvergedMaxPitch = 1.205, kConvergedMaxPitchTolerance = 0.03;
+
+/// The refinements of the convergence study: (dt, segment factor).
+const std::pair<double, int> kRefinements[] = {{0.1, 1}, {0.05, 1}, {0.3, 2}, {0.3, 4}};
+
+void print_figures(const char* sea, double dt, int refine, const Figures& f, const Claim* claims,
+                   std::size_t n) {
+  if (!std::getenv("CABLENET_VALIDATION_VERBOSE")) return;
+  std::printf("%s sea, dt %.2f s, %d/%d/%d segments:", sea, dt, 30 * refine, 3 * refine, 5 * refine);
+  for (std::size_t k = 0; k < n; ++k) std::printf(" | %s %.5g", claims[k].name, f.*(claims[k].field));
+  std::printf("\n");
+}
+
 }  // namespace
 
-TEST_CASE("two-part tow, head sea: heave ratio, attitude, tensions and solver effort", "[validation]") {
+TEST_CASE("two-part tow, head sea: the documented figures of the shipped run", "[validation]") {
   const History& h = head_sea();
-  const double vehicle = amplitude(h.t, h.vehicle_z, 300, 600),
-               depressor = amplitude(h.t, h.depressor_z, 300, 600);
-  INFO("heave amplitude vehicle " << vehicle << " m, depressor " << depressor << " m, ratio "
-                                  << vehicle / depressor);
-  // Paper: about 1/6 (Fig. 5). Our drag and added-mass defaults are not the paper's unknown values.
-  CHECK(vehicle / depressor > 0.1);
-  CHECK(vehicle / depressor < 1.0 / 3.0);
-
-  // Paper Fig. 8: |pitch| <= 1 deg; the vehicle responds in pitch and yaw.
-  std::vector<double> pitch_late, yaw_late;
-  for (std::size_t i = 0; i < h.t.size(); ++i)
-    if (h.t[i] >= 300) {
-      pitch_late.push_back(h.pitch[i]);
-      yaw_late.push_back(h.yaw[i]);
-    }
-  INFO("max |pitch| over 300-600 s " << max_abs(pitch_late) << " deg, max |yaw| " << max_abs(yaw_late)
-                                     << " deg");
-  // The paper reports |pitch| <= 1 deg with its own (unpublished) vehicle coefficients. With
-  // the documented defaults of model.md 5.5 we get 1.06 deg at dt = 0.3 s (1.20 deg with dt
-  // and segments refined): 1.01 deg at the wave frequency, the vehicle's rigid-body response
-  // to its tow point's heave (next test case), plus a mean of -0.13 deg and harmonics. No
-  // physically justified default brings it to 1 deg (docs/validation.md, "Pitch"), so the
-  // bound guards our figure, not the paper's.
-  CHECK(max_abs(pitch_late) <= 1.1);
-  CHECK(max_abs(pitch_late) > 0.01);
-  CHECK(max_abs(yaw_late) > 0.01);
-
-  // Paper Fig. 9: the largest tension at the ship.
-  CHECK(max_abs(h.t_p0) > max_abs(h.t_dn));
-  CHECK(max_abs(h.t_dn) > max_abs(h.t_sn));
-
-  // Paper: about 4 Newton iterations per step at dt = 0.3 s.
-  const double mean_iterations = double(h.stats.newton_iterations) / h.stats.steps;
-  INFO("Newton iterations per step: mean " << mean_iterations << ", max " << h.stats.max_iterations);
-  CHECK(mean_iterations <= 6.0);
+  const Figures f = figures_of(h, kHeadSeaOmega);
+  print_figures("head", 0.3, 1, f, kHeadSeaClaims, std::size(kHeadSeaClaims));
+  // Each figure of docs/validation.md at the tolerance its convergence study justifies (the
+  // study itself is the test case "the convergence study bounds every documented tolerance").
+  for (const Claim& c : kHeadSeaClaims) {
+    INFO(c.name << ": " << f.*(c.field) << " against " << c.value << " +- " << c.tolerance);
+    CHECK(std::abs(f.*(c.field) - c.value) <= c.tolerance);
+  }
+  // Paper Fig. 5: about 1/6; Fig. 9: the largest tension at the ship, and the larger the mean,
+  // the larger the amplitude.
+  CHECK(f.p0_mean > f.dn_mean);
+  CHECK(f.dn_mean > f.sn_mean);
+  CHECK(f.p0_amplitude > f.dn_amplitude);
+  CHECK(f.dn_amplitude > f.sn_amplitude);
+  // Paper Fig. 8: the paper's |pitch| <= 1 deg is read as "about 1 deg": the bound is the max
+  // |pitch| converged in dt plus its tolerance (docs/validation.md, "Pitch").
+  CHECK(f.max_pitch <= kConvergedMaxPitch + kConvergedMaxPitchTolerance);
+  CHECK(max_abs(from(h, h.yaw, 300)) > 0.01);  // the vehicle responds in yaw to the sway
   CHECK(h.stats.retries == 0);
 }
 
@@ -194,7 +302,7 @@ TEST_CASE("two-part tow, head sea: the pitch is the rigid-body response to the t
           "[validation]") {
   // Linearised about the steady tow (u = -V0, tow point at x_T = -a on the axis, no drag):
   // heave (m - Z_wdot) w' + m V0 q = F_z, pitch (Iy - M_qdot) q' = a F_z, and the tow point
-  // moves with z_T' = w + V0 theta + a theta' (model.md 5.1, 4.4, 5.4). Eliminating the cable
+  // moves with z_T' = w + V0 theta + a theta' (model.md M24, M29, M28). Eliminating the cable
   // force F_z gives theta / z_T = a M3 w^2 / |-(I5 + a^2 M3) w^2 + i a (M3 - m) V0 w|, with
   // M3 = m - Z_wdot and I5 = Iy - M_qdot: 0.447 rad/m for the default vehicle. The pitch is
   // set by the inertia and the added mass (the cross-flow drag adds about 2%), so it can only
@@ -210,6 +318,8 @@ TEST_CASE("two-part tow, head sea: the pitch is the rigid-body response to the t
   INFO("tow point heave at the wave frequency " << z_tow << " m, pitch " << pitch_wave * 180 / kPi
                                                 << " deg, ratio " << pitch_wave / z_tow << " rad/m against "
                                                 << gain << " rad/m");
+  CHECK(gain == Approx(0.447).margin(5e-4));  // (M10) for the defaults of model.md section 10.7
+  // The linear model has no cross-flow drag and no harmonics: 5% covers them (the run is 3.6% above).
   CHECK(pitch_wave / z_tow == Approx(gain).epsilon(0.05));
   // The wave-frequency part is most of the pitch; the 150 s sway adds little to it.
   CHECK(pitch_wave * 180 / kPi > 0.9 * amplitude(t, pitch, 300, 600));
@@ -242,10 +352,10 @@ TEST_CASE("two-part tow, head sea: the summary reports both heave amplitudes", "
   CHECK(wave("depressor") ==
         Approx(fitted_amplitude(t, from(h, h.depressor_z, 300), w, 300, t1)).epsilon(1e-6));
   CHECK(total("vehicle") == Approx(amplitude(h.t, h.vehicle_z, 300, t1)).epsilon(1e-9));
-  // The ship's heave is the path's exact sinusoid, eta0 rh = 0.9 m (model.md 7).
+  // The ship's heave is the path's exact sinusoid, eta0 rh = 0.9 m (model.md M21).
   CHECK(wave("ship") == Approx(0.9).epsilon(1e-6));
   // The vehicle's heave is mostly the slow part driven by the 150 s sway: at the wave
-  // frequency alone it moves far less (issue 3, model.md 11.6). The depressor moves mostly
+  // frequency alone it moves far less (issue 3, model.md section 12.6). The depressor moves mostly
   // at the wave frequency.
   CHECK(wave("vehicle") > 0.0);
   CHECK(wave("vehicle") < 0.5 * total("vehicle"));
@@ -270,22 +380,68 @@ TEST_CASE("two-part tow, head sea: the summary reports both heave amplitudes", "
 }
 
 TEST_CASE("two-part tow: the vehicle's integrated tow point stays on the cables", "[validation]") {
-  // With the inertial-form compatibility rows (model.md 3.1) the gap is at solver
+  // With the inertial-form compatibility rows (model.md M4) the gap is at solver
   // tolerance for the whole 600 s, not a slow drift.
   CHECK(head_sea().max_vehicle_gap < 1e-6);
 }
 
 TEST_CASE("two-part tow, following sea: the vehicle heaves more than in head sea", "[validation]") {
-  Json j = shipped();
-  for (auto& n : j["nodes"])
-    if (n["id"] == "ship") n["motion"]["sea"] = "following";
-  const History f = run_history(j, 600.0, 0.3);
-  const double head = amplitude(head_sea().t, head_sea().vehicle_z, 300, 600);
-  const double following = amplitude(f.t, f.vehicle_z, 300, 600);
-  INFO("vehicle heave: head " << head << " m, following " << following << " m, factor " << following / head);
-  // Paper Fig. 14: about 2.5.
-  CHECK(following / head > 1.5);
-  CHECK(following / head < 5.0);
+  const Figures head = figures_of(head_sea(), kHeadSeaOmega);
+  const Figures f = figures_of(following_sea(), kFollowingSeaOmega);
+  print_figures("following", 0.3, 1, f, kFollowingSeaClaims, std::size(kFollowingSeaClaims));
+  for (const Claim& c : kFollowingSeaClaims) {
+    INFO(c.name << ": " << f.*(c.field) << " against " << c.value << " +- " << c.tolerance);
+    CHECK(std::abs(f.*(c.field) - c.value) <= c.tolerance);
+  }
+  // Paper Fig. 14: about 2.5 (the paper's heave is the total motion, model.md section 12.6).
+  const double total = f.heave_vehicle / head.heave_vehicle, wave = f.wave_vehicle / head.wave_vehicle;
+  INFO("following / head sea vehicle heave: total " << total << ", wave-frequency parts " << wave);
+  CHECK(std::abs(total - kFollowingOverHead) <= kFollowingOverHeadTolerance);
+  CHECK(std::abs(wave - kFollowingOverHeadWave) <= kFollowingOverHeadWaveTolerance);
+  CHECK(following_sea().stats.retries == 0);
+}
+
+TEST_CASE("two-part tow: the convergence study bounds every documented tolerance", "[validation]") {
+  // Each documented figure of the shipped run moves by no more than its tolerance when dt is
+  // refined to 0.1 and 0.05 s or the segments to 60/6/10 and 120/12/20 (the tolerances are
+  // these changes, rounded up: docs/validation.md). Iteration counts are studied in segments only.
+  const Figures head = figures_of(head_sea(), kHeadSeaOmega);
+  const Figures follow = figures_of(following_sea(), kFollowingSeaOmega);
+  for (const auto& [dt, refine] : kRefinements) {
+    const History& hh = run_of("head", dt, refine);
+    const History& hf = run_of("following", dt, refine);
+    const Figures fh = figures_of(hh, kHeadSeaOmega), ff = figures_of(hf, kFollowingSeaOmega);
+    print_figures("head", dt, refine, fh, kHeadSeaClaims, std::size(kHeadSeaClaims));
+    print_figures("following", dt, refine, ff, kFollowingSeaClaims, std::size(kFollowingSeaClaims));
+    CHECK(hh.stats.retries == 0);
+    CHECK(hf.stats.retries == 0);
+    auto study = [&](const Claim* claims, std::size_t n, const Figures& shipped_f, const Figures& refined) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const Claim& c = claims[k];
+        if (c.mesh_only && dt != 0.3) continue;
+        INFO(c.name << " at dt " << dt << " s, segments x" << refine << ": " << refined.*(c.field)
+                    << ", shipped run " << shipped_f.*(c.field) << ", tolerance " << c.tolerance);
+        CHECK(std::abs(refined.*(c.field) - shipped_f.*(c.field)) <= c.tolerance);
+      }
+    };
+    study(kHeadSeaClaims, std::size(kHeadSeaClaims), head, fh);
+    study(kFollowingSeaClaims, std::size(kFollowingSeaClaims), follow, ff);
+    const double total = ff.heave_vehicle / fh.heave_vehicle, wave = ff.wave_vehicle / fh.wave_vehicle;
+    INFO("following / head sea at dt " << dt << " s, segments x" << refine << ": total " << total << ", wave "
+                                       << wave);
+    CHECK(std::abs(total - follow.heave_vehicle / head.heave_vehicle) <= kFollowingOverHeadTolerance);
+    CHECK(std::abs(wave - follow.wave_vehicle / head.wave_vehicle) <= kFollowingOverHeadWaveTolerance);
+  }
+  // The max |pitch| converged in dt: the peaks of the 3.6 s encounter period are resolved at
+  // dt = 0.05 s (120 steps per period); the shipped dt = 0.3 s cuts them (docs/validation.md).
+  const double converged = figures_of(run_of("head", 0.05, 1), kHeadSeaOmega).max_pitch;
+  const double at_dt_01 = figures_of(run_of("head", 0.1, 1), kHeadSeaOmega).max_pitch;
+  const double mesh_change = figures_of(run_of("head", 0.3, 4), kHeadSeaOmega).max_pitch - head.max_pitch;
+  INFO("max |pitch| at dt 0.05 s " << converged << " deg (dt 0.1 s: " << at_dt_01
+                                   << "); change of the shipped figure from 30 to 120 segments "
+                                   << mesh_change);
+  CHECK(std::abs(converged - kConvergedMaxPitch) <= kConvergedMaxPitchTolerance);
+  CHECK(std::abs(converged - at_dt_01) + std::abs(mesh_change) <= kConvergedMaxPitchTolerance);
 }
 
 TEST_CASE("two-part tow in still water with the 150 s sway: stable at dt = 20 s", "[validation]") {

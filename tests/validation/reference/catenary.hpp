@@ -1,9 +1,9 @@
 // Independent reference: elastic catenary between two points in 3-D, still water, no drag.
 //
-// Written from the physics of model.md 2.2 (geometry dR/ds = (1+eT) t, momentum
+// Written from the physics of model.md M13 (geometry dR/ds = (1+eT) t, momentum
 // (T t)' + w k = 0 at rest) only; shares no code with the framework (plain C++ + <cmath>).
 //
-// Frame (model.md 1.1): z DOWN, gravity +g k. The cable has unstretched length L, weight per
+// Frame (model.md M11): z DOWN, gravity +g k. The cable has unstretched length L, weight per
 // unstretched length w > 0 (sinks), axial stiffness EA; s = 0 at A, s = L at B.
 //
 // Derivation. Work in the vertical plane through A and B: unit horizontal e_h = (dx,dy)/h,
@@ -39,7 +39,7 @@ struct CatenaryResult {
   double vertical(double s) const { return VA + w * s; }
   /// Tension [N] at arclength s [m].
   double tension(double s) const { return std::hypot(H, vertical(s)); }
-  /// Inclination of the tangent below the horizontal [rad] (model.md 1.2 phi, theta = az. e_h).
+  /// Inclination of the tangent below the horizontal [rad] (model.md M11 phi, theta = az. e_h).
   double inclination(double s) const { return std::atan2(-vertical(s), H); }
   /// Tension vector T t [N], inertial components (z down).
   std::array<double, 3> tension_vector(double s) const { return {H * e_h[0], H * e_h[1], -vertical(s)}; }

@@ -1,7 +1,7 @@
 // Independent reference: critical angle of a towed cable and the closed-form tension ratio.
 //
 // Written from the physics of model.md section 6 only; shares no code with the framework
-// (plain C++ and <cmath>). Frames: model.md 1.1 (z down); phi = inclination of the tangent
+// (plain C++ and <cmath>). Frames: model.md M11 (z down); phi = inclination of the tangent
 // below the horizontal, radians.
 #pragma once
 
@@ -16,12 +16,12 @@ inline double normal_drag_scale(double rho, double d, double Cn, double V0) {
 }
 
 /// Tangential drag scale per unit length, 1/2 rho pi d Ct V0^2 [N/m] (Ablow-Schechter
-/// convention: Ct multiplies pi d, model.md 2.2).
+/// convention: Ct multiplies pi d, model.md M3).
 inline double tangential_drag_scale(double rho, double d, double Ct, double V0) {
   return 0.5 * rho * M_PI * d * Ct * V0 * V0;
 }
 
-/// The two roots c1 > c2 of c^2 + r c - 1 = 0 (model.md 6), r = w / (1/2 rho d Cn V0^2).
+/// The two roots c1 > c2 of c^2 + r c - 1 = 0 (model.md M18), r = w / (1/2 rho d Cn V0^2).
 struct CriticalRoots {
   double c1, c2;
 };
@@ -32,7 +32,7 @@ inline CriticalRoots critical_roots(double r) {
 }
 
 /// Critical angle phi_c [rad] of a cable of submerged weight w [N/m] towed at V0 [m/s]:
-/// phi' = 0 in the steady equations of model.md 6 gives w c = q s^2 sqrt(1+eT)
+/// phi' = 0 in the steady equations of model.md M17 gives w c = q s^2 sqrt(1+eT)
 /// (q = 1/2 rho d Cn V0^2), i.e. cos phi_c = (-r + sqrt(r^2+4))/2 with
 /// r = w / (q * stretch). `stretch` = sqrt(1 + e T) (1 for an inextensible cable).
 /// w may be zero (phi_c = 0) or negative (buoyant cable: phi_c < 0, the cable rises).
@@ -44,7 +44,7 @@ inline double critical_angle(double w, double rho, double d, double Cn, double V
   return w >= 0.0 ? phi : -phi;
 }
 
-/// Tension gradient dT/ds [N/m] along a cable lying at the critical angle (model.md 6):
+/// Tension gradient dT/ds [N/m] along a cable lying at the critical angle (model.md M18):
 /// T' = -(w s_phc + 1/2 rho pi d Ct V0^2 c_phc^2 sqrt(1+eT)).
 inline double critical_tension_gradient(double w, double rho, double d, double Ct, double Cn, double V0,
                                         double stretch = 1.0) {
@@ -53,7 +53,7 @@ inline double critical_tension_gradient(double w, double rho, double d, double C
   return -(w * std::sin(phi) + tangential_drag_scale(rho, d, Ct, V0) * c * c * stretch);
 }
 
-/// Closed-form ln(T(s)/T_N) for Ct = 0, e = 0 (model.md 6), as a function of the angle
+/// Closed-form ln(T(s)/T_N) for Ct = 0, e = 0 (model.md M18), as a function of the angle
 /// phi at s and the angle phi_N at the far end s = L:
 ///   ln(T/T_N) = -(r/(c1-c2)) [ ln|(c-c1)/(c-c2)| ]_{c_N}^{c},  c = cos phi.
 /// Derivation: T' = -w s_ph and T phi' = -w c_ph + q s_ph^2, so

@@ -4,15 +4,15 @@
 // framework (plain C++, <cmath>, <vector>). It is the "independent integration written in the
 // test" that the framework's discrete steady state is compared against.
 //
-// Conventions (model.md 1.1): inertial x horizontal, z DOWN, gravity +g k. The ship moves at
-// -V0 i; every point translates rigidly (model.md 6): V = -V0 i, so in the cable frame
+// Conventions (model.md M11): inertial x horizontal, z DOWN, gravity +g k. The ship moves at
+// -V0 i; every point translates rigidly (model.md M17): V = -V0 i, so in the cable frame
 // (theta = 0) v_t = -V0 c_ph, v_n = V0 s_ph, v_b = 0. s is the unstretched arclength from the
-// ship end; every cable points away from the ship. With d/dt = 0, rows 1 and 6 of model.md 2.3
-// give (drag of model.md 2.2 with v_t|v_t| = -V0^2 c_ph|c_ph|, v_n|v_n| = V0^2 s_ph|s_ph|):
+// ship end; every cable points away from the ship. With d/dt = 0, rows 1 and 6 of model.md M14
+// give (drag of model.md M3 with v_t|v_t| = -V0^2 c_ph|c_ph|, v_n|v_n| = V0^2 s_ph|s_ph|):
 //   T'     = -w s_ph - 1/2 rho pi d Ct V0^2 c_ph|c_ph| sqrt(1+eT)
 //   T phi' = -w c_ph + 1/2 rho d Cn V0^2 s_ph|s_ph| sqrt(1+eT)
-//   x' = (1+eT) c_ph,  z' = (1+eT) s_ph                              (model.md 2.2 geometry)
-// End conditions (model.md 4): a cable pulls on the body at its end with -T_N t_N, so a body
+//   x' = (1+eT) c_ph,  z' = (1+eT) s_ph                              (model.md M13 geometry)
+// End conditions (model.md M20): a cable pulls on the body at its end with -T_N t_N, so a body
 // with steady hydrodynamic force F (drag + weight in water) has T_N t_N = F.
 #pragma once
 
@@ -45,7 +45,7 @@ struct RefCableResult {
   std::vector<double> s, T, phi, x, z;
 };
 
-/// Steady-tow ODE right-hand side for state (T, phi, x, z) of model.md 6.
+/// Steady-tow ODE right-hand side for state (T, phi, x, z) of model.md M17.
 class SteadyTowOde {
  public:
   SteadyTowOde(const RefCable& c, const RefEnv& env, double V0) {
@@ -180,11 +180,11 @@ inline RefPoint interpolate(const RefCableResult& r, double s) {
 struct RefBall {
   double Cd, area, weight;
 };
-/// A sphere of diameter D [m]: projected area pi D^2/4 (model.md 4.3, S_D).
+/// A sphere of diameter D [m]: projected area pi D^2/4 (model.md M23, S_D).
 inline RefBall sphere_ball(double D, double weight_in_water, double Cd) {
   return {Cd, M_PI * D * D / 4.0, weight_in_water};
 }
-/// Steady force of the body (model.md 6 "depressor ball"): (Fx, Fz) [N].
+/// Steady force of the body (model.md M17 "depressor ball"): (Fx, Fz) [N].
 inline std::array<double, 2> ball_force(const RefBall& b, const RefEnv& env, double V0) {
   return {0.5 * env.rho * b.Cd * b.area * V0 * V0, b.weight};
 }
@@ -209,7 +209,7 @@ inline RefSingleTow single_tow(const RefCable& cable, const RefEnv& env, double 
   return out;
 }
 
-/// Two-part tow (model.md 6): primary P ship -> junction, depressor cable D junction -> ball,
+/// Two-part tow (model.md section 5): primary P ship -> junction, depressor cable D junction -> ball,
 /// secondary S junction -> vehicle tow point. Tensions [N] and angles [rad] at each cable end;
 /// depths and laybacks [m] relative to the ship tow point.
 struct RefTwoPartTow {
@@ -221,7 +221,7 @@ struct RefTwoPartTow {
   RefCableResult primary, depressor, secondary;
 };
 /// vehicle_axial_drag_Xuu [kg/m]: the neutral vehicle's steady force is X_uu V0^2 i, so
-/// T_SN = X_uu V0^2, phi_SN = 0. Junction (massless, model.md 4.2):
+/// T_SN = X_uu V0^2, phi_SN = 0. Junction (massless, model.md M7):
 /// T_PN t_PN = T_D0 t_D0 + T_S0 t_S0.
 inline RefTwoPartTow two_part_tow(const RefCable& primary, const RefCable& depressor_cable,
                                   const RefCable& secondary, const RefEnv& env, double V0,
