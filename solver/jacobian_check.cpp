@@ -70,6 +70,28 @@ bool DenseEvaluator::couplings_cover(const Eigen::MatrixXd& fd, double tol, std:
   return true;
 }
 
+namespace {
+
+/// Column c of the central-difference Jacobian with the absolute step `step`.
+Eigen::VectorXd central_column(const DenseEvaluator& ev, const TimeLevels& time, const Environment& env,
+                               const Eigen::VectorXd& x, const Eigen::VectorXd& x_old, int c, double step) {
+  Eigen::VectorXd xp = x, xm = x;
+  xp[c] += step;
+  xm[c] -= step;
+  return (ev.residual(time, env, xp, x_old) - ev.residual(time, env, xm, x_old)) / (2 * step);
+}
+
+}  // namespace
+
+Eigen::MatrixXd central_difference_jacobian(const DenseEvaluator& ev, const TimeLevels& time,
+                                            const Environment& env, const Eigen::VectorXd& x,
+                                            const Eigen::VectorXd& x_old, double h) {
+  const auto& scales = ev.dofs().unknown_scales();
+  Eigen::MatrixXd j(ev.dofs().equations(), x.size());
+  for (int c = 0; c < x.size(); ++c) j.col(c) = central_column(ev, time, env, x, x_old, c, h * scales[c]);
+  return j;
+}
+
 JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& blocks, const TimeLevels& time,
                              const Environment& env, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                              double h) {
@@ -79,13 +101,7 @@ JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& bloc
   out.finite = r0.allFinite() && jad.allFinite();
   const auto& scales = ev.dofs().unknown_scales();
   const auto& eq_scales = ev.dofs().equation_scales();
-  auto central = [&](int c, double step) {
-    Eigen::VectorXd xp = x, xm = x;
-    xp[c] += step;
-    xm[c] -= step;
-    return Eigen::VectorXd((ev.residual(time, env, xp, x_old) - ev.residual(time, env, xm, x_old)) /
-                           (2 * step));
-  };
+  auto central = [&](int c, double step) { return central_column(ev, time, env, x, x_old, c, step); };
   // Steps h/100 .. 10 h: an entry passes with the best of them, so neither round-off (small
   // steps) nor curvature (large steps) nor a nearby kink makes an exact derivative fail,
   // while a wrong derivative fails at every step.

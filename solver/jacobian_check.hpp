@@ -39,7 +39,15 @@ struct JacobianCheck {
   bool finite = true;      ///< no NaN/Inf in residual or Jacobian
 };
 
-/// Compares autodiff with central differences at x (step h_k = h * scale_k).
+/// Central-difference Jacobian at x with the step h * scale_k for unknown k: the matrix
+/// couplings_cover is given, built from the same differences check_jacobian compares with.
+Eigen::MatrixXd central_difference_jacobian(const DenseEvaluator& ev, const TimeLevels& time,
+                                            const Environment& env, const Eigen::VectorXd& x,
+                                            const Eigen::VectorXd& x_old, double h = 1e-6);
+
+/// Compares autodiff with central differences at x (steps h_k = f h scale_k, f = 0.01 .. 10,
+/// each with its exact-at-a-kink extrapolation; an entry passes with the best of them). The
+/// one metric of every conformance test: |J_ad - J_fd| / (|J_fd| + 1e-6 scale_row / scale_col).
 JacobianCheck check_jacobian(const DenseEvaluator& ev, const BlockRegistry& blocks, const TimeLevels& time,
                              const Environment& env, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                              double h = 1e-6);

@@ -1,4 +1,5 @@
 // The command line as a user meets it: help, validation messages, exit codes, results.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -33,9 +34,16 @@ TEST_CASE("help names every command and each command has its own help", "[cli]")
 }
 
 TEST_CASE("every shipped topology and example validates", "[cli]") {
-  const auto r =
-      run_cablenet("validate " + source_path("topologies/two_part_tow.json") + " " +
-                   source_path("examples/single_tow.json") + " " + source_path("examples/catenary.json"));
+  const std::vector<std::string> files = cablenet::testing::shipped_topology_files();
+  // Non-vacuous: the glob finds the shipped head sea and its following-sea variant.
+  CHECK(std::count(files.begin(), files.end(), "topologies/two_part_tow.json") == 1);
+  CHECK(std::count(files.begin(), files.end(), "examples/paper/following_sea.json") == 1);
+  std::string args;
+  for (const std::string& f : files) {
+    args += ' ';
+    args += source_path(f);
+  }
+  const auto r = run_cablenet("validate" + args);
   INFO(r.output);
   CHECK(r.exit_code == 0);
 }

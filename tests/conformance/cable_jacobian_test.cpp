@@ -1,7 +1,7 @@
 // Conformance of the cable element (elements/cable): autodiff Jacobian against central
 // differences, and no dependence outside the declared couplings, over the states and
-// evaluation modes the solver uses (model.md 3, 3.1, 3.2), the option variants of
-// model.md 2.3 and a rotated angle frame (model.md 1.2). Also the chord of add_chord.
+// evaluation modes the solver uses (model.md M2, M4, M16), the option variants of
+// model.md M14 and a rotated angle frame (model.md M11). Also the chord of add_chord.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -16,7 +16,7 @@
 namespace cablenet {
 namespace {
 
-/// The paper's primary cable (paper-case.md).
+/// The paper's primary cable (docs/model.md section 11).
 CableProperties paper_cable() { return {2.7, 0.02, 0.02, 2.0, 2.0e7}; }
 
 /// A 3-row equation block owned by the test, reading every node of the cable: the chord.
@@ -95,58 +95,18 @@ Eigen::VectorXd nudged(const Eigen::VectorXd& x, std::mt19937& rng, double amoun
 TimeLevels transient() { return {Mode::kTransient, 0.0, 0.3, 1.0 / 0.3, 0.5, 0.5}; }
 TimeLevels steady(double inv_dt) { return {Mode::kSteady, 0.0, 0.0, inv_dt, 1.0, 0.0}; }
 
-/// Central-difference Jacobian with steps h * scale_k (the checker's convention).
-Eigen::MatrixXd fd_jacobian(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x,
-                            const Eigen::VectorXd& x_old, double h = 1e-6) {
-  const auto& scales = rig.ev->dofs().unknown_scales();
-  Eigen::MatrixXd J(rig.ev->dofs().equations(), x.size());
-  for (int c = 0; c < x.size(); ++c) {
-    const double step = h * scales[c];
-    Eigen::VectorXd xp = x, xm = x;
-    xp[c] += step;
-    xm[c] -= step;
-    J.col(c) =
-        (rig.ev->residual(tl, rig.env, xp, x_old) - rig.ev->residual(tl, rig.env, xm, x_old)) / (2.0 * step);
-  }
-  return J;
-}
-
-/// A sharper comparison than plain central differences, with the checker's error measure
-/// |J_ad - J_fd| / (|J_fd| + 1e-6 eq_scale/unknown_scale). Central differences D(h) at
-/// h = 1e-6 carry round-off of order eps |r| / h, which is above that floor once T >> T_ref
-/// (brief: T up to 1e5 N), and at a zero velocity the quadratic drag x|x| makes D(h) = c h
-/// (first order). Here, at h = 1e-3: Richardson (4 D(h/2) - D(h))/3 removes the h^2 error of
-/// smooth entries, 2 D(h/2) - D(h) removes the exact c h of a drag kink; an entry passes
-/// with the better of the two (both are consistent estimates of the same derivative, so a
-/// wrong autodiff entry fails both).
-double best_fd_error(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x,
-                     const Eigen::VectorXd& x_old, std::string* worst) {
-  Eigen::MatrixXd ad;
-  rig.ev->residual(tl, rig.env, x, x_old, ad);
-  const Eigen::MatrixXd d1 = fd_jacobian(rig, tl, x, x_old, 1e-3), d2 = fd_jacobian(rig, tl, x, x_old, 5e-4);
-  const Eigen::MatrixXd rich = (4.0 * d2 - d1) / 3.0, kink = 2.0 * d2 - d1;
-  const auto& us = rig.ev->dofs().unknown_scales();
-  const auto& es = rig.ev->dofs().equation_scales();
-  double out = 0.0;
-  for (int i = 0; i < ad.rows(); ++i)
-    for (int c = 0; c < ad.cols(); ++c) {
-      const double floor = 1e-6 * es[i] / us[c];
-      const double e = std::min(std::abs(ad(i, c) - rich(i, c)) / (std::abs(rich(i, c)) + floor),
-                                std::abs(ad(i, c) - kink(i, c)) / (std::abs(kink(i, c)) + floor));
-      if (!(e <= out)) {
-        out = e;
-        *worst = rig.ev->dofs().describe_equation(rig.blocks, i) + " / " +
-                 rig.ev->dofs().describe_unknown(rig.blocks, c);
-      }
-    }
-  return out;
-}
+/// The shared checker (solver/jacobian_check) at a larger step, h = 1e-3: its steps
+/// 1e-5 .. 1e-2 x scale avoid the round-off eps |r| / h that the default 1e-6 carries once
+/// T >> T_ref (T up to 1e5 N here), and its extrapolation is exact at the quadratic drag's
+/// kink at zero velocity, so zero-velocity states need no allowance. The same metric
+/// |J_ad - J_fd| / (|J_fd| + 1e-6 eq_scale/unknown_scale) as at the default step.
+constexpr double kSharpStep = 1e-3;
 
 /// The shared checker at its default step: one ulp of a 6 m/s velocity over the 2e-6 step
 /// is already 4.4e-4 of its floor for an entry that is exactly zero (e.g. the x row of
 /// dV/dphi for a tow along x), so it cannot be held to 1e-6 here; a wrong term gives O(1).
 constexpr double kCheckerTolerance = 1e-3;
-/// The sharpened comparison (observed worst: 1.3e-6 smooth states, 5e-6 at the drag kinks).
+/// The checker at kSharpStep (a wrong term gives O(1)).
 constexpr double kBestTolerance = 1e-5;
 
 /// Runs the checkers and the coupling check in one evaluation mode; reports on failure.
@@ -160,12 +120,12 @@ void check_state(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x,
     INFO("checker worst: " << jc.worst);
     CHECK(jc.max_error < kCheckerTolerance);
   }
-  std::string worst;
-  const double best = best_fd_error(rig, tl, x, x_old, &worst);
-  INFO("sharpened worst: " << worst);
-  CHECK(best < kBestTolerance);
+  const JacobianCheck sharp = check_jacobian(*rig.ev, rig.blocks, tl, rig.env, x, x_old, kSharpStep);
+  INFO("checker at h = " << kSharpStep << " worst: " << sharp.worst << " (" << sharp.max_error << ")");
+  CHECK(sharp.max_error < kBestTolerance);
   std::string where;
-  const bool covered = rig.ev->couplings_cover(fd_jacobian(rig, tl, x, x_old), 1e-9, &where);
+  const bool covered =
+      rig.ev->couplings_cover(central_difference_jacobian(*rig.ev, tl, rig.env, x, x_old), 1e-9, &where);
   INFO(where);
   CHECK(covered);
 }
@@ -255,7 +215,7 @@ TEST_CASE("cable chord: Jacobian and value against shape()", "[conformance]") {
     const Eigen::VectorXd x = random_state(rig.n(), rng), x_old = random_state(rig.n(), rng);
     check_state(rig, steady(0.0), x, x_old, "chord " + std::to_string(k));
     check_state(rig, transient(), x, x_old, "chord, transient " + std::to_string(k));
-    // Value: the probe adds -(R_N - R_0) (sign -1) with the trapezoidal shape of model.md 2.4.
+    // Value: the probe adds -(R_N - R_0) (sign -1) with the trapezoidal shape of model.md M5.
     const Eigen::VectorXd r = rig.ev->residual(steady(0.0), rig.env, x, x_old);
     std::vector<Eigen::Vector3d> pos;
     std::vector<double> ten;

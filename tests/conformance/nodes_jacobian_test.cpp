@@ -1,6 +1,6 @@
 // Conformance of the prescribed nodes (ship, anchor) and point bodies (ball_depressor,
 // junction, drogue): autodiff Jacobian vs central differences, no dependence outside the
-// declared couplings, finite at zero velocity (model.md 3.2), in transient, pseudo-steady
+// declared couplings, finite at zero velocity (model.md M16), in transient, pseudo-steady
 // and pure steady evaluations, with and without steady closures.
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -143,72 +143,31 @@ Eigen::VectorXd random_state(int n, std::mt19937& rng, bool zero_velocity) {
   return x;
 }
 
-Eigen::MatrixXd fd_jacobian(const DenseEvaluator& ev, const TimeLevels& tl, const Environment& env,
-                            const Eigen::VectorXd& x, const Eigen::VectorXd& x_old, double h) {
-  const auto& scales = ev.dofs().unknown_scales();
-  Eigen::MatrixXd j(ev.dofs().equations(), x.size());
-  for (int c = 0; c < x.size(); ++c) {
-    Eigen::VectorXd xp = x, xm = x;
-    xp[c] += h * scales[c];
-    xm[c] -= h * scales[c];
-    j.col(c) = (ev.residual(tl, env, xp, x_old) - ev.residual(tl, env, xm, x_old)) / (2 * h * scales[c]);
-  }
-  return j;
-}
-
 const TimeLevels kTransient{Mode::kTransient, 1.2, 1.5, 1.0 / 0.3, 0.5, 0.5};
 const TimeLevels kOffCentred{Mode::kTransient, 1.2, 1.5, 1.0 / 0.3, 0.55, 0.45};
 const TimeLevels kPseudoSteady{Mode::kSteady, 0.0, 0.0, 1.0 / 20.0, 1.0, 0.0};
 const TimeLevels kSteady{Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0};
 
-/// At zero velocity the drag -c |V| V has zero derivative, but the central difference of
-/// this C1 (not C2) function is c h: allow exactly that on the force rows' columns of
-/// port 0's velocities, and nothing anywhere else.
-double kink_allowance(const Rig& rig, const DenseEvaluator& ev, int row, int col, double h) {
-  const auto* body = dynamic_cast<const PointBody*>(rig.node.get());
-  if (!body) return 0.0;
-  const int f0 = ev.dofs().equation_offsets()[body->force_equation().id];
-  const int u0 = ev.dofs().unknown_offsets()[rig.node->ports()[0].node.id];
-  if (row < f0 || row >= f0 + 3 || col < u0 + kVt || col > u0 + kVb) return 0.0;
-  return 0.5 * body->params().water_density * body->params().drag_area * h * 1.0000001;
-}
-
-/// Runs every check at one state; zero-velocity states get the kink allowance above.
-void check_rig(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
-               bool zero_velocity) {
+/// Runs every check at one state, with the shared checker (solver/jacobian_check): at zero
+/// velocity the drag -c |V| V has zero derivative while its central difference is c h (C1,
+/// not C2); the checker's extrapolation (4 D(h/4) - D(h))/3 is exact there, so zero-velocity
+/// states are held to the same bound as the others.
+void check_rig(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old) {
   const Environment env;
   DenseEvaluator ev(rig.blocks, {&rig.ends, rig.node.get()});
   // Relative step of the central differences. The harness floor for a near-zero entry is
   // 1e-6 * (row scale / column scale). Rounding noise (eps |r| / 2h, |r| up to the row scale)
   // wants a large h, the truncation error of the quadratic drag (h^2 c / |V|) a small one;
-  // h = 1e-4 balances them (the default 1e-6 drowns near-zero entries in noise). Over 960
-  // random draws per body the worst error seen was 2.7e-6 at entries that nearly cancel;
-  // the fixed seeds below stay under 1e-6.
+  // h = 1e-4 (steps 1e-6 .. 1e-3 x scale) balances them (the default 1e-6 drowns near-zero
+  // entries in noise).
   const double h = 1e-4;
-  const Eigen::MatrixXd fd = fd_jacobian(ev, tl, env, x, x_old, h);
   std::string where;
-  CHECK(ev.couplings_cover(fd, 1e-12, &where));
+  CHECK(ev.couplings_cover(central_difference_jacobian(ev, tl, env, x, x_old, h), 1e-12, &where));
   INFO(where);
-  if (!zero_velocity) {
-    const JacobianCheck c = check_jacobian(ev, rig.blocks, tl, env, x, x_old, h);
-    INFO(c.worst);
-    CHECK(c.finite);
-    CHECK(c.max_error < 1e-6);
-    return;
-  }
-  Eigen::MatrixXd jad;
-  const Eigen::VectorXd r = ev.residual(tl, env, x, x_old, jad);
-  CHECK(r.allFinite());
-  CHECK(jad.allFinite());
-  const auto& us = ev.dofs().unknown_scales();
-  const auto& es = ev.dofs().equation_scales();
-  double worst = 0.0;
-  for (int i = 0; i < fd.rows(); ++i)
-    for (int c = 0; c < fd.cols(); ++c) {
-      const double slack = std::abs(jad(i, c) - fd(i, c)) - kink_allowance(rig, ev, i, c, h * us[c]);
-      worst = std::max(worst, std::max(0.0, slack) / (std::abs(fd(i, c)) + 1e-6 * es[i] / us[c]));
-    }
-  CHECK(worst < 1e-6);
+  const JacobianCheck c = check_jacobian(ev, rig.blocks, tl, env, x, x_old, h);
+  INFO(c.worst << " (" << c.max_error << ")");
+  CHECK(c.finite);
+  CHECK(c.max_error < 1e-6);
 }
 
 /// Checks a rig at random states (and at zero velocity) in every kind of evaluation.
@@ -221,7 +180,7 @@ void check_all_levels(const Rig& rig, unsigned seed) {
       const Eigen::VectorXd x_old = random_state(rig.size(), rng, zero);
       INFO("mode " << (tl.steady() ? "steady" : "transient") << " inv_dt " << tl.inv_dt << " trial "
                    << trial);
-      check_rig(rig, tl, x, x_old, zero);
+      check_rig(rig, tl, x, x_old);
     }
   }
 }
@@ -286,7 +245,7 @@ TEST_CASE("point bodies: autodiff Jacobian matches central differences", "[confo
 }
 
 TEST_CASE("point body declares the equations the port count requires", "[conformance]") {
-  // model.md 4.5: a junction of k ends supplies 3k equations, a one-port body 3.
+  // model.md section 3.5: a junction of k ends supplies 3k equations, a one-port body 3.
   Rig junction({{"id", "j"}, {"type", "junction"}}, {CableEnd::kEnd, CableEnd::kStart, CableEnd::kStart});
   CHECK(junction.blocks.equations().size() == 3);
   for (const auto& e : junction.blocks.equations()) CHECK(e.size() == 3);

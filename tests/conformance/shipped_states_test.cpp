@@ -31,6 +31,7 @@ void check_at_steady_state(const std::string& file) {
 }  // namespace
 
 TEST_CASE("Jacobians at the shipped steady states match finite differences", "[conformance]") {
-  for (const char* f : {"topologies/two_part_tow.json", "examples/single_tow.json", "examples/catenary.json"})
-    check_at_steady_state(f);
+  const std::vector<std::string> files = cablenet::testing::shipped_topology_files();
+  CHECK(files.size() >= 4);  // two_part_tow, single_tow, catenary, paper/following_sea
+  for (const std::string& f : files) check_at_steady_state(f);
 }

@@ -1,5 +1,5 @@
-// Conformance of the 6-DOF vehicle (model.md 5, 4.4): autodiff Jacobian against central
-// differences, finite everywhere (zero cross-flow included, model.md 3.2), and no
+// Conformance of the 6-DOF vehicle (model.md section 10, M29): autodiff Jacobian against central
+// differences, finite everywhere (zero cross-flow included, model.md M16), and no
 // dependence outside the declared couplings.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -82,88 +82,28 @@ VehicleParams offset_params(bool munk) {
 
 using Rig = testing::VehicleRig;
 
-/// Central-difference Jacobian of the whole evaluator.
-Eigen::MatrixXd fd_jacobian(const DenseEvaluator& ev, const TimeLevels& t, const Eigen::VectorXd& x,
-                            const Eigen::VectorXd& xo, double step) {
-  const Environment env;
-  Eigen::MatrixXd j(ev.dofs().equations(), x.size());
-  for (int c = 0; c < x.size(); ++c) {
-    const double h = step * ev.dofs().unknown_scales()[c];
-    Eigen::VectorXd xp = x, xm = x;
-    xp[c] += h;
-    xm[c] -= h;
-    j.col(c) = (ev.residual(t, env, xp, xo) - ev.residual(t, env, xm, xo)) / (2 * h);
-  }
-  return j;
-}
-
-/// Central differences of the C1 (not C2) cross-flow drag at a state with zero cross-flow
-/// everywhere carry an error c h Int m(x) a(x)^2 dx (model.md 3.2; the autodiff value, zero,
-/// is exact): m = 1 (sway, heave) or |x| (pitch, yaw), a = 1 (v, w) or |x| (q, r). The same
-/// for the axial drag, X_uu h, at u = 0. Returns that allowance, or 0 for any other entry.
-double kink_allowance(const Vehicle6Dof& v, const DenseEvaluator& ev, const TimeLevels& t, int row, int col,
-                      double h, bool at_rest) {
-  const int r0 = ev.dofs().equation_offsets()[v.dynamics_block().id];
-  const int c0 = ev.dofs().unknown_offsets()[v.state_block().id];
-  const int i = row - r0, j = col - c0;
-  if (i < 0 || i >= 6 || j < 0 || j >= kVehicleUnknowns) return 0.0;
-  const VehicleParams& p = v.params();
-  const double len = p.length, c = 0.5 * p.water_density * p.crossflow_cd * p.diameter;
-  double a = 0.0;
-  if (i == 0 && j == kU && at_rest) a = p.x_uu;
-  const bool force_row = i == 1 || i == 2, moment_row = i == 4 || i == 5;
-  const bool vel_col = j == kV || j == kW, rate_col = j == kQ || j == kR;
-  if (force_row && vel_col) a = c * len;                      // Int 1
-  if (force_row && rate_col) a = c * len * len * len / 12;    // Int x^2
-  if (moment_row && vel_col) a = c * len * len / 4;           // Int |x|
-  if (moment_row && rate_col) a = c * std::pow(len, 4) / 32;  // Int |x|^3
-  return 1.02 * t.w_new * a * h;                              // 2% for the quadrature of |x| and |x|^3
-}
-
-/// Autodiff against central differences, with the harness's metric
-///   |J_ad - J_fd| / (|J_fd| + 1e-6 scale_row / scale_col)   (solver/jacobian_check.cpp).
-/// The harness (one step, 1e-6 x scale) runs for finiteness and as a coarse bound. The
-/// 1e-6 requirement takes, per entry, the best of the steps {1e-6, 1e-5, 1e-4} x scale:
-/// a row of the dynamics holds terms of ~1e3 N (drag, tow force) whose last-bit changes,
-/// ~2e-13 N, over 2h = 2e-6 already reach 1e-5 of the harness's floor on small entries
-/// (a cross-coupling through xG of ~3e-3), so such entries need a larger step, while the
-/// strongly curved drag near zero cross-flow needs a small one. A wrong derivative fails
-/// at every step. At states with exactly zero cross-flow the kink allowance is subtracted.
-void expect_conformance(const Vehicle6Dof& v, const DenseEvaluator& ev, const BlockRegistry& blocks,
-                        const TimeLevels& t, const Eigen::VectorXd& x, const Eigen::VectorXd& xo,
-                        bool zero_crossflow = false, bool at_rest = false) {
+/// Autodiff against central differences, with the shared checker (solver/jacobian_check)
+/// and its one metric |J_ad - J_fd| / (|J_fd| + 1e-6 scale_row / scale_col). At its default
+/// step (1e-6 x scale) for finiteness and as a coarse bound; the 1e-6 requirement at
+/// h = 1e-5, i.e. the best of the steps 1e-7 .. 1e-4 x scale: a row of the dynamics holds
+/// terms of ~1e3 N (drag, tow force) whose last-bit changes, ~2e-13 N, over 2e-6 already reach
+/// 1e-5 of the floor on small entries (a cross-coupling through xG of ~3e-3), so such entries
+/// need a larger step, while the strongly curved drag near zero cross-flow needs a small one.
+/// At zero cross-flow (and at rest, zero u) the C1 drag's central differences carry an error
+/// c h that the checker's extrapolation removes exactly. A wrong derivative fails at every step.
+void expect_conformance(const DenseEvaluator& ev, const BlockRegistry& blocks, const TimeLevels& t,
+                        const Eigen::VectorXd& x, const Eigen::VectorXd& xo, bool zero_crossflow = false) {
   const Environment env;
   const JacobianCheck chk = check_jacobian(ev, blocks, t, env, x, xo, 1e-6);
   INFO("harness worst: " << chk.worst << " (" << chk.max_error << ")");
   CHECK(chk.finite);
   if (!zero_crossflow) CHECK(chk.max_error < 1e-4);
-
-  Eigen::MatrixXd jad;
-  const Eigen::VectorXd r = ev.residual(t, env, x, xo, jad);
-  CHECK(r.allFinite());
-  CHECK(jad.allFinite());
-  const auto& us = ev.dofs().unknown_scales();
-  const auto& es = ev.dofs().equation_scales();
-  Eigen::MatrixXd best = Eigen::MatrixXd::Constant(jad.rows(), jad.cols(), 1e300);
-  for (double h : {1e-6, 1e-5, 1e-4}) {
-    const Eigen::MatrixXd fd = fd_jacobian(ev, t, x, xo, h);
-    if (h == 1e-6) {
-      std::string where;
-      CHECK(ev.couplings_cover(fd, 1e-9, &where));
-      INFO(where);
-    }
-    for (int i = 0; i < fd.rows(); ++i)
-      for (int c = 0; c < fd.cols(); ++c) {
-        const double allow = zero_crossflow ? kink_allowance(v, ev, t, i, c, h * us[c], at_rest) : 0.0;
-        const double slack = std::max(0.0, std::abs(jad(i, c) - fd(i, c)) - allow);
-        best(i, c) = std::min(best(i, c), slack / (std::abs(fd(i, c)) + 1e-6 * es[i] / us[c]));
-      }
-  }
-  Eigen::Index wi = 0, wc = 0;
-  const double worst = best.maxCoeff(&wi, &wc);
-  INFO("worst " << ev.dofs().describe_equation(blocks, static_cast<int>(wi)) << " / "
-                << ev.dofs().describe_unknown(blocks, static_cast<int>(wc)));
-  CHECK(worst < 1e-6);
+  std::string where;
+  CHECK(ev.couplings_cover(central_difference_jacobian(ev, t, env, x, xo, 1e-6), 1e-9, &where));
+  INFO(where);
+  const JacobianCheck fine = check_jacobian(ev, blocks, t, env, x, xo, 1e-5);
+  INFO("worst " << fine.worst << " (" << fine.max_error << ")");
+  CHECK(fine.max_error < 1e-6);
 }
 
 /// An old level near the new one, as in a real step (a few per cent apart).
@@ -223,9 +163,9 @@ TEST_CASE("vehicle6dof Jacobian at random states, transient and steady", "[confo
       // Old level: a nearby state, as after one step (3% and 10% apart).
       xo = nudged(x, gen, trial == 2 ? 0.1 : 0.03);
       INFO("variant " << variant << " trial " << trial);
-      expect_conformance(rig.vehicle, *rig.ev, rig.blocks, transient_levels(), x, xo);
-      expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.0), x, xo);
-      expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.1), x, xo);
+      expect_conformance(*rig.ev, rig.blocks, transient_levels(), x, xo);
+      expect_conformance(*rig.ev, rig.blocks, steady_levels(0.0), x, xo);
+      expect_conformance(*rig.ev, rig.blocks, steady_levels(0.1), x, xo);
     }
   }
 }
@@ -238,7 +178,7 @@ TEST_CASE("vehicle6dof Jacobian at rest, in the steady tow and at small tension"
     // At rest: zero velocities and rates, so the cross-flow is exactly zero everywhere.
     Eigen::VectorXd rest = Eigen::VectorXd::Zero(rig.n());
     rig.node(rest)[kTension] = 1.0;
-    // Steady tow (model.md 6): u = -V0, cable end along +i with T = X_uu V0^2.
+    // Steady tow (model.md section 5): u = -V0, cable end along +i with T = X_uu V0^2.
     const double v0 = 6.28;
     Eigen::VectorXd tow = Eigen::VectorXd::Zero(rig.n());
     rig.state(tow)[kU] = -v0;
@@ -261,9 +201,9 @@ TEST_CASE("vehicle6dof Jacobian at rest, in the steady tow and at small tension"
       for (const Eigen::VectorXd* xo : {x, &near}) {
         const bool kink = x != &slack, at_rest = x == &rest;
         INFO("munk " << munk << " rest " << at_rest << " kink " << kink);
-        expect_conformance(rig.vehicle, *rig.ev, rig.blocks, transient_levels(), *x, *xo, kink, at_rest);
-        expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.0), *x, *xo, kink, at_rest);
-        expect_conformance(rig.vehicle, *rig.ev, rig.blocks, steady_levels(0.1), *x, *xo, kink, at_rest);
+        expect_conformance(*rig.ev, rig.blocks, transient_levels(), *x, *xo, kink);
+        expect_conformance(*rig.ev, rig.blocks, steady_levels(0.0), *x, *xo, kink);
+        expect_conformance(*rig.ev, rig.blocks, steady_levels(0.1), *x, *xo, kink);
       }
     }
   }
@@ -294,9 +234,9 @@ TEST_CASE("vehicle6dof steady closure replaces the tow point coupling", "[confor
     xo[i] = d(gen);
   }
   for (UnknownBlock b : cable.node_blocks()) x[ev.dofs().unknown_offsets()[b.id]] = 800.0;
-  expect_conformance(vehicle, ev, blocks, steady_levels(0.0), x, xo);
-  expect_conformance(vehicle, ev, blocks, steady_levels(0.1), x, xo);
-  expect_conformance(vehicle, ev, blocks, transient_levels(), x, xo);
+  expect_conformance(ev, blocks, steady_levels(0.0), x, xo);
+  expect_conformance(ev, blocks, steady_levels(0.1), x, xo);
+  expect_conformance(ev, blocks, transient_levels(), x, xo);
 
   // Steady: the coupling rows are the closure (chord - target), not the velocity match.
   const Environment env;

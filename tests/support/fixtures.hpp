@@ -2,9 +2,12 @@
 // Test fixtures: build models from JSON text and run them, through the same loader
 // and solver the command line uses.
 #include <Eigen/Core>
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/registry.hpp"
 #include "solver/simulation.hpp"
@@ -15,6 +18,24 @@ namespace cablenet::testing {
 /// Path of a file in the source tree.
 inline std::string source_path(const std::string& relative) {
   return std::string(CABLENET_SOURCE_DIR) + "/" + relative;
+}
+
+/// Every shipped topology, relative to the source tree and sorted: topologies/*.json (the
+/// schema excepted) and examples/**/*.json. Tests that mean "every shipped file" use this, so
+/// a file added to either folder is covered without editing them.
+inline std::vector<std::string> shipped_topology_files() {
+  namespace fs = std::filesystem;
+  const fs::path root(CABLENET_SOURCE_DIR);
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(root / "topologies"))
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        e.path().filename() != "cablenet.schema.json")
+      files.push_back(fs::relative(e.path(), root).generic_string());
+  for (const auto& e : fs::recursive_directory_iterator(root / "examples"))
+    if (e.is_regular_file() && e.path().extension() == ".json")
+      files.push_back(fs::relative(e.path(), root).generic_string());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 inline Json read_json_file(const std::string& relative) {
