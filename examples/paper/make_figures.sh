@@ -57,7 +57,7 @@ import json, sys
 head, follow = (json.load(open(f)) for f in sys.argv[1:3])
 def strip(t, sea):
     t = dict(t)
-    for key in ("name", "description", "output"):
+    for key in ("$schema", "name", "description", "output"):  # $schema: a relative path that differs by folder
         t.pop(key, None)
     for node in t.get("nodes", []):
         motion = node.get("motion", {})

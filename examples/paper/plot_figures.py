@@ -11,9 +11,10 @@ prints, per figure, our number beside the paper's statement (also saved as OUTDI
 Conventions (docs/outputs.md): z is depth (down positive), the ship moves towards -x.
 Displacements are relative to each body's position at t = 0: heave z - z(0), surge
 x - x(0) + V0 t (relative to the mean tow motion; V0 from a straight-line fit to the ship's
-track), sway y - y(0). An amplitude is half the peak-to-peak over the statistics window
+track), sway y - y(0). Depth, in every figure and sentence, is depth below the ship's mean position:
+z - mean(z_ship) over the run (the ship heaves about the mean free surface). An amplitude is half the peak-to-peak over the statistics window
 (300-600 s) after removing a least-squares linear trend: the paper's heave amplitude, wave part
-and slow part together (model.md 11.6). The wave-frequency part is the amplitude of the
+and slow part together (model.md section 12.6). The wave-frequency part is the amplitude of the
 sinusoid at the encounter frequency in a least-squares fit that also holds the slow sway
 harmonics; the frequencies come from the ship's own heave and sway.
 """
@@ -290,7 +291,7 @@ def fig08_attitude(res, rep):
     axes[1].axhline(1.0, color="tab:red", ls=":", lw=1, label="paper: |pitch| <= 1 deg")
     axes[1].axhline(-1.0, color="tab:red", ls=":", lw=1)
     axes[1].legend(loc="upper right", fontsize=8)
-    axes[0].set_title("Fig. 8: vehicle attitude (body x-axis aft, model.md 11.3), head sea")
+    axes[0].set_title("Fig. 8: vehicle attitude (body x-axis aft, model.md section 12.3), head sea")
     axes[-1].set_xlabel("t [s]")
     fig.tight_layout()
     rep.save(fig, "fig08_attitude.png",
@@ -358,6 +359,7 @@ def shape(res, rep):
     # The steady start, then about quarter periods of the last 150 s sway cycle: instants 150 s
     # apart would all show the same sway phase.
     wanted = [0.0, 450.0, 490.0, 530.0, 570.0]
+    z_mean_ship = float(np.mean(ship["z [m]"]))  # depth is measured below the ship's mean position
     picks = sorted({float(times[np.argmin(np.abs(times - w))]) for w in wanted})
     fig = plt.figure(figsize=(9, 7.5))
     grid = fig.add_gridspec(2, 2, height_ratios=[1.1, 1])
@@ -365,7 +367,8 @@ def shape(res, rep):
     cmap = plt.get_cmap("viridis")
     for i, tk in enumerate(picks):
         color = cmap(i / max(len(picks) - 1, 1))
-        xs, ys, zs = (np.interp(tk, ship["t [s]"], ship[c]) for c in ("x [m]", "y [m]", "z [m]"))
+        xs, ys = (np.interp(tk, ship["t [s]"], ship[c]) for c in ("x [m]", "y [m]"))
+        zs = z_mean_ship
         at = s["t [s]"] == tk
         for j, cid in enumerate(np.unique(s["cable"][at])):
             m = at & (s["cable"] == cid)
@@ -381,22 +384,23 @@ def shape(res, rep):
             bx, by, bz = (np.interp(tk, n["t [s]"], n[c]) for c in ("x [m]", "y [m]", "z [m]"))
             for ax, (h, v) in ((side, (bx - xs, bz - zs)), (detail, (bx - xs, bz - zs)), (plan, (bx - xs, by - ys))):
                 ax.plot(h, v, marker=marker, color=color, ms=6 if ax is detail else 4, mec="k", mew=0.5, ls="none")
-    side.set_title("Shape of the two-part tow, relative to the ship (head sea); "
+    side.set_title("Shape of the two-part tow: x, y relative to the ship, depth below its mean position "
+                   "(head sea); "
                    "o depressor, [] vehicle", fontsize=10)
     side.set_xlabel("x - x_ship [m] (ship moves towards -x)")
-    side.set_ylabel("z - z_ship [m] (depth, down +)")
+    side.set_ylabel("depth below ship's mean position [m]")
     side.invert_yaxis()
     side.set_aspect("equal")
     side.legend(loc="upper right", fontsize=8)
     vx = [np.interp(tk, res.nodes["vehicle"]["t [s]"], res.nodes["vehicle"]["x [m]"]) -
           np.interp(tk, ship["t [s]"], ship["x [m]"]) for tk in picks]
-    vz = [np.interp(tk, res.nodes["vehicle"]["t [s]"], res.nodes["vehicle"]["z [m]"]) -
-          np.interp(tk, ship["t [s]"], ship["z [m]"]) for tk in picks]
+    vz = [np.interp(tk, res.nodes["vehicle"]["t [s]"], res.nodes["vehicle"]["z [m]"]) - z_mean_ship
+          for tk in picks]
     detail.set_xlim(min(vx) - 30, max(vx) + 8)
     detail.set_ylim(max(vz) + 12, min(vz) - 8)
     detail.set_title("side view, near the junction", fontsize=9)
     detail.set_xlabel("x - x_ship [m]")
-    detail.set_ylabel("z - z_ship [m]")
+    detail.set_ylabel("depth below ship's mean position [m]")
     detail.grid(alpha=0.3)
     plan.set_title("plan view (not to scale)", fontsize=9)
     plan.set_xlabel("x - x_ship [m]")
@@ -404,9 +408,9 @@ def shape(res, rep):
     plan.grid(alpha=0.3)
     side.grid(alpha=0.3)
     fig.tight_layout()
-    depth = np.interp(picks, res.nodes["vehicle"]["t [s]"], res.nodes["vehicle"]["z [m]"])
+    depth = np.array(vz)
     rep.save(fig, "shape.png",
-             f"vehicle depth {depth.min():.1f}-{depth.max():.1f} m at t = "
+             f"vehicle depth below the ship's mean position {depth.min():.1f}-{depth.max():.1f} m at t = "
              f"{', '.join(f'{p:.0f}' for p in picks)} s (paper: 86.3 m for this configuration), "
              f"trailing {np.mean(vx):.0f} m behind the ship.")
 
@@ -419,9 +423,9 @@ def main(argv):
     os.makedirs(outdir, exist_ok=True)
     rep = Report(outdir)
     settings = head.summary.get("settings", {})
-    preamble = (f"head sea: {argv[1]} (V0 = {head.v0:.3f} m/s from the ship's track, encounter "
+    preamble = (f"head sea: {os.path.basename(os.path.normpath(argv[1]))} (V0 = {head.v0:.3f} m/s from the ship's track, encounter "
                 f"{head.omega_e:.3f} rad/s, sway period {2 * np.pi / head.omega_sway:.1f} s, dt "
-                f"{settings.get('dt [s]')} s, alpha {settings.get('alpha')}); following sea: {argv[2]} "
+                f"{settings.get('dt [s]')} s, alpha {settings.get('alpha')}); following sea: {os.path.basename(os.path.normpath(argv[2]))} "
                 f"(encounter {follow.omega_e:.3f} rad/s); amplitudes: half peak-to-peak over "
                 f"{WINDOW[0]:.0f}-{WINDOW[1]:.0f} s, linear trend removed")
     print(preamble)
