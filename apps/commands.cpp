@@ -13,6 +13,7 @@
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
 #include "io/checkpoint.hpp"
+#include "io/output_error.hpp"
 #include "io/results.hpp"
 #include "io/run_metadata.hpp"
 #include "topologies/loader/topology.hpp"
@@ -45,8 +46,9 @@ const char* kRunHelp =
     "                  to the checkpoint and continued, giving the histories of an uninterrupted run\n"
     "\n"
     "Exit codes: 0 done, 1 usage, 2 bad input (also: a missing, damaged or mismatched checkpoint),\n"
-    "3 solver failure, 128+N interrupted by signal N (the results up to the last step are kept,\n"
-    "and summary.json says \"completed\": false).\n";
+    "3 solver failure, 4 output failed (a results file could not be written: the folder is cut back\n"
+    "to its last checkpoint for --resume, or marked incomplete), 128+N interrupted by signal N (the\n"
+    "results up to the last step are kept, and summary.json says \"completed\": false).\n";
 
 const char* kSteadyHelp =
     "usage: cablenet steady FILE.json [--out DIR] [--quiet]\n"
@@ -92,6 +94,25 @@ class TimeLoop {
   /// Runs from requested step `first_step`; the next checkpoint is due at `next_checkpoint`
   /// [s]; `on_disk` [s] is the time of the checkpoint already in the folder (< 0: none).
   int run(long first_step, double next_checkpoint, double on_disk = -1.0) {
+    try {
+      return run_steps(first_step, next_checkpoint, on_disk);
+    } catch (const OutputError& e) {
+      // The first failed write stops the run: the folder is cut back to the checkpoint on
+      // disk (resumable) or marked incomplete, and the run ends with exit 4.
+      const bool resumable = checkpoint_time_ >= 0.0 && !on_disk_files_.empty();
+      throw OutputError(
+          e.what() + std::string(".") +
+          writer_.abandon(e.what(), resumable ? &on_disk_files_ : nullptr, checkpoint_time_, command_));
+    }
+  }
+
+  /// The results files' lengths that the checkpoint already in the folder records (a resume's).
+  void set_checkpoint_on_disk(std::vector<ResultsCheckpoint::File> files) {
+    on_disk_files_ = std::move(files);
+  }
+
+ private:
+  int run_steps(long first_step, double next_checkpoint, double on_disk) {
     const RunSettings& rs = topo_.settings;
     next_checkpoint_ = next_checkpoint;
     checkpoint_time_ = on_disk;
@@ -138,7 +159,6 @@ class TimeLoop {
     return 0;
   }
 
- private:
   /// Wall time of this process [s] (the writer adds the earlier processes' own).
   double wall() const { return std::chrono::duration<double>(Clock::now() - wall0_).count(); }
 
@@ -177,6 +197,7 @@ class TimeLoop {
     c.sim = sim_.save_checkpoint();
     c.results = writer_.checkpoint();
     write_checkpoint(std::filesystem::path(writer_.directory()) / kCheckpointFile, c);
+    on_disk_files_ = std::move(c.results.files);
     checkpoint_time_ = t;
     last_checkpoint_wall_ = Clock::now();
   }
@@ -190,6 +211,7 @@ class TimeLoop {
   Clock::time_point wall0_;
   double next_checkpoint_ = 0.0;
   double checkpoint_time_ = -1.0;                          ///< [s] of the checkpoint on disk; < 0: none yet
+  std::vector<ResultsCheckpoint::File> on_disk_files_;     ///< the file lengths it records
   Clock::time_point last_checkpoint_wall_ = Clock::now();  ///< when it was written (or this process began)
 };
 
@@ -237,6 +259,7 @@ int resume_run(const std::string& dir, bool quiet) {
     std::fprintf(stderr, "%s: resuming from the checkpoint at t = %.3f s in %s\n", topo.name.c_str(),
                  sim.time(), dir.c_str());
   TimeLoop loop(topo, sim, writer, cp.command, quiet, false, cp.wall_seconds, wall0);
+  loop.set_checkpoint_on_disk(cp.results.files);
   return loop.run(cp.outer_step, cp.next_checkpoint, sim.time());
 }
 
@@ -297,9 +320,12 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   Simulation sim(*topo.model, rs.solver);
   const SteadyReport steady = sim.solve_steady();
   ResultsWriter writer(topo, sim, rs.output.directory);
-  writer.begin(steady);
-  // A checkpoint left by an earlier run in this folder no longer matches its files.
-  std::filesystem::remove(std::filesystem::path(writer.directory()) / kCheckpointFile);
+  try {
+    writer.begin(steady);  // removes an earlier run's summary and checkpoint first
+  } catch (const OutputError& e) {
+    throw OutputError(e.what() + std::string(".") +
+                      writer.abandon(e.what(), nullptr, -1.0, join(steady_only ? "steady" : "run", args)));
+  }
   if (!quiet)
     std::fprintf(stderr, "steady state: %d pseudo-time steps, %d Newton iterations, scaled residual %.2e\n",
                  steady.pseudo_steps, steady.newton_iterations, steady.residual);

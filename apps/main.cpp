@@ -1,6 +1,8 @@
 // cablenet command line: run, steady, validate, bench. Errors are caught here once
 // and printed as one clear message; exit codes: 0 ok, 1 usage, 2 bad input,
-// 3 solver failure, 128+signal when interrupted.
+// 3 solver failure, 4 output failed (a results file could not be written), 128+signal when
+// interrupted.
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -9,6 +11,7 @@
 
 #include "apps/commands.hpp"
 #include "core/diagnostics.hpp"
+#include "io/output_error.hpp"
 
 namespace {
 
@@ -38,6 +41,9 @@ int main(int argc, char** argv) {
     std::printf("cablenet %s (%s)\n", CABLENET_VERSION, CABLENET_COMMIT);
     return 0;
   }
+  // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file
+  // and stops the run cleanly (exit 4), instead of the signal killing the process mid-row.
+  std::signal(SIGXFSZ, SIG_IGN);
   const std::string command = args[0];
   args.erase(args.begin());
   try {
@@ -57,6 +63,9 @@ int main(int argc, char** argv) {
   } catch (const cablenet::SolverError& e) {
     std::fprintf(stderr, "cablenet: solver failure: %s\n", e.what());
     return 3;
+  } catch (const cablenet::OutputError& e) {
+    std::fprintf(stderr, "cablenet: output failed: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cablenet: error: %s\n", e.what());
     return 1;

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
 
 #include "core/diagnostics.hpp"
 #include "io/format_number.hpp"
 #include "io/harmonic_fit.hpp"
+#include "io/output_error.hpp"
 #include "io/run_metadata.hpp"
 #include "solver/steady_start.hpp"
 
@@ -73,11 +73,10 @@ void put_int(std::string& out, long v) {
   out.append(buf, end);
 }
 
-/// Hands `pending` to `f` (then empty) and flushes `f`.
-void drain(std::string& pending, std::ofstream& f) {
-  if (!pending.empty()) f.write(pending.data(), static_cast<std::streamsize>(pending.size()));
+/// Hands `pending` to `f` (then empty); OutputError when the write fails.
+void drain(std::string& pending, OutputFile& f) {
+  if (!pending.empty() && f.is_open()) f.write(pending);
   pending.clear();
-  f.flush();
 }
 
 /// What in the current state would put a non-finite number into the outputs ("" when
@@ -102,11 +101,21 @@ std::string non_finite_output(const Model& m, const Simulation& sim, double dt) 
   return "";
 }
 
-std::ofstream open_csv(const fs::path& p) {
-  std::ofstream f(p);
-  if (!f) throw std::runtime_error("cannot write " + p.string());
-  f << std::setprecision(10);
+/// A new CSV holding its header line.
+OutputFile open_csv(const fs::path& p, const std::string& header) {
+  OutputFile f(p.string(), OutputFile::Mode::kTruncate);
+  f.write(header);
   return f;
+}
+
+/// fs::create_directories, its failure an OutputError in words.
+void create_folder(const fs::path& p) {
+  std::error_code ec;
+  fs::create_directories(p, ec);
+  if (ec) throw output_failure("create the folder", p.string(), ec.value());
+  if (fs::is_symlink(p, ec))
+    throw OutputError("cannot write into " + p.string() +
+                      ": it is a symbolic link; cablenet never writes through a link in a results folder");
 }
 
 Json stats(const std::vector<double>& v) {
@@ -140,10 +149,10 @@ ResultsWriter::~ResultsWriter() {
 }
 
 void ResultsWriter::flush_files() {
-  for (auto& n : nodes_) drain(n.pending, *n.csv);
-  for (auto& c : cables_) drain(c.pending, *c.csv);
-  if (shapes_.is_open()) drain(shapes_pending_, shapes_);
-  if (solver_.is_open()) drain(solver_pending_, solver_);
+  for (auto& n : nodes_) drain(n.pending, n.csv);
+  for (auto& c : cables_) drain(c.pending, c.csv);
+  drain(shapes_pending_, shapes_);
+  drain(solver_pending_, solver_);
   pending_bytes_ = 0;
   last_flush_ = std::chrono::steady_clock::now();
 }
@@ -191,29 +200,28 @@ std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
 void ResultsWriter::begin(const SteadyReport& steady) {
   steady_ = steady;
   steady_state_ = sim_->state();
-  fs::create_directories(fs::path(dir_) / "nodes");
-  fs::create_directories(fs::path(dir_) / "cables");
+  create_folder(dir_);
+  clear_earlier_run();
+  create_folder(fs::path(dir_) / "nodes");
+  create_folder(fs::path(dir_) / "cables");
   const Model& m = *topology_->model;
   for (const auto& n : m.nodes) {
+    std::string header = "t [s],x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s]";
+    for (const auto& c : n->extra_columns()) header += ',' + c;
+    header += ",position_gap [m]\n";
     NodeTrack tr;
-    tr.csv =
-        std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "nodes" / (safe_name(n->id()) + ".csv")));
-    *tr.csv << "t [s],x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s]";
-    for (const auto& c : n->extra_columns()) *tr.csv << ',' << c;
-    *tr.csv << ",position_gap [m]\n";
+    tr.csv = open_csv(fs::path(dir_) / "nodes" / (safe_name(n->id()) + ".csv"), header);
     nodes_.push_back(std::move(tr));
   }
   for (const auto& c : m.cables) {
     CableTrack tr;
-    tr.csv =
-        std::make_unique<std::ofstream>(open_csv(fs::path(dir_) / "cables" / (safe_name(c->id()) + ".csv")));
-    *tr.csv << "t [s],tension_start [N],tension_end [N]\n";
+    tr.csv = open_csv(fs::path(dir_) / "cables" / (safe_name(c->id()) + ".csv"),
+                      "t [s],tension_start [N],tension_end [N]\n");
     cables_.push_back(std::move(tr));
   }
-  shapes_ = open_csv(fs::path(dir_) / "shapes.csv");
-  shapes_ << "t [s],cable,mesh_node,s [m],x [m],y [m],z [m],tension [N]\n";
-  solver_ = open_csv(fs::path(dir_) / "solver.csv");
-  solver_ << "t [s],dt [s],newton_iterations,scaled_residual\n";
+  shapes_ =
+      open_csv(fs::path(dir_) / "shapes.csv", "t [s],cable,mesh_node,s [m],x [m],y [m],z [m],tension [N]\n");
+  solver_ = open_csv(fs::path(dir_) / "solver.csv", "t [s],dt [s],newton_iterations,scaled_residual\n");
   discard_tracks();
   reserve_tracks();
   steady_positions_.clear();
@@ -357,15 +365,11 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
       non_finite_output(*topology_->model, *sim_, 0.0).empty())
     write_shapes(sim_->time());  // the final shape, unless the state is not finite
   flush_files();                 // every history complete on disk before the summary says where it ends
+  close_files();                 // and every close checked: "completed" is never said over a failed write
   const Model& m = *topology_->model;
   const RunSettings& rs = topology_->settings;
   const SolverStats& st = sim_->stats();
-  Json summary;
-  summary["cablenet"] = {{"version", CABLENET_VERSION}, {"commit", CABLENET_COMMIT}};
-  summary["input"] = {{"file", topology_->file},
-                      {"name", topology_->name},
-                      {"hash_fnv1a64", fnv1a64_hex(topology_->source_text)}};
-  summary["command"] = command_line;
+  Json summary = summary_head(command_line);
   summary["completed"] = completed;
   if (!stop_reason.empty()) summary["stop_reason"] = stop_reason;
   summary["time_reached"] = sim_->time();
@@ -441,6 +445,97 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
                        {"klu_full_factorisations", sim_->klu_full_factorisations()},
                        {"klu_refactorisations", sim_->klu_refactorisations()}};
   write_file_atomically(fs::path(dir_) / "summary.json", summary.dump(2) + "\n");
+}
+
+void ResultsWriter::close_files() {
+  for (auto& n : nodes_) n.csv.close();
+  for (auto& c : cables_) c.csv.close();
+  shapes_.close();
+  solver_.close();
+  tracks_file_.close();
+}
+
+Json ResultsWriter::summary_head(const std::string& command_line) const {
+  Json summary;
+  summary["cablenet"] = {{"version", CABLENET_VERSION}, {"commit", CABLENET_COMMIT}};
+  summary["input"] = {{"file", topology_->file},
+                      {"name", topology_->name},
+                      {"hash_fnv1a64", fnv1a64_hex(topology_->source_text)}};
+  summary["command"] = command_line;
+  return summary;
+}
+
+void ResultsWriter::clear_earlier_run() const {
+  // An earlier run's summary beside this run's files would describe results that are not
+  // there (and say "completed": true over a run that may fail); its checkpoint no longer
+  // matches the files. Both go before any file is written, or the run does not start.
+  for (const char* name : {"summary.json", "summary.json.tmp", "checkpoint.bin", "checkpoint.bin.tmp"}) {
+    const fs::path p = fs::path(dir_) / name;
+    std::error_code ec;
+    fs::remove(p, ec);
+    if (ec) throw output_failure("remove the earlier run's", p.string(), ec.value());
+  }
+}
+
+std::string ResultsWriter::abandon(const std::string& reason,
+                                   const std::vector<ResultsCheckpoint::File>* on_disk, double on_disk_time,
+                                   const std::string& command_line) noexcept {
+  // Nothing more reaches the files: the buffered rows are dropped and every file closed.
+  for (auto& n : nodes_) n.pending.clear();
+  for (auto& c : cables_) c.pending.clear();
+  shapes_pending_.clear();
+  solver_pending_.clear();
+  pending_bytes_ = 0;
+  for (auto& n : nodes_) n.csv = OutputFile();
+  for (auto& c : cables_) c.csv = OutputFile();
+  shapes_ = OutputFile();
+  solver_ = OutputFile();
+  tracks_file_ = OutputFile();
+  std::string left;
+  try {
+    for (const char* name : {"summary.json.tmp", "checkpoint.bin.tmp"}) {
+      std::error_code ignored;
+      fs::remove(fs::path(dir_) / name, ignored);
+    }
+    bool resumable = on_disk != nullptr;
+    if (resumable) {
+      // Cutting a file never needs space, so this works on a full disk too.
+      try {
+        for (const auto& f : *on_disk) resize_output((fs::path(dir_) / f.path).string(), f.bytes);
+      } catch (const OutputError& e) {
+        resumable = false;
+        left = std::string(" ") + e.what() + ".";
+      }
+    }
+    Json summary = summary_head(command_line);
+    summary["completed"] = false;
+    summary["stop_reason"] = "output failed: " + reason;
+    summary["results_incomplete"] = !resumable;
+    if (resumable) {
+      summary["time_reached"] = on_disk_time;
+      summary["checkpoint"] = {{"file", "checkpoint.bin"}, {"time [s]", on_disk_time}};
+    }
+    std::string summary_state;
+    try {
+      write_file_atomically(fs::path(dir_) / "summary.json", summary.dump(2) + "\n");
+      summary_state = "summary.json says \"completed\": false and why";
+    } catch (const OutputError& e) {
+      std::error_code ignored;
+      fs::remove(fs::path(dir_) / "summary.json", ignored);
+      summary_state = std::string("summary.json could not be written either (") + e.what() + ")";
+    }
+    std::ostringstream m;
+    if (resumable)
+      m << " Every results file in " << dir_ << " was cut back to the checkpoint at t = " << on_disk_time
+        << " s and " << summary_state << "; once the cause is fixed, 'cablenet run --resume " << dir_
+        << "' continues from there.";
+    else
+      m << left << " The results in " << dir_ << " are incomplete (no checkpoint to go back to); "
+        << summary_state << ".";
+    return m.str();
+  } catch (...) {
+    return " The results in " + dir_ + " are incomplete.";
+  }
 }
 
 }  // namespace cablenet

@@ -7,12 +7,12 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/network.hpp"
+#include "io/output_file.hpp"
 #include "solver/simulation.hpp"
 #include "topologies/loader/topology.hpp"
 
@@ -72,20 +72,36 @@ class ResultsWriter {
   /// Wall time of the processes before a resume [s], added to the summary's.
   void set_earlier_wall_time(double seconds) { earlier_wall_ = seconds; }
 
+  /// After an OutputError: stops writing and leaves the folder in a state a user can act on
+  /// (docs/reliability.md, "Output failures"). With `on_disk` (the file lengths of the
+  /// checkpoint.bin in the folder, taken at `on_disk_time`) every file is cut back to them, so
+  /// `--resume` continues from there; no .tmp file is left; summary.json, if it can be written,
+  /// says "completed": false with `reason`. Returns a sentence for the user on what was left.
+  /// Never throws.
+  std::string abandon(const std::string& reason, const std::vector<ResultsCheckpoint::File>* on_disk,
+                      double on_disk_time, const std::string& command_line) noexcept;
+
  private:
   struct NodeTrack {
-    std::unique_ptr<std::ofstream> csv;
+    OutputFile csv;
     std::string pending;  ///< rows not yet handed to csv (flush_files)
     std::vector<double> t, z, x, y;
     double max_gap = 0.0;
   };
   struct CableTrack {
-    std::unique_ptr<std::ofstream> csv;
+    OutputFile csv;
     std::string pending;
     std::vector<double> t, t_start, t_end;
   };
-  /// Hands every buffered row to its file and flushes the files (to the operating system).
+  /// Hands every buffered row to its file (to the operating system).
   void flush_files();
+  /// Closes every file, each close checked.
+  void close_files();
+  /// Removes what an earlier run left that this one would not overwrite (summary.json,
+  /// checkpoint.bin): OutputError when it cannot, before any file is written.
+  void clear_earlier_run() const;
+  /// The Json head every summary starts with: version, input, command.
+  Json summary_head(const std::string& command_line) const;
   /// Opens checkpoint-tracks.bin, empty or for appending (io/results_resume.cpp).
   void open_tracks(bool append);
   /// Removes an earlier run's checkpoint-tracks.bin; the first checkpoint creates it afresh.
@@ -110,8 +126,8 @@ class ResultsWriter {
   SpanningForest forest_;
   std::vector<NodeTrack> nodes_;
   std::vector<CableTrack> cables_;
-  std::ofstream shapes_, solver_;
-  std::ofstream tracks_file_;      ///< checkpoint-tracks.bin (binary)
+  OutputFile shapes_, solver_;
+  OutputFile tracks_file_;         ///< checkpoint-tracks.bin (binary)
   std::size_t tracks_saved_ = 0;   ///< samples already in it
   std::uint64_t tracks_hash_ = 0;  ///< FNV-1a 64 of its bytes
   std::string shapes_pending_, solver_pending_, line_;

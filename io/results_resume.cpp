@@ -3,10 +3,11 @@
 // to back to its length at the checkpoint and restores the accumulators the summary is
 // computed from, so its files and summary are those of the uninterrupted run.
 #include <filesystem>
-#include <iomanip>
+#include <fstream>
 
 #include "core/diagnostics.hpp"
 #include "io/binary_codec.hpp"
+#include "io/output_error.hpp"
 #include "io/results.hpp"
 #include "io/run_metadata.hpp"
 
@@ -32,19 +33,13 @@ std::vector<std::string> appended_files(const Model& m) {
 /// Doubles per sample in checkpoint-tracks.bin: t, x, y, z per node, t, T_start, T_end per cable.
 std::size_t sample_doubles(const Model& m) { return 4 * m.nodes.size() + 3 * m.cables.size(); }
 
-std::ofstream open_append(const fs::path& p) {
-  std::ofstream f(p, std::ios::app);
-  if (!f) throw std::runtime_error("cannot append to " + p.string());
-  f << std::setprecision(10);  // as ResultsWriter::begin() writes them
-  return f;
-}
+OutputFile open_append(const fs::path& p) { return OutputFile(p.string(), OutputFile::Mode::kAppend); }
 
 }  // namespace
 
 void ResultsWriter::open_tracks(bool append) {
   const fs::path p = fs::path(dir_) / kTracksFile;
-  tracks_file_ = std::ofstream(p, std::ios::binary | (append ? std::ios::app : std::ios::trunc));
-  if (!tracks_file_) throw std::runtime_error("cannot write " + p.string());
+  tracks_file_ = OutputFile(p.string(), append ? OutputFile::Mode::kAppend : OutputFile::Mode::kTruncate);
   if (!append) {
     tracks_saved_ = 0;
     tracks_hash_ = kFnv1a64Offset;
@@ -52,8 +47,11 @@ void ResultsWriter::open_tracks(bool append) {
 }
 
 void ResultsWriter::discard_tracks() {
-  fs::remove(fs::path(dir_) / kTracksFile);
-  tracks_file_.close();
+  tracks_file_ = OutputFile();
+  const fs::path p = fs::path(dir_) / kTracksFile;
+  std::error_code ec;
+  fs::remove(p, ec);
+  if (ec) throw output_failure("remove the earlier run's", p.string(), ec.value());
   tracks_saved_ = 0;
   tracks_hash_ = kFnv1a64Offset;
 }
@@ -71,9 +69,7 @@ void ResultsWriter::save_tracks() {
       for (double v : {c.t[k], c.t_start[k], c.t_end[k]}) e.put(v);
   }
   const std::string& bytes = e.bytes();
-  tracks_file_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  tracks_file_.flush();
-  if (!tracks_file_) throw std::runtime_error("cannot write " + (fs::path(dir_) / kTracksFile).string());
+  tracks_file_.write(bytes);
   tracks_hash_ = fnv1a64(bytes, tracks_hash_);
   tracks_saved_ = samples;
 }
@@ -118,8 +114,14 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
   for (const NodeTrack& n : nodes_) c.max_gaps.push_back(n.max_gap);
   c.track_samples = tracks_saved_;
   c.tracks_hash = tracks_hash_;
-  for (const std::string& f : appended_files(*topology_->model))
-    c.files.push_back({f, static_cast<std::uint64_t>(fs::file_size(fs::path(dir_) / f))});
+  // The lengths the writer itself wrote (each write checked), not what the folder says.
+  for (const NodeTrack& n : nodes_) c.files.push_back({"", n.csv.size()});
+  for (const CableTrack& t : cables_) c.files.push_back({"", t.csv.size()});
+  c.files.push_back({"", shapes_.size()});
+  c.files.push_back({"", solver_.size()});
+  c.files.push_back({"", tracks_file_.size()});
+  const std::vector<std::string> names = appended_files(*topology_->model);
+  for (std::size_t i = 0; i < names.size(); ++i) c.files[i].path = names[i];
   checkpoint_time_ = sim_->time();
   return c;
 }
@@ -149,19 +151,20 @@ void ResultsWriter::resume(const ResultsCheckpoint& c) {
                        std::to_string(c.files[i].bytes) + " it had at the checkpoint");
   }
   const std::string tracks = read_tracks(c);
-  for (std::size_t i = 0; i < files.size(); ++i) fs::resize_file(fs::path(dir_) / files[i], c.files[i].bytes);
+  for (std::size_t i = 0; i < files.size(); ++i)
+    resize_output((fs::path(dir_) / files[i]).string(), c.files[i].bytes);
 
   nodes_.clear();
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     NodeTrack tr;
-    tr.csv = std::make_unique<std::ofstream>(open_append(fs::path(dir_) / files[i]));
+    tr.csv = open_append(fs::path(dir_) / files[i]);
     tr.max_gap = c.max_gaps[i];
     nodes_.push_back(std::move(tr));
   }
   cables_.clear();
   for (std::size_t i = 0; i < m.cables.size(); ++i) {
     CableTrack tr;
-    tr.csv = std::make_unique<std::ofstream>(open_append(fs::path(dir_) / files[m.nodes.size() + i]));
+    tr.csv = open_append(fs::path(dir_) / files[m.nodes.size() + i]);
     cables_.push_back(std::move(tr));
   }
   reserve_tracks();

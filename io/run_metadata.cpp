@@ -2,15 +2,17 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
-#include <stdexcept>
+#include <system_error>
+
+#include "io/output_error.hpp"
+#include "io/output_file.hpp"
 
 namespace cablenet {
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state) {
   for (unsigned char c : bytes) {
     state ^= c;
-    state *= 1099511628211ull;
+    state *= kFnv1a64Prime;
   }
   return state;
 }
@@ -46,15 +48,18 @@ Json settings_json(const RunSettings& s) {
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  const std::string tmp = file.string() + ".tmp";
+  try {
+    OutputFile out(tmp, OutputFile::Mode::kTruncate);
+    out.write(text);
+    out.close();
+    rename_output(tmp, file.string());
+  } catch (const OutputError&) {
+    // No FILE.tmp is left behind: the old FILE, if any, stays whole.
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
   }
-  std::filesystem::rename(tmp, file);
 }
 
 }  // namespace cablenet

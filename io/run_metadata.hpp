@@ -16,10 +16,13 @@ std::string fnv1a64_hex(std::string_view bytes);
 /// FNV-1a 64 of `bytes` continued from `state` (the hash of what came before them), so a
 /// file's hash can be kept up to date as it is appended to.
 inline constexpr std::uint64_t kFnv1a64Offset = 1469598103934665603ull;
+inline constexpr std::uint64_t kFnv1a64Prime = 1099511628211ull;
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state = kFnv1a64Offset);
 /// Every setting of a run, as JSON (recorded in summary.json).
 Json settings_json(const RunSettings& s);
 /// Writes to FILE.tmp then renames over FILE, so readers see the old or the new file, never half.
+/// OutputError (io/output_error.hpp) when a write, the close or the rename fails; FILE.tmp is
+/// then removed.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace cablenet

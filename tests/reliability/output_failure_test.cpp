@@ -1,0 +1,208 @@
+// Output failures (docs/reliability.md, "Output failures"): a write that fails (a full disk
+// injected behind the results writer's file interface, a file-size limit, a rename that is
+// refused) stops the run at once with exit 4 and a message naming the file and the cause; the
+// folder is cut back to the checkpoint on disk, holds no .tmp file and a summary that says
+// "completed": false, and `--resume` then finishes the run to the bytes of one that never failed.
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/reliability/results_checks.hpp"
+#include "tests/support/fixtures.hpp"
+#include "tests/support/process.hpp"
+
+namespace fs = std::filesystem;
+using cablenet::testing::check_results_folder;
+using cablenet::testing::run_cablenet;
+using cablenet::testing::TempDir;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+/// Every file of a results folder except summary.json and the checkpoint, by relative path.
+std::map<std::string, std::string> result_files(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel != "summary.json" && rel != "checkpoint.bin") out[rel] = slurp(e.path());
+  }
+  return out;
+}
+
+bool has_tmp_file(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().extension() == ".tmp") return true;
+  return false;
+}
+
+/// The two-part tow with a checkpoint every 10 s of simulated time (each one written).
+std::string checkpointed_tow(const TempDir& dir) {
+  nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
+  j["output"]["checkpoint_interval"] = 10.0;
+  j["output"]["checkpoint_wall_interval"] = 0.0;
+  return dir.file("tow.json", j.dump(2));
+}
+
+/// `cablenet ARGS` with the file-size limit RLIMIT_FSIZE = `limit` bytes and SIGXFSZ ignored
+/// (as `ulimit -f` in a shell that ignores the signal), in a child process.
+cablenet::testing::MeasuredRun run_with_file_limit(const std::vector<std::string>& args, rlim_t limit) {
+  cablenet::testing::MeasuredRun r;
+  char log_name[] = "/tmp/cablenet-fsize-XXXXXX";
+  const int log = mkstemp(log_name);
+  if (log < 0) return r;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(log, STDOUT_FILENO);
+    dup2(log, STDERR_FILENO);
+    const rlimit lim{limit, limit};
+    setrlimit(RLIMIT_FSIZE, &lim);
+    signal(SIGXFSZ, SIG_IGN);
+    std::vector<char*> argv{const_cast<char*>(CABLENET_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(CABLENET_BINARY, argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  close(log);
+  r.output = slurp(log_name);
+  fs::remove(log_name);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("a full disk stops the run at once with exit 4; the folder resumes to the uninterrupted bytes",
+          "[reliability]") {
+  TempDir dir;
+  const std::string topo = checkpointed_tow(dir);
+  const fs::path whole = dir.path / "whole", cut = dir.path / "cut";
+  const auto ref = run_cablenet("run " + topo + " --out " + whole.string() + " --duration 60 --quiet");
+  INFO(ref.output);
+  REQUIRE(ref.exit_code == 0);
+  const auto reference = result_files(whole);
+  const std::size_t vehicle_bytes = reference.at("nodes/vehicle.csv").size();
+
+  // The disk fills when nodes/vehicle.csv reaches half its final length (about t = 30 s).
+  const std::string fault =
+      "CABLENET_FAULT_WRITE=nodes/vehicle.csv:ENOSPC:" + std::to_string(vehicle_bytes / 2);
+  const auto r = cablenet::testing::measured_cablenet(
+      {"run", topo, "--out", cut.string(), "--duration", "60", "--quiet"}, {fault});
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK(r.output.find("cablenet: output failed: cannot write " + (cut / "nodes" / "vehicle.csv").string() +
+                      ": disk full") != std::string::npos);
+  CHECK(r.output.find("--resume") != std::string::npos);
+  CHECK_FALSE(has_tmp_file(cut));
+  const nlohmann::json s = nlohmann::json::parse(slurp(cut / "summary.json"));
+  CHECK(s["completed"] == false);
+  CHECK(s["results_incomplete"] == false);
+  CHECK(s["stop_reason"].get<std::string>().find("disk full") != std::string::npos);
+  const double checkpoint = s["checkpoint"]["time [s]"].get<double>();
+  CHECK(checkpoint == s["time_reached"].get<double>());
+  // The last checkpoint before the disk filled: the first step at or after 20 s (20.1 s with
+  // dt = 0.3 s; vehicle.csv's half is at about 30 s).
+  CHECK(checkpoint == Approx(20.1).margin(1e-9));
+  // Cut back to the checkpoint: every file is a prefix of the uninterrupted run's, rows whole.
+  CHECK(check_results_folder(cut).empty());
+  for (const auto& [name, bytes] : result_files(cut)) {
+    INFO(name);
+    REQUIRE(reference.count(name) == 1);
+    CHECK(bytes.size() < reference.at(name).size());
+    CHECK(reference.at(name).compare(0, bytes.size(), bytes) == 0);
+  }
+
+  const auto resumed = run_cablenet("run --resume " + cut.string() + " --quiet");
+  INFO(resumed.output);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(result_files(cut) == reference);
+  CHECK(nlohmann::json::parse(slurp(cut / "summary.json"))["completed"] == true);
+}
+
+TEST_CASE("a failure before the first checkpoint leaves a summary that marks the results incomplete",
+          "[reliability]") {
+  TempDir dir;
+  const std::string topo = checkpointed_tow(dir);
+  const fs::path out = dir.path / "res";
+  // shapes.csv fails within its first snapshot (t = 0), before the t = 0 checkpoint.
+  const auto r = cablenet::testing::measured_cablenet({"run", topo, "--out", out.string(), "--quiet"},
+                                                      {"CABLENET_FAULT_WRITE=shapes.csv:EIO:500"});
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK(r.output.find("cannot write " + (out / "shapes.csv").string() + ": input/output error") !=
+        std::string::npos);
+  CHECK(r.output.find("incomplete") != std::string::npos);
+  CHECK_FALSE(has_tmp_file(out));
+  CHECK_FALSE(fs::exists(out / "checkpoint.bin"));
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  CHECK(s["completed"] == false);
+  CHECK(s["results_incomplete"] == true);
+  CHECK(s["stop_reason"].get<std::string>().find("shapes.csv") != std::string::npos);
+  CHECK(fs::file_size(out / "shapes.csv") == 500);
+}
+
+TEST_CASE("a refused rename of summary.json never leaves an earlier run's summary beside new results",
+          "[reliability]") {
+  TempDir dir;
+  const std::string topo = checkpointed_tow(dir);
+  const fs::path out = dir.path / "res";
+  const auto first = run_cablenet("run " + topo + " --out " + out.string() + " --duration 30 --quiet");
+  REQUIRE(first.exit_code == 0);
+  const auto reference = result_files(out);
+  // The second run (of the same case) cannot replace summary.json at its end.
+  const auto r = cablenet::testing::measured_cablenet(
+      {"run", topo, "--out", out.string(), "--duration", "30", "--quiet"},
+      {"CABLENET_FAULT_WRITE=summary.json:EACCES:rename"});
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK(r.output.find("cannot replace " + (out / "summary.json").string() + ": permission denied") !=
+        std::string::npos);
+  CHECK(r.output.find("summary.json could not be written either") != std::string::npos);
+  CHECK_FALSE(fs::exists(out / "summary.json"));  // the first run's is gone, not kept as if current
+  CHECK_FALSE(has_tmp_file(out));
+  // Cut back to its last checkpoint (t = 30 s, the end): resuming completes it unchanged.
+  const auto resumed = run_cablenet("run --resume " + out.string() + " --quiet");
+  INFO(resumed.output);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(result_files(out) == reference);
+}
+
+TEST_CASE("a file-size limit (ulimit -f, SIGXFSZ ignored) stops the shipped run with exit 4",
+          "[reliability]") {
+  TempDir dir;
+  const fs::path out = dir.path / "res";
+  const rlim_t limit = 100 * 1024;
+  const std::string topology = cablenet::testing::source_path("topologies/two_part_tow.json");
+  const auto r = run_with_file_limit({"run", topology, "--out", out.string(), "--quiet"}, limit);
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK(r.output.find("cablenet: output failed: cannot write " + out.string()) != std::string::npos);
+  CHECK(r.output.find("file too large") != std::string::npos);
+  CHECK_FALSE(has_tmp_file(out));
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    if (e.is_regular_file()) CHECK(e.file_size() < limit);
+  // Cut back to the t = 0 checkpoint (the only one: the run is faster than the default 10 s
+  // of wall time between checkpoints), every row complete, and the summary says so.
+  CHECK(check_results_folder(out).empty());
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  CHECK(s["completed"] == false);
+  CHECK(s["checkpoint"]["time [s]"].get<double>() == 0.0);
+  CHECK(s["stop_reason"].get<std::string>().find("file too large") != std::string::npos);
+}
