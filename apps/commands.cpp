@@ -13,6 +13,7 @@
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
 #include "io/checkpoint.hpp"
+#include "io/folder_lock.hpp"
 #include "io/output_error.hpp"
 #include "io/results.hpp"
 #include "io/run_metadata.hpp"
@@ -219,6 +220,7 @@ class TimeLoop {
 int resume_run(const std::string& dir, bool quiet) {
   const std::filesystem::path file = std::filesystem::path(dir) / kCheckpointFile;
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such results folder to resume");
+  const FolderLock lock(dir);  // before anything is read: another process may be writing it
   const RunCheckpoint cp = read_checkpoint(file);
   if (!std::filesystem::exists(cp.topology_file))
     throw InputError(file.string() + ": the run's topology file " + cp.topology_file + " is missing");
@@ -277,6 +279,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
       return 0;
     } else if (a == "--out") {
       out = value();
+      if (out.empty()) throw UsageError("--out expects a folder, got an empty string");
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
     } else if (!steady_only && a == "--duration") {
@@ -314,6 +317,9 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   if (!out.empty()) rs.output.directory = out;
   if (steady_only) rs.duration = 0.0;
 
+  // The folder is locked for the whole run, before the steady solve: a second run into it is
+  // refused at once (a folder this run creates is removed again if it stops before writing).
+  const FolderLock lock(rs.output.directory);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const Clock::time_point wall0 = Clock::now();  // the wall time includes the steady solve
