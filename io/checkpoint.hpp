@@ -3,11 +3,12 @@
 // (docs/outputs.md, "Checkpoints and --resume"): the full state of a run between two
 // steps, with what identifies the run (topology path and hash, effective settings).
 //
-// Format (version 1): the 8 bytes "CBLNCKPT", a little-endian uint32 format version, a
+// Format (version 4): the 8 bytes "CBLNCKPT", a little-endian uint32 format version, a
 // uint64 payload length, the payload, and the 16 hex digits of the payload's FNV-1a 64
-// (io/run_metadata). In the payload every integer is a little-endian uint64, every real a
-// little-endian IEEE-754 double (its bits, so values come back exactly), every string or
-// array a uint64 count followed by its elements. Written atomically (write_file_atomically).
+// (io/run_metadata: the standard 64-bit FNV-1a, offset basis 14695981039346656037). In the payload every
+// integer is a little-endian uint64, every real a little-endian IEEE-754 double (its bits, so values come
+// back exactly), every string or array a uint64 count followed by its elements. Written atomically
+// (write_file_atomically).
 #include <filesystem>
 #include <string>
 
@@ -16,8 +17,10 @@
 
 namespace cablenet {
 
-// 2: with the reused factorisation; 3: the summary's samples in checkpoint-tracks.bin
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+// 2: with the reused factorisation; 3: the summary's samples in checkpoint-tracks.bin;
+// 4: every hash (topology, tracks, checksum) the standard FNV-1a 64, whose offset basis
+// versions 1 to 3 had one digit short of (a version-3 file is refused, naming both versions)
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct RunCheckpoint {
