@@ -26,6 +26,12 @@ namespace {
 volatile std::sig_atomic_t g_signal = 0;
 extern "C" void on_signal(int sig) { g_signal = sig; }
 
+/// SIGINT, SIGTERM, SIGHUP (the terminal closed) and SIGQUIT all stop a run after its current
+/// step with a checkpoint and a summary (exit 128 + N), instead of killing it mid-row.
+void handle_stop_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(sig, on_signal);
+}
+
 const char* kRunHelp =
     "usage: cablenet run FILE.json [--out DIR] [--duration S] [--dt S] [--alpha A] [--quiet]\n"
     "       cablenet run --resume DIR [--quiet]\n"
@@ -75,7 +81,7 @@ using Clock = std::chrono::steady_clock;
 /// The time loop of a fresh and of a resumed run: steps to the duration, records every
 /// step, writes DIR/checkpoint.bin at t = 0, every output.checkpoint_interval seconds of
 /// simulated time once output.checkpoint_wall_interval seconds of wall time have passed since
-/// the last one, and once more on SIGINT/SIGTERM (at the last finished step), and then stops
+/// the last one, and once more on SIGINT/SIGTERM/SIGHUP/SIGQUIT (at the last finished step), and then stops
 /// cleanly.
 /// A checkpoint holds everything the next step depends on, so resuming from any of them
 /// repeats the uninterrupted run bit for bit.
@@ -245,8 +251,7 @@ int resume_run(const std::string& dir, bool quiet) {
                  "cablenet: warning: the checkpoint was written by cablenet %s (%s), this is %s (%s)\n",
                  cp.version.c_str(), cp.commit.c_str(), CABLENET_VERSION, CABLENET_COMMIT);
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  handle_stop_signals();
   const Clock::time_point wall0 = Clock::now();
   Simulation sim(*topo.model, rs.solver);
   ResultsWriter writer(topo, sim, dir);
@@ -309,19 +314,21 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   }
   if (file.empty()) throw UsageError("missing the topology file");
 
-  Topology topo = load_topology(file, builtin_registry());
+  // The command line's values go through the file's checks (dt <= duration, the memory
+  // estimate, which counts the steps), as if the file held them.
+  Json overrides = Json::object();
+  if (duration > 0) overrides["duration"] = duration;
+  if (dt > 0) overrides["dt"] = dt;
+  if (alpha > 0) overrides["alpha"] = alpha;
+  Topology topo = load_topology(file, builtin_registry(), overrides);
   RunSettings& rs = topo.settings;
-  if (duration > 0) rs.duration = duration;
-  if (dt > 0) rs.dt = dt;
-  if (alpha > 0) rs.solver.alpha = alpha;
   if (!out.empty()) rs.output.directory = out;
   if (steady_only) rs.duration = 0.0;
 
   // The folder is locked for the whole run, before the steady solve: a second run into it is
   // refused at once (a folder this run creates is removed again if it stops before writing).
   const FolderLock lock(rs.output.directory);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  handle_stop_signals();
   const Clock::time_point wall0 = Clock::now();  // the wall time includes the steady solve
   Simulation sim(*topo.model, rs.solver);
   const SteadyReport steady = sim.solve_steady();

@@ -5,7 +5,9 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -66,6 +68,17 @@ int main(int argc, char** argv) {
   } catch (const cablenet::OutputError& e) {
     std::fprintf(stderr, "cablenet: output failed: %s\n", e.what());
     return 4;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file-system call outside the results writer's checked ones: still an output failure,
+    // in words, not the library's raw "filesystem error:" text.
+    std::fprintf(stderr, "cablenet: output failed: %s\n",
+                 cablenet::output_failure("use", e.path1().string(), e.code().value()).what());
+    return 4;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "cablenet: out of memory (a memory or address-space limit, or a model too large for "
+                 "this machine); see docs/reliability.md, \"Memory\"\n");
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cablenet: error: %s\n", e.what());
     return 1;

@@ -1,5 +1,8 @@
 // The command line as a user meets it: help, validation messages, exit codes, results.
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -94,4 +97,46 @@ TEST_CASE("a run writes a complete results folder with named columns", "[cli]") 
   CHECK(rows == 21);  // steady state + 20 steps
   for (const char* f : {"/cables/primary.csv", "/shapes.csv", "/solver.csv"})
     CHECK(std::filesystem::exists(out + f));
+}
+
+TEST_CASE("command-line values meet the file's rules before anything is computed", "[cli]") {
+  TempDir dir;
+  const std::string topology = source_path("examples/single_tow.json");
+  const std::string out = (dir.path / "res").string();
+  auto refused = [&](const std::string& options, const std::string& fragment) {
+    const auto r = run_cablenet("run " + topology + " " + options + " --quiet --out " + out);
+    INFO(options << "\n" << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(fragment) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));  // refused before the folder was made
+  };
+  // 1e308 s is out of the file's range; 1e15 s or 1e-20 s steps: the memory estimate counts
+  // the steps' statistics (only the file's values met these checks before; the command line
+  // gave std::bad_alloc, exit 1).
+  refused("--duration 1e308",
+          topology + ": /simulation/duration: expected a number of magnitude at most 1e20");
+  refused("--duration 1e15", topology + ": /simulation/duration: estimated memory");
+  refused("--dt 1e-20", topology + ": /simulation/duration: estimated memory");
+  refused("--duration 3 --dt 5", topology + ": /simulation/dt: expected dt <= duration");
+  const auto empty_out = run_cablenet("run " + topology + " --out \"\"");
+  CHECK(empty_out.exit_code == 1);
+  CHECK(empty_out.output.find("--out expects a folder, got an empty string") != std::string::npos);
+}
+
+TEST_CASE("validate reads only regular files of at most 64 MB", "[cli]") {
+  TempDir dir;
+  const auto zero = run_cablenet("validate /dev/zero");
+  CHECK(zero.exit_code == 2);
+  CHECK(zero.output.find("/dev/zero: not a regular file") != std::string::npos);
+  const std::string fifo = (dir.path / "pipe.json").string();
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const auto pipe = run_cablenet("validate " + fifo);  // no writer: opening it would block
+  CHECK(pipe.exit_code == 2);
+  CHECK(pipe.output.find(fifo + ": not a regular file") != std::string::npos);
+  const std::string huge = dir.file("huge.json", "{}");
+  std::filesystem::resize_file(huge, (64u << 20) + 1);  // sparse: no disk used
+  const auto big = run_cablenet("validate " + huge);
+  CHECK(big.exit_code == 2);
+  CHECK(big.output.find(huge + ": 67108865 bytes, more than the 64 MB a topology file may have") !=
+        std::string::npos);
 }

@@ -3,11 +3,6 @@
 // refused) stops the run at once with exit 4 and a message naming the file and the cause; the
 // folder is cut back to the checkpoint on disk, holds no .tmp file and a summary that says
 // "completed": false, and `--resume` then finishes the run to the bytes of one that never failed.
-#include <signal.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -21,28 +16,12 @@
 
 namespace fs = std::filesystem;
 using cablenet::testing::check_results_folder;
+using cablenet::testing::result_files;
 using cablenet::testing::run_cablenet;
+using cablenet::testing::slurp;
 using cablenet::testing::TempDir;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
-/// Every file of a results folder except summary.json and the checkpoint, by relative path.
-std::map<std::string, std::string> result_files(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string rel = fs::relative(e.path(), dir).string();
-    if (rel != "summary.json" && rel != "checkpoint.bin") out[rel] = slurp(e.path());
-  }
-  return out;
-}
 
 bool has_tmp_file(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
@@ -56,35 +35,6 @@ std::string checkpointed_tow(const TempDir& dir) {
   j["output"]["checkpoint_interval"] = 10.0;
   j["output"]["checkpoint_wall_interval"] = 0.0;
   return dir.file("tow.json", j.dump(2));
-}
-
-/// `cablenet ARGS` with the file-size limit RLIMIT_FSIZE = `limit` bytes and SIGXFSZ ignored
-/// (as `ulimit -f` in a shell that ignores the signal), in a child process.
-cablenet::testing::MeasuredRun run_with_file_limit(const std::vector<std::string>& args, rlim_t limit) {
-  cablenet::testing::MeasuredRun r;
-  char log_name[] = "/tmp/cablenet-fsize-XXXXXX";
-  const int log = mkstemp(log_name);
-  if (log < 0) return r;
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(log, STDOUT_FILENO);
-    dup2(log, STDERR_FILENO);
-    const rlimit lim{limit, limit};
-    setrlimit(RLIMIT_FSIZE, &lim);
-    signal(SIGXFSZ, SIG_IGN);
-    std::vector<char*> argv{const_cast<char*>(CABLENET_BINARY)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(CABLENET_BINARY, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  close(log);
-  r.output = slurp(log_name);
-  fs::remove(log_name);
-  return r;
 }
 
 }  // namespace
@@ -190,7 +140,8 @@ TEST_CASE("a file-size limit (ulimit -f, SIGXFSZ ignored) stops the shipped run 
   const fs::path out = dir.path / "res";
   const rlim_t limit = 100 * 1024;
   const std::string topology = cablenet::testing::source_path("topologies/two_part_tow.json");
-  const auto r = run_with_file_limit({"run", topology, "--out", out.string(), "--quiet"}, limit);
+  const auto r =
+      cablenet::testing::measured_cablenet({"run", topology, "--out", out.string(), "--quiet"}, {}, limit);
   INFO(r.output);
   CHECK(r.exit_code == 4);
   CHECK(r.output.find("cablenet: output failed: cannot write " + out.string()) != std::string::npos);
@@ -205,4 +156,21 @@ TEST_CASE("a file-size limit (ulimit -f, SIGXFSZ ignored) stops the shipped run 
   CHECK(s["completed"] == false);
   CHECK(s["checkpoint"]["time [s]"].get<double>() == 0.0);
   CHECK(s["stop_reason"].get<std::string>().find("file too large") != std::string::npos);
+}
+
+TEST_CASE("a symbolic link placed in a results folder is refused, never written through", "[reliability]") {
+  TempDir dir;
+  const std::string topo = checkpointed_tow(dir);
+  const fs::path out = dir.path / "res";
+  fs::create_directories(out);
+  const std::string precious = dir.file("precious.txt", "keep me\n");
+  fs::create_symlink(precious, out / "solver.csv");
+  const auto r = cablenet::testing::measured_cablenet(
+      {"run", topo, "--out", out.string(), "--duration", "3", "--quiet"});
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK(r.output.find("cannot write " + (out / "solver.csv").string() + ": it is a symbolic link") !=
+        std::string::npos);
+  CHECK(slurp(precious) == "keep me\n");
+  CHECK(nlohmann::json::parse(slurp(out / "summary.json"))["results_incomplete"] == true);
 }

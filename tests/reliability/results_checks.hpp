@@ -8,9 +8,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -122,6 +124,24 @@ inline std::vector<std::string> check_results_folder(const std::filesystem::path
   return problems;
 }
 
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+/// Every file of a results folder except summary.json and the checkpoint, by relative path.
+inline std::map<std::string, std::string> result_files(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = std::filesystem::relative(e.path(), dir).string();
+    if (rel != "summary.json" && rel != "checkpoint.bin") out[rel] = slurp(e.path());
+  }
+  return out;
+}
+
 inline nlohmann::json read_summary(const std::filesystem::path& dir) {
   std::ifstream s(dir / "summary.json");
   return nlohmann::json::parse(s);
@@ -143,9 +163,10 @@ struct MeasuredRun {
 };
 
 /// Runs the cablenet binary with `args`, `env` ("NAME=value" entries) added to its
-/// environment, and measures it.
+/// environment, and measures it. A `file_size_limit` > 0 [bytes] sets RLIMIT_FSIZE in the child
+/// and ignores SIGXFSZ there (as `ulimit -f` in a shell that ignores the signal).
 inline MeasuredRun measured_cablenet(const std::vector<std::string>& args,
-                                     const std::vector<std::string>& env = {}) {
+                                     const std::vector<std::string>& env = {}, rlim_t file_size_limit = 0) {
   MeasuredRun r;
   char log_name[] = "/tmp/cablenet-measured-XXXXXX";
   const int log = mkstemp(log_name);
@@ -156,6 +177,11 @@ inline MeasuredRun measured_cablenet(const std::vector<std::string>& args,
     dup2(log, STDOUT_FILENO);
     dup2(log, STDERR_FILENO);
     for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
+    if (file_size_limit > 0) {
+      const rlimit limit{file_size_limit, file_size_limit};
+      setrlimit(RLIMIT_FSIZE, &limit);
+      signal(SIGXFSZ, SIG_IGN);
+    }
     std::vector<char*> argv{const_cast<char*>(CABLENET_BINARY)};
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

@@ -17,21 +17,17 @@
 
 #include "io/checkpoint.hpp"
 #include "solver/simulation_checkpoint.hpp"
+#include "tests/reliability/results_checks.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
 
 namespace fs = std::filesystem;
+using cablenet::testing::result_files;
 using cablenet::testing::run_cablenet;
+using cablenet::testing::slurp;
 using cablenet::testing::TempDir;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
 
 int count_lines(const fs::path& file) {
   std::ifstream in(file);
@@ -48,17 +44,6 @@ std::string two_part_tow_file(const TempDir& dir, double checkpoint_interval) {
   j["output"]["checkpoint_interval"] = checkpoint_interval;
   j["output"]["checkpoint_wall_interval"] = 0.0;  // every scheduled checkpoint, however fast the run
   return dir.file("tow.json", j.dump(2));
-}
-
-/// Every file of a results folder except summary.json and the checkpoint, by relative path.
-std::map<std::string, std::string> result_files(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string rel = fs::relative(e.path(), dir).string();
-    if (rel != "summary.json" && rel != cablenet::kCheckpointFile) out[rel] = slurp(e.path());
-  }
-  return out;
 }
 
 /// summary.json without what legitimately differs between two runs of the same case:

@@ -1,5 +1,6 @@
 #include "topologies/loader/memory_estimate.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -177,23 +178,82 @@ MemoryEstimate estimate_memory(const Json& topology) {
   return estimate_memory(section("nodes"), section("cables"), section("simulation"));
 }
 
+namespace {
+
+/// The first number in a file ("max" and a missing file: NAN).
+double number_in_file(const std::string& path) {
+  std::ifstream in(path);
+  double v = NAN;
+  if (!(in >> v)) return NAN;
+  return v;
+}
+
+/// The value of "KEY: N kB" in /proc/self/status or /proc/meminfo [bytes]; NAN when absent.
+double kilobytes_entry(const char* file, const std::string& key) {
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(key + ":", 0) != 0) continue;
+    std::istringstream value(line.substr(key.size() + 1));
+    double kb = 0.0;
+    if (value >> kb && kb > 0.0) return kb * 1024.0;
+  }
+  return NAN;
+}
+
+/// The memory left under this process's cgroup limit [bytes] (v2 memory.max less
+/// memory.current, v1 memory.limit_in_bytes less memory.usage_in_bytes); NAN without one.
+double cgroup_room(std::string& source) {
+  std::string own;  // "0::/user.slice/..." names the process's v2 group
+  std::ifstream groups("/proc/self/cgroup");
+  for (std::string line; std::getline(groups, line);)
+    if (line.rfind("0::", 0) == 0) own = line.substr(3);
+  for (const std::string& dir : {"/sys/fs/cgroup" + own, std::string("/sys/fs/cgroup")}) {
+    const double max = number_in_file(dir + "/memory.max");
+    if (std::isfinite(max)) {
+      const double used = number_in_file(dir + "/memory.current");
+      source = "the cgroup memory limit " + dir + "/memory.max less what the group uses";
+      return max - (std::isfinite(used) ? used : 0.0);
+    }
+  }
+  const double v1 = number_in_file("/sys/fs/cgroup/memory/memory.limit_in_bytes");
+  if (std::isfinite(v1) && v1 < 1e18) {  // "no limit" reads as about 9.2e18
+    const double used = number_in_file("/sys/fs/cgroup/memory/memory.usage_in_bytes");
+    source = "the cgroup (v1) memory limit memory.limit_in_bytes less what the group uses";
+    return v1 - (std::isfinite(used) ? used : 0.0);
+  }
+  return NAN;
+}
+
+}  // namespace
+
 AvailableMemory available_memory() {
   if (const char* env = std::getenv("CABLENET_MEMORY_AVAILABLE")) {
     char* end = nullptr;
     const double v = std::strtod(env, &end);
     if (end != env && *end == '\0' && std::isfinite(v) && v > 0.0) return {v, "CABLENET_MEMORY_AVAILABLE"};
   }
-  std::ifstream meminfo("/proc/meminfo");
-  for (std::string line; std::getline(meminfo, line);) {
-    if (line.rfind("MemAvailable:", 0) != 0) continue;
-    std::istringstream in(line.substr(13));
-    double kb = 0.0;
-    if (in >> kb && kb > 0.0) return {kb * 1024.0, "MemAvailable in /proc/meminfo"};
+  AvailableMemory best{INFINITY, "unknown"};
+  auto consider = [&](double bytes, const std::string& source) {
+    if (std::isfinite(bytes) && bytes < best.bytes) best = {std::max(bytes, 0.0), source};
+  };
+  consider(kilobytes_entry("/proc/meminfo", "MemAvailable"), "MemAvailable in /proc/meminfo");
+  if (!std::isfinite(best.bytes)) {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    if (pages > 0 && page > 0)
+      consider(static_cast<double>(pages) * static_cast<double>(page), "physical memory");
   }
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  if (pages > 0 && page > 0)
-    return {static_cast<double>(pages) * static_cast<double>(page), "physical memory"};
-  return {INFINITY, "unknown"};
+  // A limit below what the machine has is what the run meets first: the address-space limit
+  // (ulimit -v; less the address space already mapped) and the cgroup's.
+  rlimit as{};
+  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
+    const double mapped = kilobytes_entry("/proc/self/status", "VmSize");
+    consider(static_cast<double>(as.rlim_cur) - (std::isfinite(mapped) ? mapped : 0.0),
+             "the address-space limit (ulimit -v) less what the process maps");
+  }
+  std::string cgroup_source;
+  const double cgroup = cgroup_room(cgroup_source);
+  consider(cgroup, cgroup_source);
+  return best;
 }
 
 std::string format_gigabytes(double bytes) {

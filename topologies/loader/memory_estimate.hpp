@@ -43,8 +43,10 @@ struct AvailableMemory {
   double bytes = 0.0;
   std::string source;  ///< "CABLENET_MEMORY_AVAILABLE", "MemAvailable in /proc/meminfo", ...
 };
-/// CABLENET_MEMORY_AVAILABLE [bytes] when set to a positive number (tests use it), else
-/// MemAvailable from /proc/meminfo, else the physical memory (sysconf).
+/// CABLENET_MEMORY_AVAILABLE [bytes] when set to a positive number (tests use it), else the
+/// least of MemAvailable from /proc/meminfo (else the physical memory), the address-space limit
+/// (RLIMIT_AS) less what is mapped, and the room under the cgroup limit (v2 memory.max, v1
+/// memory.limit_in_bytes).
 AvailableMemory available_memory();
 
 /// "1.23 GB" (GB = 1e9 bytes).

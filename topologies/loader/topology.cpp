@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "topologies/loader/builder.hpp"
 
@@ -128,7 +129,7 @@ RunSettings read_settings(Params& root, const std::string& name) {
 }  // namespace
 
 Topology load_topology_text(const std::string& text, const std::string& label, const std::string& base_dir,
-                            const ElementRegistry& registry) {
+                            const ElementRegistry& registry, const Json& simulation_overrides) {
   Topology t;
   t.file = label;
   t.source_text = text;
@@ -153,6 +154,12 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
                              line_and_column(text, at) + "); expected a finite number");
     throw InputError(d);
   }
+  if (!simulation_overrides.empty() && t.source.is_object()) {
+    Json& sim = t.source["simulation"];
+    if (sim.is_null()) sim = Json::object();
+    if (sim.is_object())
+      for (const auto& [key, value] : simulation_overrides.items()) sim[key] = value;
+  }
   Diagnostics diag(label);
   Params root(t.source, "", diag);
   t.name = root.string("name", std::filesystem::path(label).stem().string());
@@ -163,13 +170,28 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
   return t;
 }
 
-Topology load_topology(const std::string& path, const ElementRegistry& registry) {
+Topology load_topology(const std::string& path, const ElementRegistry& registry,
+                       const Json& simulation_overrides) {
+  // Checked before opening: opening a FIFO without a writer blocks, /dev/zero never ends.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError(path + ": cannot open the file (no such file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path +
+                     ": not a regular file (a device, FIFO, socket or folder); a topology is read from a "
+                     "regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxTopologyBytes)
+    throw InputError(path + ": " + std::to_string(size) + " bytes, more than the " +
+                     std::to_string(kMaxTopologyBytes >> 20) + " MB a topology file may have");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank meanwhile
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return load_topology_text(buf.str(), path, base.empty() ? "." : base, registry);
+  return load_topology_text(text, path, base.empty() ? "." : base, registry, simulation_overrides);
 }
 
 }  // namespace cablenet

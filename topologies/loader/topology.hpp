@@ -45,11 +45,20 @@ struct Topology {
   RunSettings settings;
 };
 
+/// The largest topology file read [bytes]: the shipped ones are about 2 kB.
+inline constexpr std::uintmax_t kMaxTopologyBytes = 64ull << 20;
+
 /// Loads and builds; throws InputError listing every problem (file, JSON pointer, expectation).
-Topology load_topology(const std::string& path, const ElementRegistry& registry);
+/// Only a regular file of at most kMaxTopologyBytes is read (a device, FIFO or folder is
+/// refused before it is opened). `simulation_overrides` (the command line's --duration, --dt,
+/// --alpha as {"duration": ..., ...}) replace the file's values before they are checked, so
+/// they meet the file's rules (dt <= duration, the memory estimate).
+Topology load_topology(const std::string& path, const ElementRegistry& registry,
+                       const Json& simulation_overrides = Json::object());
 /// Same, from text already in memory (`label` names it in messages).
 Topology load_topology_text(const std::string& text, const std::string& label, const std::string& base_dir,
-                            const ElementRegistry& registry);
+                            const ElementRegistry& registry,
+                            const Json& simulation_overrides = Json::object());
 
 /// "line L, column C" of a byte offset in text.
 std::string line_and_column(const std::string& text, std::size_t byte);
