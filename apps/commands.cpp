@@ -222,6 +222,22 @@ class TimeLoop {
   Clock::time_point last_checkpoint_wall_ = Clock::now();  ///< when it was written (or this process began)
 };
 
+/// A run clears and rewrites its results folder: a topology file inside it (`run D/x.json
+/// --out D`) could be removed or overwritten, so it is refused before anything is written.
+void refuse_input_inside(const std::string& file, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path input = fs::weakly_canonical(fs::absolute(file), ec);
+  const fs::path folder = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) return;  // the folder's own checks report what is wrong with it
+  for (fs::path p = input.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (p == folder)
+      throw UsageError("the topology file " + file + " is inside the results folder " + dir +
+                       ", which the run clears and rewrites; keep inputs outside it or use another --out");
+    if (p == p.root_path()) break;
+  }
+}
+
 /// `cablenet run --resume DIR`: everything is checked before any file is touched.
 int resume_run(const std::string& dir, bool quiet) {
   const std::filesystem::path file = std::filesystem::path(dir) / kCheckpointFile;
@@ -324,6 +340,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   RunSettings& rs = topo.settings;
   if (!out.empty()) rs.output.directory = out;
   if (steady_only) rs.duration = 0.0;
+  refuse_input_inside(file, rs.output.directory);
 
   // The folder is locked for the whole run, before the steady solve: a second run into it is
   // refused at once (a folder this run creates is removed again if it stops before writing).

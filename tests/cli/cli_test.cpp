@@ -140,3 +140,19 @@ TEST_CASE("validate reads only regular files of at most 64 MB", "[cli]") {
   CHECK(big.output.find(huge + ": 67108865 bytes, more than the 64 MB a topology file may have") !=
         std::string::npos);
 }
+
+TEST_CASE("a topology file inside the results folder is refused before anything is written", "[cli]") {
+  TempDir dir;
+  const std::filesystem::path out = dir.path / "res";
+  std::filesystem::create_directories(out / "nodes");
+  const std::string text = single_tow().dump(2);
+  const std::string input = dir.file("res/summary.json", text);
+  const auto r = run_cablenet("run " + input + " --out " + out.string() + " --quiet");
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("the topology file " + input + " is inside the results folder " + out.string()) !=
+        std::string::npos);
+  std::ifstream kept(input);
+  CHECK(std::string(std::istreambuf_iterator<char>(kept), {}) == text);  // not removed nor overwritten
+  CHECK(std::filesystem::is_empty(out / "nodes"));
+}
