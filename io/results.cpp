@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "core/diagnostics.hpp"
@@ -468,9 +469,24 @@ Json ResultsWriter::summary_head(const std::string& command_line) const {
 void ResultsWriter::clear_earlier_run() const {
   // An earlier run's summary beside this run's files would describe results that are not
   // there (and say "completed": true over a run that may fail); its checkpoint no longer
-  // matches the files. Both go before any file is written, or the run does not start.
-  for (const char* name : {"summary.json", "summary.json.tmp", "checkpoint.bin", "checkpoint.bin.tmp"}) {
-    const fs::path p = fs::path(dir_) / name;
+  // matches the files. They go before any file is written, or the run does not start.
+  std::vector<fs::path> stale;
+  for (const char* name : {"summary.json", "summary.json.tmp", "checkpoint.bin", "checkpoint.bin.tmp"})
+    stale.push_back(fs::path(dir_) / name);
+  // The histories of nodes and cables this model does not have (an earlier run's
+  // nodes/vehicle.csv beside a single tow's results) would pass for this run's.
+  const Model& m = *topology_->model;
+  std::set<std::string> own;
+  for (const auto& n : m.nodes) own.insert("nodes/" + safe_name(n->id()) + ".csv");
+  for (const auto& c : m.cables) own.insert("cables/" + safe_name(c->id()) + ".csv");
+  for (const char* sub : {"nodes", "cables"}) {
+    std::error_code ec;
+    for (fs::directory_iterator it(fs::path(dir_) / sub, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".csv" &&
+          !own.count(std::string(sub) + "/" + it->path().filename().string()))
+        stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) {
     std::error_code ec;
     fs::remove(p, ec);
     if (ec) throw output_failure("remove the earlier run's", p.string(), ec.value());

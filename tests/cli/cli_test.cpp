@@ -156,3 +156,42 @@ TEST_CASE("a topology file inside the results folder is refused before anything 
   CHECK(std::string(std::istreambuf_iterator<char>(kept), {}) == text);  // not removed nor overwritten
   CHECK(std::filesystem::is_empty(out / "nodes"));
 }
+
+TEST_CASE("ids outside the safe character set or over 64 characters are refused with their pointer",
+          "[cli]") {
+  TempDir dir;
+  auto j = single_tow();
+  j["cables"][0]["id"] = "pri,mary";           // would shift shapes.csv's columns
+  j["nodes"][1]["id"] = std::string(65, 'd');  // failed only when its file was written
+  j["cables"][0]["to"] = std::string(65, 'd');
+  const std::string f = dir.file("ids.json", j.dump(2));
+  const auto r = run_cablenet("validate " + f);
+  INFO(r.output);
+  CHECK(r.exit_code == 2);
+  const std::string rule =
+      "expected an id of 1 to 64 bytes of letters, digits, space and _ - . + ( ) (ids name "
+      "result files and CSV fields), got ";
+  CHECK(r.output.find(f + ": /cables/0/id: " + rule + "\"pri,mary\" (byte 4)") != std::string::npos);
+  CHECK(r.output.find(f + ": /nodes/1/id: " + rule + "65 bytes") != std::string::npos);
+}
+
+TEST_CASE("a run into a folder of another model's results removes that model's histories", "[cli]") {
+  TempDir dir;
+  const std::string out = (dir.path / "res").string();
+  const auto tow = run_cablenet("run " + source_path("topologies/two_part_tow.json") +
+                                " --duration 3 --quiet --out " + out);
+  REQUIRE(tow.exit_code == 0);
+  REQUIRE(std::filesystem::exists(out + "/nodes/vehicle.csv"));
+  const std::string mine = out + "/notes.txt";  // not a file cablenet writes: kept
+  std::ofstream(mine) << "mine\n";
+  const auto single =
+      run_cablenet("run " + source_path("examples/single_tow.json") + " --duration 3 --quiet --out " + out);
+  INFO(single.output);
+  REQUIRE(single.exit_code == 0);
+  CHECK_FALSE(std::filesystem::exists(out + "/nodes/vehicle.csv"));
+  CHECK_FALSE(std::filesystem::exists(out + "/nodes/junction.csv"));
+  CHECK_FALSE(std::filesystem::exists(out + "/cables/secondary.csv"));
+  CHECK(std::filesystem::exists(out + "/nodes/depressor.csv"));
+  CHECK(std::filesystem::exists(out + "/cables/primary.csv"));
+  CHECK(std::filesystem::exists(mine));
+}

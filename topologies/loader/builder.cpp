@@ -6,6 +6,7 @@
 
 #include "core/network.hpp"
 #include "topologies/loader/memory_estimate.hpp"
+#include "topologies/loader/safe_id.hpp"
 
 namespace cablenet {
 
@@ -88,7 +89,7 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
   auto claim_id = [&](Params& p, const std::string& what) -> std::string {
     std::string id = p.string("id");
     if (p.has("id") && id.empty()) diag.add(p.pointer("id"), "expected a non-empty string");
-    if (id.empty()) return id;
+    if (id.empty() || !check_safe_id(diag, p.pointer("id"), id)) return id;
     auto [it, fresh] = ids.emplace(id, p.pointer());
     if (!fresh)
       diag.add(p.pointer("id"), "duplicate id \"" + id + "\" (" + what + "); first defined at " + it->second);
