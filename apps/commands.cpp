@@ -13,6 +13,8 @@
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
 #include "io/checkpoint.hpp"
+#include "io/folder_lock.hpp"
+#include "io/output_error.hpp"
 #include "io/results.hpp"
 #include "io/run_metadata.hpp"
 #include "topologies/loader/topology.hpp"
@@ -23,6 +25,12 @@ namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
 extern "C" void on_signal(int sig) { g_signal = sig; }
+
+/// SIGINT, SIGTERM, SIGHUP (the terminal closed) and SIGQUIT all stop a run after its current
+/// step with a checkpoint and a summary (exit 128 + N), instead of killing it mid-row.
+void handle_stop_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(sig, on_signal);
+}
 
 const char* kRunHelp =
     "usage: cablenet run FILE.json [--out DIR] [--duration S] [--dt S] [--alpha A] [--quiet]\n"
@@ -45,8 +53,9 @@ const char* kRunHelp =
     "                  to the checkpoint and continued, giving the histories of an uninterrupted run\n"
     "\n"
     "Exit codes: 0 done, 1 usage, 2 bad input (also: a missing, damaged or mismatched checkpoint),\n"
-    "3 solver failure, 128+N interrupted by signal N (the results up to the last step are kept,\n"
-    "and summary.json says \"completed\": false).\n";
+    "3 solver failure, 4 output failed (a results file could not be written: the folder is cut back\n"
+    "to its last checkpoint for --resume, or marked incomplete), 128+N interrupted by signal N (the\n"
+    "results up to the last step are kept, and summary.json says \"completed\": false).\n";
 
 const char* kSteadyHelp =
     "usage: cablenet steady FILE.json [--out DIR] [--quiet]\n"
@@ -72,7 +81,7 @@ using Clock = std::chrono::steady_clock;
 /// The time loop of a fresh and of a resumed run: steps to the duration, records every
 /// step, writes DIR/checkpoint.bin at t = 0, every output.checkpoint_interval seconds of
 /// simulated time once output.checkpoint_wall_interval seconds of wall time have passed since
-/// the last one, and once more on SIGINT/SIGTERM (at the last finished step), and then stops
+/// the last one, and once more on SIGINT/SIGTERM/SIGHUP/SIGQUIT (at the last finished step), and then stops
 /// cleanly.
 /// A checkpoint holds everything the next step depends on, so resuming from any of them
 /// repeats the uninterrupted run bit for bit.
@@ -92,6 +101,25 @@ class TimeLoop {
   /// Runs from requested step `first_step`; the next checkpoint is due at `next_checkpoint`
   /// [s]; `on_disk` [s] is the time of the checkpoint already in the folder (< 0: none).
   int run(long first_step, double next_checkpoint, double on_disk = -1.0) {
+    try {
+      return run_steps(first_step, next_checkpoint, on_disk);
+    } catch (const OutputError& e) {
+      // The first failed write stops the run: the folder is cut back to the checkpoint on
+      // disk (resumable) or marked incomplete, and the run ends with exit 4.
+      const bool resumable = checkpoint_time_ >= 0.0 && !on_disk_files_.empty();
+      throw OutputError(
+          e.what() + std::string(".") +
+          writer_.abandon(e.what(), resumable ? &on_disk_files_ : nullptr, checkpoint_time_, command_));
+    }
+  }
+
+  /// The results files' lengths that the checkpoint already in the folder records (a resume's).
+  void set_checkpoint_on_disk(std::vector<ResultsCheckpoint::File> files) {
+    on_disk_files_ = std::move(files);
+  }
+
+ private:
+  int run_steps(long first_step, double next_checkpoint, double on_disk) {
     const RunSettings& rs = topo_.settings;
     next_checkpoint_ = next_checkpoint;
     checkpoint_time_ = on_disk;
@@ -138,7 +166,6 @@ class TimeLoop {
     return 0;
   }
 
- private:
   /// Wall time of this process [s] (the writer adds the earlier processes' own).
   double wall() const { return std::chrono::duration<double>(Clock::now() - wall0_).count(); }
 
@@ -177,6 +204,7 @@ class TimeLoop {
     c.sim = sim_.save_checkpoint();
     c.results = writer_.checkpoint();
     write_checkpoint(std::filesystem::path(writer_.directory()) / kCheckpointFile, c);
+    on_disk_files_ = std::move(c.results.files);
     checkpoint_time_ = t;
     last_checkpoint_wall_ = Clock::now();
   }
@@ -190,13 +218,31 @@ class TimeLoop {
   Clock::time_point wall0_;
   double next_checkpoint_ = 0.0;
   double checkpoint_time_ = -1.0;                          ///< [s] of the checkpoint on disk; < 0: none yet
+  std::vector<ResultsCheckpoint::File> on_disk_files_;     ///< the file lengths it records
   Clock::time_point last_checkpoint_wall_ = Clock::now();  ///< when it was written (or this process began)
 };
+
+/// A run clears and rewrites its results folder: a topology file inside it (`run D/x.json
+/// --out D`) could be removed or overwritten, so it is refused before anything is written.
+void refuse_input_inside(const std::string& file, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path input = fs::weakly_canonical(fs::absolute(file), ec);
+  const fs::path folder = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) return;  // the folder's own checks report what is wrong with it
+  for (fs::path p = input.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (p == folder)
+      throw UsageError("the topology file " + file + " is inside the results folder " + dir +
+                       ", which the run clears and rewrites; keep inputs outside it or use another --out");
+    if (p == p.root_path()) break;
+  }
+}
 
 /// `cablenet run --resume DIR`: everything is checked before any file is touched.
 int resume_run(const std::string& dir, bool quiet) {
   const std::filesystem::path file = std::filesystem::path(dir) / kCheckpointFile;
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such results folder to resume");
+  const FolderLock lock(dir);  // before anything is read: another process may be writing it
   const RunCheckpoint cp = read_checkpoint(file);
   if (!std::filesystem::exists(cp.topology_file))
     throw InputError(file.string() + ": the run's topology file " + cp.topology_file + " is missing");
@@ -221,8 +267,7 @@ int resume_run(const std::string& dir, bool quiet) {
                  "cablenet: warning: the checkpoint was written by cablenet %s (%s), this is %s (%s)\n",
                  cp.version.c_str(), cp.commit.c_str(), CABLENET_VERSION, CABLENET_COMMIT);
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  handle_stop_signals();
   const Clock::time_point wall0 = Clock::now();
   Simulation sim(*topo.model, rs.solver);
   ResultsWriter writer(topo, sim, dir);
@@ -237,6 +282,7 @@ int resume_run(const std::string& dir, bool quiet) {
     std::fprintf(stderr, "%s: resuming from the checkpoint at t = %.3f s in %s\n", topo.name.c_str(),
                  sim.time(), dir.c_str());
   TimeLoop loop(topo, sim, writer, cp.command, quiet, false, cp.wall_seconds, wall0);
+  loop.set_checkpoint_on_disk(cp.results.files);
   return loop.run(cp.outer_step, cp.next_checkpoint, sim.time());
 }
 
@@ -254,6 +300,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
       return 0;
     } else if (a == "--out") {
       out = value();
+      if (out.empty()) throw UsageError("--out expects a folder, got an empty string");
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
     } else if (!steady_only && a == "--duration") {
@@ -283,23 +330,32 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   }
   if (file.empty()) throw UsageError("missing the topology file");
 
-  Topology topo = load_topology(file, builtin_registry());
+  // The command line's values go through the file's checks (dt <= duration, the memory
+  // estimate, which counts the steps), as if the file held them.
+  Json overrides = Json::object();
+  if (duration > 0) overrides["duration"] = duration;
+  if (dt > 0) overrides["dt"] = dt;
+  if (alpha > 0) overrides["alpha"] = alpha;
+  Topology topo = load_topology(file, builtin_registry(), overrides);
   RunSettings& rs = topo.settings;
-  if (duration > 0) rs.duration = duration;
-  if (dt > 0) rs.dt = dt;
-  if (alpha > 0) rs.solver.alpha = alpha;
   if (!out.empty()) rs.output.directory = out;
   if (steady_only) rs.duration = 0.0;
+  refuse_input_inside(file, rs.output.directory);
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  // The folder is locked for the whole run, before the steady solve: a second run into it is
+  // refused at once (a folder this run creates is removed again if it stops before writing).
+  const FolderLock lock(rs.output.directory);
+  handle_stop_signals();
   const Clock::time_point wall0 = Clock::now();  // the wall time includes the steady solve
   Simulation sim(*topo.model, rs.solver);
   const SteadyReport steady = sim.solve_steady();
   ResultsWriter writer(topo, sim, rs.output.directory);
-  writer.begin(steady);
-  // A checkpoint left by an earlier run in this folder no longer matches its files.
-  std::filesystem::remove(std::filesystem::path(writer.directory()) / kCheckpointFile);
+  try {
+    writer.begin(steady);  // removes an earlier run's summary and checkpoint first
+  } catch (const OutputError& e) {
+    throw OutputError(e.what() + std::string(".") +
+                      writer.abandon(e.what(), nullptr, -1.0, join(steady_only ? "steady" : "run", args)));
+  }
   if (!quiet)
     std::fprintf(stderr, "steady state: %d pseudo-time steps, %d Newton iterations, scaled residual %.2e\n",
                  steady.pseudo_steps, steady.newton_iterations, steady.residual);

@@ -1,14 +1,19 @@
 // cablenet command line: run, steady, validate, bench. Errors are caught here once
 // and printed as one clear message; exit codes: 0 ok, 1 usage, 2 bad input,
-// 3 solver failure, 128+signal when interrupted.
+// 3 solver failure, 4 output failed (a results file could not be written), 128+signal when
+// interrupted.
+#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "apps/commands.hpp"
 #include "core/diagnostics.hpp"
+#include "io/output_error.hpp"
 
 namespace {
 
@@ -38,6 +43,9 @@ int main(int argc, char** argv) {
     std::printf("cablenet %s (%s)\n", CABLENET_VERSION, CABLENET_COMMIT);
     return 0;
   }
+  // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file
+  // and stops the run cleanly (exit 4), instead of the signal killing the process mid-row.
+  std::signal(SIGXFSZ, SIG_IGN);
   const std::string command = args[0];
   args.erase(args.begin());
   try {
@@ -56,6 +64,20 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const cablenet::SolverError& e) {
     std::fprintf(stderr, "cablenet: solver failure: %s\n", e.what());
+    return 3;
+  } catch (const cablenet::OutputError& e) {
+    std::fprintf(stderr, "cablenet: output failed: %s\n", e.what());
+    return 4;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file-system call outside the results writer's checked ones: still an output failure,
+    // in words, not the library's raw "filesystem error:" text.
+    std::fprintf(stderr, "cablenet: output failed: %s\n",
+                 cablenet::output_failure("use", e.path1().string(), e.code().value()).what());
+    return 4;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "cablenet: out of memory (a memory or address-space limit, or a model too large for "
+                 "this machine); see docs/reliability.md, \"Memory\"\n");
     return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cablenet: error: %s\n", e.what());

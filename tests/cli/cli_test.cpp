@@ -1,6 +1,9 @@
 // The command line as a user meets it: help, validation messages, exit codes, results.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -102,4 +105,101 @@ TEST_CASE("a run writes a complete results folder with named columns", "[cli]") 
   CHECK(rows == 21);  // steady state + 20 steps
   for (const char* f : {"/cables/primary.csv", "/shapes.csv", "/solver.csv"})
     CHECK(std::filesystem::exists(out + f));
+}
+
+TEST_CASE("command-line values meet the file's rules before anything is computed", "[cli]") {
+  TempDir dir;
+  const std::string topology = source_path("examples/single_tow.json");
+  const std::string out = (dir.path / "res").string();
+  auto refused = [&](const std::string& options, const std::string& fragment) {
+    const auto r = run_cablenet("run " + topology + " " + options + " --quiet --out " + out);
+    INFO(options << "\n" << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(fragment) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));  // refused before the folder was made
+  };
+  // 1e308 s is out of the file's range; 1e15 s or 1e-20 s steps: the memory estimate counts
+  // the steps' statistics (only the file's values met these checks before; the command line
+  // gave std::bad_alloc, exit 1).
+  refused("--duration 1e308",
+          topology + ": /simulation/duration: expected a number of magnitude at most 1e20");
+  refused("--duration 1e15", topology + ": /simulation/duration: estimated memory");
+  refused("--dt 1e-20", topology + ": /simulation/duration: estimated memory");
+  refused("--duration 3 --dt 5", topology + ": /simulation/dt: expected dt <= duration");
+  const auto empty_out = run_cablenet("run " + topology + " --out \"\"");
+  CHECK(empty_out.exit_code == 1);
+  CHECK(empty_out.output.find("--out expects a folder, got an empty string") != std::string::npos);
+}
+
+TEST_CASE("validate reads only regular files of at most 64 MB", "[cli]") {
+  TempDir dir;
+  const auto zero = run_cablenet("validate /dev/zero");
+  CHECK(zero.exit_code == 2);
+  CHECK(zero.output.find("/dev/zero: not a regular file") != std::string::npos);
+  const std::string fifo = (dir.path / "pipe.json").string();
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const auto pipe = run_cablenet("validate " + fifo);  // no writer: opening it would block
+  CHECK(pipe.exit_code == 2);
+  CHECK(pipe.output.find(fifo + ": not a regular file") != std::string::npos);
+  const std::string huge = dir.file("huge.json", "{}");
+  std::filesystem::resize_file(huge, (64u << 20) + 1);  // sparse: no disk used
+  const auto big = run_cablenet("validate " + huge);
+  CHECK(big.exit_code == 2);
+  CHECK(big.output.find(huge + ": 67108865 bytes, more than the 64 MB a topology file may have") !=
+        std::string::npos);
+}
+
+TEST_CASE("a topology file inside the results folder is refused before anything is written", "[cli]") {
+  TempDir dir;
+  const std::filesystem::path out = dir.path / "res";
+  std::filesystem::create_directories(out / "nodes");
+  const std::string text = single_tow().dump(2);
+  const std::string input = dir.file("res/summary.json", text);
+  const auto r = run_cablenet("run " + input + " --out " + out.string() + " --quiet");
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("the topology file " + input + " is inside the results folder " + out.string()) !=
+        std::string::npos);
+  std::ifstream kept(input);
+  CHECK(std::string(std::istreambuf_iterator<char>(kept), {}) == text);  // not removed nor overwritten
+  CHECK(std::filesystem::is_empty(out / "nodes"));
+}
+
+TEST_CASE("ids outside the safe character set or over 64 characters are refused with their pointer",
+          "[cli]") {
+  TempDir dir;
+  auto j = single_tow();
+  j["cables"][0]["id"] = "pri,mary";           // would shift shapes.csv's columns
+  j["nodes"][1]["id"] = std::string(65, 'd');  // failed only when its file was written
+  j["cables"][0]["to"] = std::string(65, 'd');
+  const std::string f = dir.file("ids.json", j.dump(2));
+  const auto r = run_cablenet("validate " + f);
+  INFO(r.output);
+  CHECK(r.exit_code == 2);
+  const std::string rule =
+      "expected an id of 1 to 64 bytes of letters, digits, space and _ - . + ( ) (ids name "
+      "result files and CSV fields), got ";
+  CHECK(r.output.find(f + ": /cables/0/id: " + rule + "\"pri,mary\" (byte 4)") != std::string::npos);
+  CHECK(r.output.find(f + ": /nodes/1/id: " + rule + "65 bytes") != std::string::npos);
+}
+
+TEST_CASE("a run into a folder of another model's results removes that model's histories", "[cli]") {
+  TempDir dir;
+  const std::string out = (dir.path / "res").string();
+  const auto tow = run_cablenet("run " + source_path("topologies/two_part_tow.json") +
+                                " --duration 3 --quiet --out " + out);
+  REQUIRE(tow.exit_code == 0);
+  REQUIRE(std::filesystem::exists(out + "/nodes/vehicle.csv"));
+  const std::string mine = out + "/notes.txt";  // not a file cablenet writes: kept
+  std::ofstream(mine) << "mine\n";
+  const auto single =
+      run_cablenet("run " + source_path("examples/single_tow.json") + " --duration 3 --quiet --out " + out);
+  INFO(single.output);
+  REQUIRE(single.exit_code == 0);
+  CHECK_FALSE(std::filesystem::exists(out + "/nodes/vehicle.csv"));
+  CHECK_FALSE(std::filesystem::exists(out + "/nodes/junction.csv"));
+  CHECK_FALSE(std::filesystem::exists(out + "/cables/secondary.csv"));
+  CHECK(std::filesystem::exists(out + "/nodes/depressor.csv"));
+  CHECK(std::filesystem::exists(out + "/cables/primary.csv"));
+  CHECK(std::filesystem::exists(mine));
 }
