@@ -90,7 +90,7 @@ struct ClosurePath {
   void evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq) const;
 };
 
-/// A cable's steady span between two placed ends (CableBase::steady_span, docs/model.md M11).
+/// A cable's steady span between two placed ends (CableBase::steady_span, docs/model.md 5.1, M31).
 struct SteadySpan {
   Eigen::Vector3d start_force = Eigen::Vector3d::Zero();  ///< T t at the start [N]: the pull on what is there
   Eigen::Vector3d end_force = Eigen::Vector3d::Zero();    ///< T t at the end; what is there is pulled by -end_force
@@ -132,7 +132,7 @@ class CableBase : public Element {
   virtual void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                              const std::vector<int>& offsets) const = 0;
   /// The steady shape of the cable between two placed ends in a rigid tow at U (docs/model.md
-  /// M11): the force T t at the start for which the steady equations, integrated from the
+  /// M31): the force T t at the start for which the steady equations, integrated from the
   /// start, reach the end `chord` (end - start) [m] away, with the stiffness of the span.
   /// `start_force_hint` warm-starts the search. nullopt (with `why` set, if given) where the
   /// element offers no such solve or none was found.

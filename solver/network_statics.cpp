@@ -65,7 +65,7 @@ class NetworkStatics {
   int core_nodes() const { return static_cast<int>(core_.size()); }
   int core_cables() const { return static_cast<int>(cables_.size()); }
 
-  /// Steps 3-4: Newton on the core nodes' positions (M12) from the tree guess shifted by the
+  /// Steps 3-4: Newton on the core nodes' positions (M32) from the tree guess shifted by the
   /// harmonic placement between the fixed points. Writes the core cables' unknowns.
   NetworkStaticsReport solve(const DofMap& dofs, Eigen::VectorXd& x) {
     NetworkStaticsReport report;
@@ -234,7 +234,7 @@ class NetworkStatics {
     return Eigen::Vector3d(X.segment<3>(3 * core_index_[node])) + offsets_[node][port];
   }
 
-  /// Force imbalance of every core node (M12) at positions X; false (with why) when a span
+  /// Force imbalance of every core node (M32) at positions X; false (with why) when a span
   /// has no steady shape there.
   bool evaluate(const Eigen::VectorXd& X, Eigen::VectorXd& R, std::string* why) {
     R = Eigen::VectorXd::Zero(X.size());
@@ -255,7 +255,7 @@ class NetworkStatics {
         return false;
       }
       c.span = span;
-      // The cable pulls on what is at its start with +T t, at its end with -T t (model.md 4).
+      // The cable pulls on what is at its start with +T t, at its end with -T t (M20).
       if (core_index_[c.start] >= 0) R.segment<3>(3 * core_index_[c.start]) += span->start_force;
       if (core_index_[c.end] >= 0) R.segment<3>(3 * core_index_[c.end]) -= span->end_force;
     }

@@ -4,8 +4,8 @@
 // before; the nodes that sit between two fixed points or on a loop (the "core": a
 // junction of a span, a mooring's float, a body towed by two ships) get positions as
 // unknowns, each cable between them is solved as a steady span between its placed ends
-// (shooting, M11), and Newton moves the core nodes until every one of them is in force
-// balance (M12). The Newton solve of the full discrete system then starts next to its
+// (shooting, M31), and Newton moves the core nodes until every one of them is in force
+// balance (M32). The Newton solve of the full discrete system then starts next to its
 // solution.
 #include <Eigen/Core>
 #include <string>

@@ -70,7 +70,7 @@ class Cable final : public CableBase {
                              const std::vector<int>& offsets) const override;
   void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                      const std::vector<int>& offsets) const override;
-  /// Shooting on the steady force ODE (cable_span.cpp, docs/model.md M11).
+  /// Shooting on the steady force ODE (cable_span.cpp, docs/model.md M31).
   std::optional<SteadySpan> steady_span(const Eigen::Vector3d& chord, const Eigen::Vector3d& U,
                                         const Eigen::Vector3d* start_force_hint, std::string* why) const override;
   void write_span(const Eigen::Vector3d& start_force, const Eigen::Vector3d& U, double* x,
@@ -100,7 +100,7 @@ class Cable final : public CableBase {
                     const double* theta_prev, double* x, const std::vector<int>& offsets) const;
   void guess_straight(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                       const std::vector<int>& offsets) const;
-  /// Where an integration of the steady equations (docs/model.md M11) ends.
+  /// Where an integration of the steady equations (docs/model.md M31) ends.
   struct MarchResult {
     Eigen::Vector3d force;  ///< T t at the other end [N]
     Eigen::Vector3d chord;  ///< other end minus `from` end [m]

@@ -116,7 +116,7 @@ Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::V
     if (T < kMinGuessTension) f = kMinGuessTension * (T > 1e-12 ? Eigen::Vector3d(f / T) : t_last);
     t_last = f.normalized();
   };
-  // dR/ds = (1 + eT) t = (1 + |F|/EA) F/|F| (model.md 2.2).
+  // dR/ds = (1 + eT) t = (1 + |F|/EA) F/|F| (M31).
   auto tangent = [&](const Eigen::Vector3d& f) {
     const double T = f.norm();
     return T > 1e-12 ? Eigen::Vector3d((1.0 + T / props_.axial_stiffness) / T * f) : t_last;
@@ -193,7 +193,7 @@ Eigen::Vector3d Cable::span_start_force(const Eigen::Vector3d& chord) const {
       return std::abs(w_) * mirror.cwiseProduct(c->force_per_weight(0.0));
   }
   // Taut (or weightless): straight, stretched by the chord, the start carrying half the
-  // weight (dF/ds = -w k, model.md 2.2).
+  // weight (dF/ds = -w k, M31).
   const double d = chord.norm();
   const Eigen::Vector3d t = d > 0.0 ? Eigen::Vector3d(chord / d) : Eigen::Vector3d::UnitZ();
   const double T = props_.axial_stiffness * std::max(d / length_ - 1.0, 1e-4) + 0.5 * std::abs(w_) * length_;

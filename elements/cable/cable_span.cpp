@@ -1,4 +1,4 @@
-// The steady span between two placed ends (docs/model.md M11): shooting on the steady force
+// The steady span between two placed ends (docs/model.md 5.1, M31): shooting on the steady force
 // ODE. The unknown is the force T t at the start; RK4 from there (Cable::march) gives the
 // far end's position, and Newton moves the start force until that end is where it must be.
 // The same march writes the unknowns, so a written span ends exactly where it was found.
