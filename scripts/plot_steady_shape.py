@@ -22,6 +22,8 @@ def main():
             if float(row["t [s]"]) != 0.0:
                 continue
             c = cables.setdefault(row["cable"], ([], [], []))
+            if int(row["mesh_node"]) < len(c[0]):
+                continue  # a second snapshot at t = 0 (the steady state written twice)
             c[0].append(float(row["x [m]"]))
             c[1].append(float(row["y [m]"]))
             c[2].append(float(row["z [m]"]))

@@ -111,3 +111,25 @@ TEST_CASE("steady start of every layout: wall time (benchmark)", "[.bench]") {
                 r.pseudo_steps, r.newton_iterations);
   }
 }
+
+TEST_CASE("a float whose lines are too long to hold it under is refused before any Newton iteration",
+          "[validation]") {
+  // 20 kN of buoyancy on two 150 m lines to anchors 100 m apart at 80 m depth: the lines would
+  // let it rise 60 m above the anchors' depth, i.e. out of the water (docs/model.md 5.1).
+  cablenet::Json j = cablenet::testing::layouts::base("float_too_high");
+  using cablenet::testing::layouts::anchor;
+  using cablenet::testing::layouts::cable;
+  j["nodes"] = {anchor("west", Eigen::Vector3d(0, 0, 80)), anchor("east", Eigen::Vector3d(100, 0, 80)),
+                cablenet::testing::layouts::junction("float", -20000.0)};
+  j["cables"] = {cable("west_line", "west", "float", 150.0, 30), cable("east_line", "float", "east", 150.0, 30)};
+  auto topology = cablenet::testing::build(j, "float_too_high.json");
+  cablenet::Simulation sim(*topology.model, topology.settings.solver);
+  try {
+    sim.solve_steady();
+    FAIL("a steady state above the surface was accepted");
+  } catch (const cablenet::SolverError& e) {
+    const std::string m = e.what();
+    CHECK_THAT(m, Catch::Contains("junction 'float' (/nodes/2) would float"));
+    CHECK_THAT(m, Catch::Contains("above the surface"));
+  }
+}
