@@ -122,28 +122,11 @@ class NetworkStatics {
     for (const CoreCable& c : cables_)
       if (c.span) model_.links[c.link].cable->write_span(c.span->start_force, c.U, x.data(), offsets);
     place_nodes(model_, forest_, StateView(offsets, x.data(), x.data()), t0_);
-    if (report.converged) report.above_surface = buoyant_above_surface();
+    if (report.converged) report.above_surface = buoyant_node_above_surface(model_);
     return report;
   }
 
  private:
-  /// The model has no free surface: a float held by lines too long for where they are
-  /// anchored, or too buoyant for its lines, would settle above it (z < 0).
-  std::string buoyant_above_surface() const {
-    for (int i : core_) {
-      const NodeElement& node = *model_.nodes[i];
-      const double lift = -node.steady_external_force(velocity(i)).z();
-      if (lift > 0.0 && node.position().z() < 0.0) {
-        std::ostringstream m;
-        m << node_name(node) << " would float " << -node.position().z() << " m above the surface in the steady "
-          << "state (its net buoyancy " << lift << " N pulls its cables up until they hold it there); the model has "
-          << "no free surface: shorten its lines, reduce its buoyancy or anchor it deeper";
-        return m.str();
-      }
-    }
-    return "";
-  }
-
   Eigen::Vector3d velocity(int i) const { return model_.nodes[forest_.root[i]]->steady_velocity(); }
   int parent(int i) const {
     const CableLink& link = model_.links[forest_.parent_link[i]];
@@ -337,6 +320,20 @@ class NetworkStatics {
 };
 
 }  // namespace
+
+std::string buoyant_node_above_surface(const Model& model) {
+  for (const auto& n : model.nodes) {
+    // Buoyancy at rest: drag in a horizontal tow has no vertical part.
+    const double lift = -n->steady_external_force(Eigen::Vector3d::Zero()).z();
+    if (n->prescribed() || !(lift > 0.0) || !(n->position().z() < 0.0)) continue;
+    std::ostringstream m;
+    m << node_name(*n) << " would float " << -n->position().z() << " m above the surface in the steady state (its "
+      << "net buoyancy " << lift << " N pulls its cables up until they hold it there); the model has no free "
+      << "surface: shorten its lines, reduce its buoyancy or anchor it deeper";
+    return m.str();
+  }
+  return "";
+}
 
 NetworkStaticsReport guess_steady_state(Model& model, const SpanningForest& forest, const DofMap& dofs,
                                         Eigen::VectorXd& x, double t0) {

@@ -30,6 +30,10 @@ struct NetworkStaticsReport {
   std::string slack;
 };
 
+/// The model has no free surface: a buoyant free node above it (z < 0), described with what
+/// to change, or "" when there is none (docs/model.md 5.1, "When there is none").
+std::string buoyant_node_above_surface(const Model& model);
+
 /// Writes a first guess of every unknown into x for the steady tow of each root's velocity
 /// and places every node (forest order, docs/architecture.md).
 NetworkStaticsReport guess_steady_state(Model& model, const SpanningForest& forest, const DofMap& dofs,

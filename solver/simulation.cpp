@@ -136,17 +136,8 @@ SteadyReport Simulation::solve_steady() {
   accept_all(pure, x_);
   place_nodes(*model_, forest, view(), t0);
   // The guess checks this where its force balance converged; the full solve may still end there.
-  for (const auto& n : model_->nodes) {
-    const double lift = -n->steady_external_force(n->steady_velocity()).z();
-    if (!n->prescribed() && lift > 0.0 && n->position().z() < 0.0) {
-      std::ostringstream m;
-      m << "no steady state under water: " << n->type() << " '" << n->id() << "' (" << n->where() << ") would float "
-        << -n->position().z() << " m above the surface (its net buoyancy " << lift
-        << " N pulls its cables up until they hold it there); the model has no free surface: shorten its lines, "
-           "reduce its buoyancy or anchor it deeper.";
-      throw SolverError(m.str());
-    }
-  }
+  if (const std::string above = buoyant_node_above_surface(*model_); !above.empty())
+    throw SolverError("no steady state under water: " + above + ".");
   x_old_ = x_prev_ = x_;
   have_prev_ = false;
   return report;
