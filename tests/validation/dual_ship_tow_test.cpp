@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "solver/steady_start.hpp"
 #include "tests/support/fixtures.hpp"
 
 TEST_CASE("dual-ship tow: both cables meet the vehicle's tow points over an hour in waves", "[validation]") {
@@ -14,16 +15,14 @@ TEST_CASE("dual-ship tow: both cables meet the vehicle's tow points over an hour
   const auto& settings = run.topology.settings;
   REQUIRE(settings.duration == 3600.0);
   const cablenet::NodeElement& vehicle = run.node("vehicle");
-  std::vector<Eigen::Vector3d> shape;
-  std::vector<double> tensions;
   // Largest distance between a cable's far end, rebuilt from its ship along the cable (M5),
   // and the tow point it is attached to, placed by the vehicle's integrated motion.
   auto gap = [&] {
     double worst = 0.0;
-    for (const auto& link : run.topology.model->links) {
-      link.cable->shape(run.sim->view(), link.start->port_position(link.start_port), shape, tensions);
-      worst = std::max(worst, (shape.back() - link.end->port_position(link.end_port)).norm());
-    }
+    for (const auto& link : run.topology.model->links)
+      worst = std::max(worst, (cablenet::reconstructed_end(link, run.sim->view(), true) -
+                               link.end->port_position(link.end_port))
+                                  .norm());
     return worst;
   };
   const double steady_gap = gap();

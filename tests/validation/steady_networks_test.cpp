@@ -12,6 +12,7 @@
 #include <cstdlib>
 
 #include "elements/point_body/point_body.hpp"
+#include "solver/steady_start.hpp"
 #include "tests/validation/network_layouts.hpp"
 #include "tests/validation/reference/catenary.hpp"
 
@@ -25,12 +26,10 @@ using cablenet::testing::layouts::Layout;
 /// end (forest cables by construction, loop-closing cables by the steady closure M9).
 double worst_closure(Run& run) {
   double worst = 0.0;
-  std::vector<Eigen::Vector3d> p;
-  std::vector<double> t;
-  for (const auto& link : run.topology.model->links) {
-    link.cable->shape(run.sim->view(), link.start->port_position(link.start_port), p, t);
-    worst = std::max(worst, (p.back() - link.end->port_position(link.end_port)).norm());
-  }
+  for (const auto& link : run.topology.model->links)
+    worst = std::max(worst, (cablenet::reconstructed_end(link, run.sim->view(), true) -
+                             link.end->port_position(link.end_port))
+                                .norm());
   return worst;
 }
 
