@@ -19,13 +19,6 @@ find_library(COLAMD_LIBRARY colamd REQUIRED)
 find_library(BTF_LIBRARY btf REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 
-# The commit the binary was built from, recorded in every run's summary.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CABLENET_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CABLENET_COMMIT)
-  set(CABLENET_COMMIT unknown)
-endif()
-
 set(CABLENET_WARNINGS -Wall -Wextra)
 
 # AVX2 code (x86-64-v3) when the building machine runs it: the Dual<W> derivative arithmetic
@@ -76,15 +69,23 @@ file(GLOB_RECURSE CABLENET_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/core/*.cpp ${CMAKE_SOURCE_DIR}/solver/*.cpp
      ${CMAKE_SOURCE_DIR}/elements/*.cpp ${CMAKE_SOURCE_DIR}/topologies/*.cpp
      ${CMAKE_SOURCE_DIR}/io/*.cpp)
-add_library(cablenet_lib STATIC ${CABLENET_SOURCES})
+# The commit the binary was built from (core/build_info.hpp), refreshed at every build but
+# rewritten only when it changed.
+set(CABLENET_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(cablenet_build_info
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -DOUTPUT=${CABLENET_BUILD_INFO} -DVERSION=${PROJECT_VERSION}
+                          -P ${CMAKE_SOURCE_DIR}/cmake/write_build_info.cmake
+                  BYPRODUCTS ${CABLENET_BUILD_INFO}
+                  COMMENT "cablenet: recording the source commit")
+add_library(cablenet_lib STATIC ${CABLENET_SOURCES} ${CABLENET_BUILD_INFO})
+add_dependencies(cablenet_lib cablenet_build_info)
 target_include_directories(cablenet_lib PUBLIC ${CMAKE_SOURCE_DIR} ${KLU_INCLUDE_DIR})
 target_link_libraries(cablenet_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY}
                       ${SUITESPARSECONFIG_LIBRARY})
 target_compile_options(cablenet_lib PRIVATE ${CABLENET_WARNINGS})
-target_compile_definitions(cablenet_lib PUBLIC CABLENET_VERSION="${PROJECT_VERSION}"
-                           CABLENET_COMMIT="${CABLENET_COMMIT}"
-                           CABLENET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(cablenet_lib PUBLIC CABLENET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(GLOB_RECURSE CABLENET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(cablenet ${CABLENET_APP_SOURCES})
@@ -119,7 +120,7 @@ endif()
 # Test groups, so that a failure names its group and each stays small.
 foreach(group unit conformance validation cli reliability)
   add_test(NAME ${group} COMMAND cablenet_tests "[${group}]")
-  set_tests_properties(${group} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} SKIP_RETURN_CODE 4)
+  set_tests_properties(${group} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 # The topology JSON Schema against the shipped files and the broken-topology table (Debian's python3-jsonschema).
 add_test(NAME schema COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/reliability/schema_check.py ${CMAKE_SOURCE_DIR})

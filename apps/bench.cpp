@@ -20,6 +20,7 @@
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
 #include "bench/measure.hpp"
+#include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
 #include "io/results.hpp"
@@ -208,7 +209,7 @@ Json machine_info() {
               {"date", date},
               {"build", build_type()},
               {"compiler", __VERSION__},
-              {"cablenet", std::string(CABLENET_VERSION) + " (" + CABLENET_COMMIT + ")"}};
+              {"cablenet", std::string(cablenet::build_version()) + " (" + cablenet::build_commit() + ")"}};
 }
 
 /// The settings a case ran with, read back from what the solver was given.

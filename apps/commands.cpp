@@ -10,6 +10,7 @@
 
 #include "apps/options.hpp"
 #include "apps/progress.hpp"
+#include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
 #include "io/checkpoint.hpp"
@@ -188,8 +189,8 @@ class TimeLoop {
   void checkpoint_now(long outer_step) {
     const double t = sim_.time();
     RunCheckpoint c;
-    c.version = CABLENET_VERSION;
-    c.commit = CABLENET_COMMIT;
+    c.version = cablenet::build_version();
+    c.commit = cablenet::build_commit();
     c.topology_file = std::filesystem::absolute(topo_.file).string();
     c.topology_label = topo_.file;
     c.topology_hash = fnv1a64_hex(topo_.source_text);
@@ -262,10 +263,10 @@ int resume_run(const std::string& dir, bool quiet) {
     throw InputError(file.string() +
                      ": this cablenet reads the topology's settings differently from the one " +
                      "that wrote the checkpoint (" + cp.version + ", " + cp.commit + "); start a new run");
-  if (!quiet && cp.commit != CABLENET_COMMIT)
+  if (!quiet && cp.commit != cablenet::build_commit())
     std::fprintf(stderr,
                  "cablenet: warning: the checkpoint was written by cablenet %s (%s), this is %s (%s)\n",
-                 cp.version.c_str(), cp.commit.c_str(), CABLENET_VERSION, CABLENET_COMMIT);
+                 cp.version.c_str(), cp.commit.c_str(), cablenet::build_version(), cablenet::build_commit());
 
   handle_stop_signals();
   const Clock::time_point wall0 = Clock::now();

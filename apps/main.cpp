@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
 #include "io/output_error.hpp"
 
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
     return args.empty() ? 1 : 0;
   }
   if (args[0] == "--version") {
-    std::printf("cablenet %s (%s)\n", CABLENET_VERSION, CABLENET_COMMIT);
+    std::printf("cablenet %s (%s)\n", cablenet::build_version(), cablenet::build_commit());
     return 0;
   }
   // Past a file-size limit (ulimit -f) write() then fails with EFBIG, which names the file

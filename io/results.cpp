@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
 #include "io/format_number.hpp"
 #include "io/harmonic_fit.hpp"
@@ -458,7 +459,7 @@ void ResultsWriter::close_files() {
 
 Json ResultsWriter::summary_head(const std::string& command_line) const {
   Json summary;
-  summary["cablenet"] = {{"version", CABLENET_VERSION}, {"commit", CABLENET_COMMIT}};
+  summary["cablenet"] = {{"version", cablenet::build_version()}, {"commit", cablenet::build_commit()}};
   summary["input"] = {{"file", topology_->file},
                       {"name", topology_->name},
                       {"hash_fnv1a64", fnv1a64_hex(topology_->source_text)}};
