@@ -11,11 +11,18 @@ std::vector<UnknownBlock> ClosurePath::reads() const {
   return out;
 }
 
-void ClosurePath::evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq) const {
-  for (const Leg& leg : legs) leg.cable->add_chord(ctx, sink, eq, leg.sign);
-  for (const BodyLeg& body : bodies) body.node->add_port_offset(ctx, sink, eq, body.from_port, body.to_port, body.sign);
+Eigen::Vector3d ClosurePath::target_at(double t) const {
+  if (!start_root || !end_root) return target;
+  return end_root->prescribed_position(t) - start_root->prescribed_position(t);
+}
+
+void ClosurePath::evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double gain) const {
+  for (const Leg& leg : legs) leg.cable->add_chord(ctx, sink, eq, gain * leg.sign);
+  for (const BodyLeg& body : bodies)
+    body.node->add_port_offset(ctx, sink, eq, body.from_port, body.to_port, gain * body.sign);
+  const Eigen::Vector3d aim = target_at(ctx.time.t_new);
   double* r = sink.residual(eq);
-  for (int i = 0; i < 3; ++i) r[i] -= target[i];
+  for (int i = 0; i < 3; ++i) r[i] -= gain * aim[i];
 }
 
 Eigen::Vector3d NodeElement::velocity(const StateView& state) const {

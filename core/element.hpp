@@ -84,16 +84,28 @@ struct ClosurePath {
   };
   std::vector<Leg> legs;
   std::vector<BodyLeg> bodies;
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< required sum of signed chords [m]
+  /// The prescribed nodes the loop's two forest paths start from (the roots of the closing
+  /// cable's start and end); the target is their separation at the evaluated time. Null in
+  /// rigs that set `target` themselves.
+  const NodeElement* start_root = nullptr;
+  const NodeElement* end_root = nullptr;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< required sum of signed chords [m] without roots
+  Eigen::Vector3d target_at(double t) const;
   std::vector<UnknownBlock> reads() const;
-  /// Adds (sum of signed chords - target) to rows 0..2 of `eq`.
-  void evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq) const;
+  /// Adds gain (sum of signed chords - target at t_new) to rows 0..2 of `eq`: the closure (M9)
+  /// itself in a steady problem (gain 1), its drift correction in a time step (M34).
+  void evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double gain = 1.0) const;
 };
+
+/// Gain of the loop-closure drift correction in a time step (docs/model.md M34): the closure
+/// error is pulled back over one step, 1/dt [1/s].
+inline double closure_drift_gain(const TimeLevels& tl) { return tl.inv_dt; }
 
 /// A cable's steady span between two placed ends (CableBase::steady_span, docs/model.md 5.1, M31).
 struct SteadySpan {
   Eigen::Vector3d start_force = Eigen::Vector3d::Zero();  ///< T t at the start [N]: the pull on what is there
-  Eigen::Vector3d end_force = Eigen::Vector3d::Zero();    ///< T t at the end; what is there is pulled by -end_force
+  Eigen::Vector3d end_force =
+      Eigen::Vector3d::Zero();  ///< T t at the end; what is there is pulled by -end_force
   Eigen::Matrix3d start_stiffness = Eigen::Matrix3d::Zero();  ///< d start_force / d chord [N/m]
   Eigen::Matrix3d end_stiffness = Eigen::Matrix3d::Zero();    ///< d end_force / d chord [N/m]
   int iterations = 0;                                         ///< Newton iterations of the search
@@ -136,7 +148,8 @@ class CableBase : public Element {
   /// start, reach the end `chord` (end - start) [m] away, with the stiffness of the span.
   /// `start_force_hint` warm-starts the search. nullopt (with `why` set, if given) where the
   /// element offers no such solve or none was found.
-  virtual std::optional<SteadySpan> steady_span(const Eigen::Vector3d& /*chord*/, const Eigen::Vector3d& /*U*/,
+  virtual std::optional<SteadySpan> steady_span(const Eigen::Vector3d& /*chord*/,
+                                                const Eigen::Vector3d& /*U*/,
                                                 const Eigen::Vector3d* /*start_force_hint*/,
                                                 std::string* /*why*/) const {
     return std::nullopt;

@@ -77,7 +77,9 @@ SpanningForest build_forest(const Model& model) {
 namespace {
 
 /// Port of node `n` through which `link` attaches.
-int port_at(const CableLink& link, const NodeElement* n) { return link.end == n ? link.end_port : link.start_port; }
+int port_at(const CableLink& link, const NodeElement* n) {
+  return link.end == n ? link.end_port : link.start_port;
+}
 
 /// Adds to `closure`, with `sign`, the path from node n's root down to n that continues
 /// through n's port `exit_port`: the forest cables, and every passage through a body from
@@ -111,8 +113,8 @@ std::unique_ptr<ClosurePath> loop_closure(const Model& model, const SpanningFore
   closure->legs.push_back({link.cable, 1.0});
   add_root_path(model, forest, a, link.start_port, 1.0, *closure);
   add_root_path(model, forest, b, link.end_port, -1.0, *closure);
-  closure->target =
-      model.nodes[forest.root[b]]->prescribed_position(0.0) - model.nodes[forest.root[a]]->prescribed_position(0.0);
+  closure->start_root = model.nodes[forest.root[a]].get();
+  closure->end_root = model.nodes[forest.root[b]].get();
   return closure;
 }
 

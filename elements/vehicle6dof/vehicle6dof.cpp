@@ -254,14 +254,19 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
     return;
   }
   const Eigen::Vector3d& rt = tow_point(i);
+  const bool closes_loop = port.closure != nullptr;
   add_autodiff<kWidth>(ctx, sink, coupling_[i], {state_, port.node}, [&](const auto* x, auto* r) {
     using S = std::decay_t<decltype(x[0])>;
     const V3<S> vb{x[kU], x[kV], x[kW]}, om{x[kP], x[kQ], x[kR]};
     const V3<double> rtv{rt.x(), rt.y(), rt.z()};
     const V3<S> vp = port_velocity(port, x + kVehicleUnknowns);
-    const V3<S> res = vb + cross(om, rtv) - inertial_to_body(x[kRoll], x[kPitch], x[kYaw], vp);
+    // A loop's closing end is matched in the inertial frame, the frame of its drift
+    // correction (M34) added below; elsewhere in the body frame, as the vehicle's equations are.
+    const V3<S> res = closes_loop ? vp - body_to_inertial(x[kRoll], x[kPitch], x[kYaw], vb + cross(om, rtv))
+                                  : vb + cross(om, rtv) - inertial_to_body(x[kRoll], x[kPitch], x[kYaw], vp);
     for (int k = 0; k < 3; ++k) r[k] = res[k];
   });
+  if (closes_loop) port.closure->evaluate(ctx, sink, coupling_[i], closure_drift_gain(tl));
 }
 
 void Vehicle6Dof::evaluate_kinematics(const EvalContext& ctx, ResidualSink& sink) const {

@@ -11,6 +11,7 @@
 
 #include "core/registry.hpp"
 #include "solver/simulation.hpp"
+#include "solver/steady_start.hpp"
 #include "topologies/loader/topology.hpp"
 
 namespace cablenet::testing {
@@ -73,6 +74,17 @@ struct Run {
     std::vector<double> t;
     link->cable->shape(sim->view(), link->start->port_position(link->start_port), p, t);
     return p;
+  }
+  /// Largest distance between a cable's far end, rebuilt from the node at its start along the
+  /// cable (M5), and the node it is attached to, placed by that node's own motion (M19):
+  /// zero for forest cables by construction, for loop-closing ones by M9 (steady) and M34.
+  double largest_end_gap() {
+    double worst = 0.0;
+    for (const auto& link : topology.model->links)
+      worst = std::max(
+          worst,
+          (reconstructed_end(link, sim->view(), true) - link.end->port_position(link.end_port)).norm());
+    return worst;
   }
 };
 

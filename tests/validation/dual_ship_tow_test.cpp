@@ -2,7 +2,7 @@
 // cable to one tow point of a vehicle's bridle, in the paper's waves. The steady start
 // closes the loop ship - cable - bridle - cable - ship through the vehicle's attitude (M9,
 // M33); in time the two cables, integrated from their ships, must keep meeting the vehicle at
-// its two tow points, which the vehicle carries by its own motion (M8, M19).
+// its two tow points, which the vehicle carries by its own motion (M8, M19, M34).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -15,17 +15,7 @@ TEST_CASE("dual-ship tow: both cables meet the vehicle's tow points over an hour
   const auto& settings = run.topology.settings;
   REQUIRE(settings.duration == 3600.0);
   const cablenet::NodeElement& vehicle = run.node("vehicle");
-  // Largest distance between a cable's far end, rebuilt from its ship along the cable (M5),
-  // and the tow point it is attached to, placed by the vehicle's integrated motion.
-  auto gap = [&] {
-    double worst = 0.0;
-    for (const auto& link : run.topology.model->links)
-      worst = std::max(worst, (cablenet::reconstructed_end(link, run.sim->view(), true) -
-                               link.end->port_position(link.end_port))
-                                  .norm());
-    return worst;
-  };
-  const double steady_gap = gap();
+  const double steady_gap = run.largest_end_gap();
   // The steady closure (M9 with the bridle's offset M33) meets the second tow point to its
   // rows' tolerance (1e-8 m scaled by 1 m).
   CHECK(steady_gap < 1e-7);
@@ -34,16 +24,15 @@ TEST_CASE("dual-ship tow: both cables meet the vehicle's tow points over an hour
   double worst = steady_gap, lowest_tension = 1e300;
   for (long k = 0; k < settings.steps(); ++k) {
     run.sim->step(settings.dt);
-    worst = std::max(worst, gap());
+    worst = std::max(worst, run.largest_end_gap());
     for (const auto& link : run.topology.model->links)
       lowest_tension = std::min(lowest_tension, run.tension(link.cable->id(), cablenet::CableEnd::kEnd));
   }
   INFO("largest tow-point gap " << worst << " m, lowest end tension " << lowest_tension << " N");
   CHECK(run.sim->time() == Approx(3600.0));
-  // Measured over the hour: 1.2e-8 m at the tow point the vehicle integrates (port 0: M4 with
-  // M19 agree by construction) but 3.9e-5 m at the second one, carried rigidly by the
-  // integrated attitude (M28) while its cable end moves with (u, v, w) + omega x r_T (M8): the
-  // two integrate differently at O(dt^2). Bounded at 1e-4 m; the issue asks for 1e-6 m.
-  CHECK(worst < 1e-4);
+  // Measured over the hour: 1.6e-7 m. Without the closure's drift correction (M34) the second
+  // tow point, carried rigidly by the integrated attitude (M28) while its cable end moves with
+  // (u, v, w) + omega x r_T (M8), drifted 3.9e-5 m (the two integrate differently at O(dt^2)).
+  CHECK(worst < 1e-6);
   CHECK(lowest_tension > 100.0);
 }

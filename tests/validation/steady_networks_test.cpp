@@ -22,17 +22,6 @@ using cablenet::CableEnd;
 using cablenet::testing::Run;
 using cablenet::testing::layouts::Layout;
 
-/// Closure: each cable's shape, rebuilt from the node at its start, ends on the node at its
-/// end (forest cables by construction, loop-closing cables by the steady closure M9).
-double worst_closure(Run& run) {
-  double worst = 0.0;
-  for (const auto& link : run.topology.model->links)
-    worst = std::max(worst, (cablenet::reconstructed_end(link, run.sim->view(), true) -
-                             link.end->port_position(link.end_port))
-                                .norm());
-  return worst;
-}
-
 /// Force balance of every point body (junction, depressor, float, clump) from the tensions
 /// and angles at its cable ends: sum of T t pulls + W k - drag = 0, relative to the largest
 /// force acting on it.
@@ -74,9 +63,9 @@ double catenary_end_error(const Layout& l, Run& run) {
 TEST_CASE("steady states of the network table from the default settings", "[validation]") {
   // Closure to the steady closure rows' resolution (tolerance 1e-8 on metres, M9); force
   // balance to the Newton tolerance on force rows scaled by at least 1000 N (docs/model.md 7).
-  constexpr double kClosureTolerance = 1e-6;    // [m]
-  constexpr double kBalanceTolerance = 1e-7;    // relative to the largest force on the body
-  constexpr double kCatenaryTolerance = 1e-3;   // the issue's bound at the table's meshes
+  constexpr double kClosureTolerance = 1e-6;   // [m]
+  constexpr double kBalanceTolerance = 1e-7;   // relative to the largest force on the body
+  constexpr double kCatenaryTolerance = 1e-3;  // the issue's bound at the table's meshes
   // Second order in dS (box scheme, trapezoidal shape): error ratio 4 per halving of dS.
   constexpr double kMinOrder = 1.8, kMaxOrder = 2.2;
   const auto table = cablenet::testing::layouts::table();
@@ -85,7 +74,7 @@ TEST_CASE("steady states of the network table from the default settings", "[vali
     INFO("layout " << l.name);
     std::unique_ptr<Run> run;
     REQUIRE_NOTHROW(run = std::make_unique<Run>(l.topology, l.name + ".json"));
-    CHECK(worst_closure(*run) < kClosureTolerance);
+    CHECK(run->largest_end_gap() < kClosureTolerance);
     CHECK(worst_imbalance(*run) < kBalanceTolerance);
     if (!l.catenary) continue;
     const double coarse = catenary_end_error(l, *run);
@@ -105,9 +94,10 @@ TEST_CASE("steady start of every layout: wall time (benchmark)", "[.bench]") {
     cablenet::Simulation sim(*topology.model, topology.settings.solver);
     const cablenet::SteadyReport r = sim.solve_steady();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-26s %8.4f s  core nodes %2d, spans %2d, statics iterations %3d, pseudo steps %3d, Newton %3d\n",
-                l.name.c_str(), s, r.statics.core_nodes, r.statics.core_cables, r.statics.iterations,
-                r.pseudo_steps, r.newton_iterations);
+    std::printf(
+        "%-26s %8.4f s  core nodes %2d, spans %2d, statics iterations %3d, pseudo steps %3d, Newton %3d\n",
+        l.name.c_str(), s, r.statics.core_nodes, r.statics.core_cables, r.statics.iterations, r.pseudo_steps,
+        r.newton_iterations);
   }
 }
 
@@ -120,7 +110,8 @@ TEST_CASE("a float whose lines are too long to hold it under is refused before a
   using cablenet::testing::layouts::cable;
   j["nodes"] = {anchor("west", Eigen::Vector3d(0, 0, 80)), anchor("east", Eigen::Vector3d(100, 0, 80)),
                 cablenet::testing::layouts::junction("float", -20000.0)};
-  j["cables"] = {cable("west_line", "west", "float", 150.0, 30), cable("east_line", "float", "east", 150.0, 30)};
+  j["cables"] = {cable("west_line", "west", "float", 150.0, 30),
+                 cable("east_line", "float", "east", 150.0, 30)};
   auto topology = cablenet::testing::build(j, "float_too_high.json");
   cablenet::Simulation sim(*topology.model, topology.settings.solver);
   try {
