@@ -24,6 +24,7 @@
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
 #include "io/results.hpp"
+#include "run/run_driver.hpp"
 #include "topologies/loader/topology.hpp"
 
 // Under valgrind --tool=callgrind --instr-atstart=no (scripts/callgrind_slope.sh) only the
@@ -365,7 +366,7 @@ Json case_json(const CaseSpec& spec, const Topology& topo, const Simulation& sim
 }
 
 /// Runs one case the way command_run does (apps/commands.cpp): load, steady start,
-/// results writer, steps of min(dt, duration - t) each recorded, finish. Returns its figures.
+/// results writer, the run driver's steps each recorded, finish. Returns its figures.
 Json run_case(const CaseSpec& spec) {
   Stopwatch total, load_sw, steady_sw, output_sw, steps_sw;
   const TempFolder folder;  // made and removed outside the timed run
@@ -389,15 +390,19 @@ Json run_case(const CaseSpec& spec) {
         writer->begin(steady);
       });
     const Snapshot before(sim);
-    const long n_steps = rs.steps();
+    // The driver's loop without checkpoints (a user run's few checkpoints are in the
+    // as-run figures); callgrind counts the steps only, not the summary at the end.
+    RunHooks hooks;
+    hooks.around = [&](RunPhase phase, const std::function<void()>& f) {
+      if (phase == RunPhase::kFinish) {
+        CALLGRIND_STOP_INSTRUMENTATION;
+      }
+      (phase == RunPhase::kSolve ? steps_sw : output_sw).time(f);
+    };
+    RunDriver driver(topo, sim, writer.get(), RunOptions{"cablenet bench", false, false, 0.0, start}, hooks);
     CALLGRIND_START_INSTRUMENTATION;
-    for (long k = 0; k < n_steps; ++k) {
-      const double h = std::min(rs.dt, rs.duration - sim.time());
-      steps_sw.time([&] { sim.step(h); });
-      if (writer) output_sw.time([&] { writer->record_step(h); });
-    }
+    driver.run(0, sim.time());
     CALLGRIND_STOP_INSTRUMENTATION;
-    if (writer) output_sw.time([&] { writer->finish(true, "", seconds_since(start), "cablenet bench"); });
     out = case_json(spec, topo, sim, before, steps_sw);
     out["steady"] = Json{{"wall_seconds", steady_sw.wall}, {"cpu_seconds", steady_sw.cpu}};
     out["steady"]["pseudo_steps"] = steady.pseudo_steps;

@@ -18,6 +18,7 @@
 #include "io/output_error.hpp"
 #include "io/results.hpp"
 #include "io/run_metadata.hpp"
+#include "run/run_driver.hpp"
 #include "topologies/loader/topology.hpp"
 
 namespace cablenet {
@@ -79,149 +80,44 @@ std::string join(const char* subcommand, const std::vector<std::string>& args) {
 
 using Clock = std::chrono::steady_clock;
 
-/// The time loop of a fresh and of a resumed run: steps to the duration, records every
-/// step, writes DIR/checkpoint.bin at t = 0, every output.checkpoint_interval seconds of
-/// simulated time once output.checkpoint_wall_interval seconds of wall time have passed since
-/// the last one, and once more on SIGINT/SIGTERM/SIGHUP/SIGQUIT (at the last finished step), and then stops
-/// cleanly.
-/// A checkpoint holds everything the next step depends on, so resuming from any of them
-/// repeats the uninterrupted run bit for bit.
-class TimeLoop {
- public:
-  TimeLoop(Topology& topo, Simulation& sim, ResultsWriter& writer, std::string command, bool quiet,
-           bool steady_only, double earlier_wall, Clock::time_point wall0)
-      : topo_(topo),
-        sim_(sim),
-        writer_(writer),
-        command_(std::move(command)),
-        quiet_(quiet),
-        steady_only_(steady_only),
-        earlier_wall_(earlier_wall),
-        wall0_(wall0) {}
-
-  /// Runs from requested step `first_step`; the next checkpoint is due at `next_checkpoint`
-  /// [s]; `on_disk` [s] is the time of the checkpoint already in the folder (< 0: none).
-  int run(long first_step, double next_checkpoint, double on_disk = -1.0) {
-    try {
-      return run_steps(first_step, next_checkpoint, on_disk);
-    } catch (const OutputError& e) {
-      // The first failed write stops the run: the folder is cut back to the checkpoint on
-      // disk (resumable) or marked incomplete, and the run ends with exit 4.
-      const bool resumable = checkpoint_time_ >= 0.0 && !on_disk_files_.empty();
-      throw OutputError(
-          e.what() + std::string(".") +
-          writer_.abandon(e.what(), resumable ? &on_disk_files_ : nullptr, checkpoint_time_, command_));
-    }
-  }
-
-  /// The results files' lengths that the checkpoint already in the folder records (a resume's).
-  void set_checkpoint_on_disk(std::vector<ResultsCheckpoint::File> files) {
-    on_disk_files_ = std::move(files);
-  }
-
- private:
-  int run_steps(long first_step, double next_checkpoint, double on_disk) {
-    const RunSettings& rs = topo_.settings;
-    next_checkpoint_ = next_checkpoint;
-    checkpoint_time_ = on_disk;
-    checkpoint_if_due(first_step);
-    Progress progress(quiet_, isatty(STDERR_FILENO) != 0, sim_.time(), rs.duration);
-    const long n_steps = steady_only_ ? 0 : rs.steps();
-    for (long k = first_step; k < n_steps; ++k) {
-      if (g_signal) {
-        progress.done();
-        const int sig = g_signal;
-        if (checkpoints_on()) checkpoint_now(k);
-        writer_.finish(false, "interrupted by signal " + std::to_string(sig), wall(), command_);
-        std::fprintf(stderr, "cablenet: interrupted at t = %.3f s; results so far are in %s\n", sim_.time(),
-                     writer_.directory().c_str());
-        if (checkpoint_time_ >= 0.0)
-          std::fprintf(stderr,
-                       "cablenet: 'cablenet run --resume %s' continues from the checkpoint at t = %.3f s\n",
-                       writer_.directory().c_str(), checkpoint_time_);
-        return 128 + sig;
-      }
-      const double step = std::min(rs.dt, rs.duration - sim_.time());
-      try {
-        sim_.step(step);
-        writer_.record_step(step);  // inside: a refused (non-finite) step still gets its summary
-      } catch (const SolverError& e) {
-        progress.done();
-        writer_.finish(false, e.what(), wall(), command_);
-        throw SolverError(std::string(e.what()) + " Results up to t = " + std::to_string(sim_.time()) +
-                          " s are in " + writer_.directory());
-      }
-      checkpoint_if_due(k + 1);
-      progress.update(sim_.time());
-    }
+/// The driver's loop (run/run_driver.hpp) with the command line's hooks: the stop signals,
+/// the progress bar and the report at the end. Returns the exit code.
+int drive(const Topology& topo, Simulation& sim, ResultsWriter& writer, RunOptions options, bool quiet,
+          long first_step, double next_checkpoint, double on_disk = -1.0,
+          std::vector<ResultsCheckpoint::File> files_on_disk = {}) {
+  Progress progress(quiet, isatty(STDERR_FILENO) != 0, sim.time(), topo.settings.duration);
+  RunHooks hooks;
+  hooks.stop_signal = [] { return static_cast<int>(g_signal); };
+  hooks.after_step = [&](double t) { progress.update(t); };
+  RunDriver driver(topo, sim, &writer, std::move(options), std::move(hooks));
+  driver.set_checkpoint_on_disk(std::move(files_on_disk));
+  RunOutcome outcome;
+  try {
+    outcome = driver.run(first_step, next_checkpoint, on_disk);
+  } catch (...) {
     progress.done();
-    writer_.finish(true, "", wall(), command_);
-    if (!quiet_) {
-      const SolverStats& st = sim_.stats();
-      std::fprintf(stderr, "%s: %ld steps to t = %.1f s in %.2f s wall; Newton iterations mean %.2f, max %d",
-                   topo_.name.c_str(), st.steps, sim_.time(), wall(),
-                   st.steps ? double(st.newton_iterations) / st.steps : 0.0, st.max_iterations);
-      if (st.retries) std::fprintf(stderr, "; %ld step retries", st.retries);
-      std::fprintf(stderr, "\nresults: %s\n", writer_.directory().c_str());
-    }
-    return 0;
+    throw;
   }
-
-  /// Wall time of this process [s] (the writer adds the earlier processes' own).
-  double wall() const { return std::chrono::duration<double>(Clock::now() - wall0_).count(); }
-
-  bool checkpoints_on() const { return !steady_only_ && topo_.settings.output.checkpoint_interval > 0.0; }
-
-  void checkpoint_if_due(long outer_step) {
-    const double interval = topo_.settings.output.checkpoint_interval;
-    const double t = sim_.time();
-    const double eps = 1e-9 * std::max(1.0, std::abs(t));
-    if (!checkpoints_on() || t < next_checkpoint_ - eps) return;
-    while (next_checkpoint_ <= t + eps) next_checkpoint_ += interval;
-    // Scheduled checkpoints closer in wall time than checkpoint_wall_interval are skipped:
-    // they would protect almost no computing time. Any checkpoint resumes exactly, so which
-    // ones are written changes no result.
-    const double since = std::chrono::duration<double>(Clock::now() - last_checkpoint_wall_).count();
-    if (checkpoint_time_ >= 0.0 && since < topo_.settings.output.checkpoint_wall_interval) return;
-    checkpoint_now(outer_step);
+  progress.done();
+  if (!outcome.completed) {
+    std::fprintf(stderr, "cablenet: interrupted at t = %.3f s; results so far are in %s\n", sim.time(),
+                 writer.directory().c_str());
+    if (outcome.checkpoint_time >= 0.0)
+      std::fprintf(stderr,
+                   "cablenet: 'cablenet run --resume %s' continues from the checkpoint at t = %.3f s\n",
+                   writer.directory().c_str(), outcome.checkpoint_time);
+    return 128 + outcome.stop_signal;
   }
-
-  void checkpoint_now(long outer_step) {
-    const double t = sim_.time();
-    RunCheckpoint c;
-    c.version = cablenet::build_version();
-    c.commit = cablenet::build_commit();
-    c.topology_file = std::filesystem::absolute(topo_.file).string();
-    c.topology_label = topo_.file;
-    c.topology_hash = fnv1a64_hex(topo_.source_text);
-    c.settings = checkpoint_settings(topo_.settings);
-    c.command = command_;
-    c.duration = topo_.settings.duration;
-    c.dt = topo_.settings.dt;
-    c.alpha = topo_.settings.solver.alpha;
-    c.outer_step = outer_step;
-    c.next_checkpoint = next_checkpoint_;
-    c.wall_seconds = earlier_wall_ + wall();
-    c.sim = sim_.save_checkpoint();
-    c.results = writer_.checkpoint();
-    write_checkpoint(std::filesystem::path(writer_.directory()) / kCheckpointFile, c);
-    on_disk_files_ = std::move(c.results.files);
-    checkpoint_time_ = t;
-    last_checkpoint_wall_ = Clock::now();
+  if (!quiet) {
+    const SolverStats& st = sim.stats();
+    std::fprintf(stderr, "%s: %ld steps to t = %.1f s in %.2f s wall; Newton iterations mean %.2f, max %d",
+                 topo.name.c_str(), st.steps, sim.time(), driver.wall(),
+                 st.steps ? double(st.newton_iterations) / st.steps : 0.0, st.max_iterations);
+    if (st.retries) std::fprintf(stderr, "; %ld step retries", st.retries);
+    std::fprintf(stderr, "\nresults: %s\n", writer.directory().c_str());
   }
-
-  Topology& topo_;
-  Simulation& sim_;
-  ResultsWriter& writer_;
-  std::string command_;
-  bool quiet_, steady_only_;
-  double earlier_wall_;
-  Clock::time_point wall0_;
-  double next_checkpoint_ = 0.0;
-  double checkpoint_time_ = -1.0;                          ///< [s] of the checkpoint on disk; < 0: none yet
-  std::vector<ResultsCheckpoint::File> on_disk_files_;     ///< the file lengths it records
-  Clock::time_point last_checkpoint_wall_ = Clock::now();  ///< when it was written (or this process began)
-};
+  return 0;
+}
 
 /// A run clears and rewrites its results folder: a topology file inside it (`run D/x.json
 /// --out D`) could be removed or overwritten, so it is refused before anything is written.
@@ -282,9 +178,8 @@ int resume_run(const std::string& dir, bool quiet) {
   if (!quiet)
     std::fprintf(stderr, "%s: resuming from the checkpoint at t = %.3f s in %s\n", topo.name.c_str(),
                  sim.time(), dir.c_str());
-  TimeLoop loop(topo, sim, writer, cp.command, quiet, false, cp.wall_seconds, wall0);
-  loop.set_checkpoint_on_disk(cp.results.files);
-  return loop.run(cp.outer_step, cp.next_checkpoint, sim.time());
+  return drive(topo, sim, writer, RunOptions{cp.command, false, true, cp.wall_seconds, wall0}, quiet,
+               cp.outer_step, cp.next_checkpoint, sim.time(), cp.results.files);
 }
 
 }  // namespace
@@ -361,9 +256,9 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
     std::fprintf(stderr, "steady state: %d pseudo-time steps, %d Newton iterations, scaled residual %.2e\n",
                  steady.pseudo_steps, steady.newton_iterations, steady.residual);
 
-  TimeLoop loop(topo, sim, writer, join(steady_only ? "steady" : "run", args), quiet, steady_only, 0.0,
-                wall0);
-  return loop.run(0, sim.time());
+  return drive(topo, sim, writer,
+               RunOptions{join(steady_only ? "steady" : "run", args), steady_only, true, 0.0, wall0}, quiet,
+               0, sim.time());
 }
 
 int command_validate(const std::vector<std::string>& args) {

@@ -1,0 +1,101 @@
+#include "run/run_driver.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/build_info.hpp"
+#include "core/diagnostics.hpp"
+#include "io/checkpoint.hpp"
+#include "io/output_error.hpp"
+#include "io/run_metadata.hpp"
+
+namespace cablenet {
+
+RunDriver::RunDriver(const Topology& topo, Simulation& sim, ResultsWriter* writer, RunOptions options,
+                     RunHooks hooks)
+    : topo_(topo), sim_(sim), writer_(writer), options_(std::move(options)), hooks_(std::move(hooks)) {}
+
+RunOutcome RunDriver::run(long first_step, double next_checkpoint, double on_disk) {
+  try {
+    return run_steps(first_step, next_checkpoint, on_disk);
+  } catch (const OutputError& e) {
+    // The first failed write stops the run: the folder is cut back to the checkpoint on
+    // disk (resumable) or marked incomplete, and the run ends with exit 4.
+    if (!writer_) throw;
+    const bool resumable = checkpoint_time_ >= 0.0 && !on_disk_files_.empty();
+    throw OutputError(e.what() + std::string(".") +
+                      writer_->abandon(e.what(), resumable ? &on_disk_files_ : nullptr, checkpoint_time_,
+                                       options_.command));
+  }
+}
+
+RunOutcome RunDriver::run_steps(long first_step, double next_checkpoint, double on_disk) {
+  const RunSettings& rs = topo_.settings;
+  next_checkpoint_ = next_checkpoint;
+  checkpoint_time_ = on_disk;
+  checkpoint_if_due(first_step);
+  const long n_steps = options_.steady_only ? 0 : rs.steps();
+  for (long k = first_step; k < n_steps; ++k) {
+    if (const int sig = hooks_.stop_signal ? hooks_.stop_signal() : 0) {
+      if (checkpoints_on()) checkpoint_now(k);
+      if (writer_)
+        writer_->finish(false, "interrupted by signal " + std::to_string(sig), wall(), options_.command);
+      return RunOutcome{false, sig, checkpoint_time_};
+    }
+    const double step = step_size(rs, sim_.time());
+    try {
+      phase(RunPhase::kSolve, [&] { sim_.step(step); });
+      // inside: a refused (non-finite) step still gets its summary
+      if (writer_) phase(RunPhase::kRecord, [&] { writer_->record_step(step); });
+    } catch (const SolverError& e) {
+      if (!writer_) throw;
+      writer_->finish(false, e.what(), wall(), options_.command);
+      throw SolverError(std::string(e.what()) + " Results up to t = " + std::to_string(sim_.time()) +
+                        " s are in " + writer_->directory());
+    }
+    checkpoint_if_due(k + 1);
+    if (hooks_.after_step) hooks_.after_step(sim_.time());
+  }
+  if (writer_) phase(RunPhase::kFinish, [&] { writer_->finish(true, "", wall(), options_.command); });
+  return RunOutcome{true, 0, checkpoint_time_};
+}
+
+void RunDriver::checkpoint_if_due(long outer_step) {
+  const double interval = topo_.settings.output.checkpoint_interval;
+  const double t = sim_.time();
+  const double eps = 1e-9 * std::max(1.0, std::abs(t));
+  if (!checkpoints_on() || t < next_checkpoint_ - eps) return;
+  while (next_checkpoint_ <= t + eps) next_checkpoint_ += interval;
+  // Scheduled checkpoints closer in wall time than checkpoint_wall_interval are skipped:
+  // they would protect almost no computing time. Any checkpoint resumes exactly, so which
+  // ones are written changes no result.
+  const double since = std::chrono::duration<double>(Clock::now() - last_checkpoint_wall_).count();
+  if (checkpoint_time_ >= 0.0 && since < topo_.settings.output.checkpoint_wall_interval) return;
+  checkpoint_now(outer_step);
+}
+
+void RunDriver::checkpoint_now(long outer_step) {
+  const double t = sim_.time();
+  RunCheckpoint c;
+  c.version = cablenet::build_version();
+  c.commit = cablenet::build_commit();
+  c.topology_file = std::filesystem::absolute(topo_.file).string();
+  c.topology_label = topo_.file;
+  c.topology_hash = fnv1a64_hex(topo_.source_text);
+  c.settings = checkpoint_settings(topo_.settings);
+  c.command = options_.command;
+  c.duration = topo_.settings.duration;
+  c.dt = topo_.settings.dt;
+  c.alpha = topo_.settings.solver.alpha;
+  c.outer_step = outer_step;
+  c.next_checkpoint = next_checkpoint_;
+  c.wall_seconds = options_.earlier_wall + wall();
+  c.sim = sim_.save_checkpoint();
+  c.results = writer_->checkpoint();
+  write_checkpoint(std::filesystem::path(writer_->directory()) / kCheckpointFile, c);
+  on_disk_files_ = std::move(c.results.files);
+  checkpoint_time_ = t;
+  last_checkpoint_wall_ = Clock::now();
+}
+
+}  // namespace cablenet
