@@ -15,6 +15,7 @@
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "io/harmonic_fit.hpp"
 #include "io/results.hpp"
+#include "run/run_driver.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
 
@@ -75,15 +76,15 @@ History run_history(const Json& topology, double duration, double dt, bool summa
     h.max_vehicle_gap = std::max(h.max_vehicle_gap, (vehicle.port_position(0) - rebuilt).norm());
   };
   record();
-  const long steps = std::lround(duration / dt);
-  for (long k = 0; k < steps; ++k) {
-    run.sim->step(dt);
-    record();
-    if (writer) writer->record_step(dt);
-  }
+  run.topology.settings.duration = duration;
+  run.topology.settings.dt = dt;
+  cablenet::RunHooks hooks;
+  hooks.after_step = [&](double) { record(); };
+  cablenet::RunDriver driver(run.topology, *run.sim, writer.get(),
+                             cablenet::RunOptions{"two_part_tow_test", false, /*checkpoints=*/false}, hooks);
+  REQUIRE(driver.run(0, run.sim->time()).completed);
   h.stats = run.sim->stats();
   if (writer) {
-    writer->finish(true, "", 0.0, "two_part_tow_test");
     std::ifstream in(dir.path / "summary.json");
     h.summary = Json::parse(in);
   }
