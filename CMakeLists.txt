@@ -87,12 +87,18 @@ target_link_libraries(cablenet_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_
 target_compile_options(cablenet_lib PRIVATE ${CABLENET_WARNINGS})
 target_compile_definitions(cablenet_lib PUBLIC CABLENET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The commands (apps/commands.hpp) are a library of their own, so that a main() other than
+# apps/main.cpp -- a user's, or the tests -- runs them with its own element registry.
 file(GLOB_RECURSE CABLENET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
-add_executable(cablenet ${CABLENET_APP_SOURCES})
-target_link_libraries(cablenet PRIVATE cablenet_lib)
+list(FILTER CABLENET_APP_SOURCES EXCLUDE REGEX "/apps/main\\.cpp$")
+add_library(cablenet_cli STATIC ${CABLENET_APP_SOURCES})
+target_link_libraries(cablenet_cli PUBLIC cablenet_lib)
+target_compile_options(cablenet_cli PRIVATE ${CABLENET_WARNINGS})
+target_compile_definitions(cablenet_cli PRIVATE CABLENET_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                                                CABLENET_ARCH="${CABLENET_ARCH}")  # cablenet bench
+add_executable(cablenet ${CMAKE_SOURCE_DIR}/apps/main.cpp)
+target_link_libraries(cablenet PRIVATE cablenet_cli)
 target_compile_options(cablenet PRIVATE ${CABLENET_WARNINGS})
-target_compile_definitions(cablenet PRIVATE CABLENET_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-                                            CABLENET_ARCH="${CABLENET_ARCH}")  # cablenet bench
 
 # Google Benchmark micro-benchmarks, only when find_package(benchmark) succeeds.
 add_subdirectory(bench)
@@ -105,7 +111,7 @@ if(CABLENET_SANITIZE OR CABLENET_FUZZ)
   list(FILTER CABLENET_TEST_SOURCES EXCLUDE REGEX "/tests/unit/no_allocation_test\\.cpp$")
 endif()
 add_executable(cablenet_tests ${CABLENET_TEST_SOURCES})
-target_link_libraries(cablenet_tests PRIVATE cablenet_lib Catch2::Catch2)
+target_link_libraries(cablenet_tests PRIVATE cablenet_cli Catch2::Catch2)
 target_compile_options(cablenet_tests PRIVATE ${CABLENET_WARNINGS})
 target_compile_definitions(cablenet_tests PRIVATE CABLENET_BINARY="$<TARGET_FILE:cablenet>")
 add_dependencies(cablenet_tests cablenet)

@@ -272,7 +272,7 @@ Topology load_case(const CaseSpec& spec, const ElementRegistry& registry) {
 /// segment count or --jacobian goes into a copy of the file in a temporary folder (so a
 /// topology that names other files relative to its own folder can only run as shipped).
 /// Steps, iterations and factorisations are read back from the run's summary.json.
-Json run_as_user(const CaseSpec& spec) {
+Json run_as_user(const CaseSpec& spec, const ElementRegistry& registry) {
   const TempFolder folder;
   std::string file = spec.file;
   Json edited = edited_topology(spec);
@@ -296,7 +296,7 @@ Json run_as_user(const CaseSpec& spec) {
   if (spec.duration > 0) args.insert(args.end(), {"--duration", exact(spec.duration)});
   Stopwatch sw;
   int code = 0;
-  sw.time([&] { code = command_run(args, false); });
+  sw.time([&] { code = command_run(args, false, registry); });
   if (code != 0) throw std::runtime_error("cablenet run exited with code " + std::to_string(code));
   const Json summary = Json::parse(std::ifstream(out + "/summary.json"), nullptr, false);
   const Json solver = summary.is_object() ? summary.value("solver", Json::object()) : Json::object();
@@ -367,14 +367,14 @@ Json case_json(const CaseSpec& spec, const Topology& topo, const Simulation& sim
 
 /// Runs one case the way command_run does (apps/commands.cpp): load, steady start,
 /// results writer, the run driver's steps each recorded, finish. Returns its figures.
-Json run_case(const CaseSpec& spec) {
+Json run_case(const CaseSpec& spec, const ElementRegistry& registry) {
   Stopwatch total, load_sw, steady_sw, output_sw, steps_sw;
   const TempFolder folder;  // made and removed outside the timed run
   const auto start = Clock::now();
   Json out;
   total.time([&] {
     Topology topo;
-    load_sw.time([&] { topo = load_case(spec, builtin_registry()); });
+    load_sw.time([&] { topo = load_case(spec, registry); });
     RunSettings& rs = topo.settings;
     apply_overrides(rs, spec);
     rs.output.directory = (folder.path / "results").string();
@@ -415,14 +415,14 @@ Json run_case(const CaseSpec& spec) {
   return out;
 }
 
-using CaseWork = Json (*)(const CaseSpec&);
+using CaseWork = Json (*)(const CaseSpec&, const ElementRegistry&);
 
 /// work(spec) in a forked child, so that the child's peak RSS is the case's own.
-Json run_forked(const CaseSpec& spec, CaseWork work) {
+Json run_forked(const CaseSpec& spec, const ElementRegistry& registry, CaseWork work) {
   const ChildResult child = run_in_child([&](int* code) {
     Json r;
     try {
-      r = work(spec);
+      r = work(spec, registry);
     } catch (const InputError& e) {
       r = Json{{"error", e.what()}, {"exit_code", *code = 2}};
     } catch (const SolverError& e) {
@@ -440,10 +440,11 @@ Json run_forked(const CaseSpec& spec, CaseWork work) {
 }
 
 /// The fastest (by `key`, a wall time) of `repeat` runs of work(spec); a failure ends the series.
-Json run_one(const CaseSpec& spec, const BenchOptions& o, CaseWork work, const char* key) {
+Json run_one(const CaseSpec& spec, const BenchOptions& o, const ElementRegistry& registry, CaseWork work,
+             const char* key) {
   Json best;
   for (long k = 0; k < o.repeat; ++k) {
-    Json r = o.fork ? run_forked(spec, work) : work(spec);
+    Json r = o.fork ? run_forked(spec, registry, work) : work(spec, registry);
     if (!o.fork) r["peak_rss_kb"] = r["vm_hwm_kb"];
     if (r.contains("error")) return r;
     if (best.is_null() || r[key].get<double>() < best[key].get<double>()) best = std::move(r);
@@ -549,11 +550,11 @@ Json fit_slopes(const Json& cases, long fit_from) {
 /// One paper case: `cablenet run` itself for the headline figures (skipped with outputs
 /// off, which a user run cannot do) and the instrumented replica for the split (skipped with
 /// --paper-split off).
-Json run_paper_case(const CaseSpec& spec, const BenchOptions& o) {
+Json run_paper_case(const CaseSpec& spec, const BenchOptions& o, const ElementRegistry& registry) {
   Json c = Json::object();
-  if (o.paper_split || !spec.outputs) c = run_one(spec, o, run_case, "stepping_seconds");
+  if (o.paper_split || !spec.outputs) c = run_one(spec, o, registry, run_case, "stepping_seconds");
   if (c.contains("error") || !spec.outputs) return c;
-  Json as_run = run_one(spec, o, run_as_user, "wall_seconds");
+  Json as_run = run_one(spec, o, registry, run_as_user, "wall_seconds");
   if (as_run.contains("error")) return as_run;
   if (!c.contains("unknowns")) c["unknowns"] = as_run["unknowns"];
   c["as_run"] = std::move(as_run);
@@ -564,9 +565,10 @@ Json run_paper_case(const CaseSpec& spec, const BenchOptions& o) {
 /// comes from loading the unmodified file here (which also reports bad input, exit 2, once
 /// and before anything is timed).
 Json run_part(const char* title, CaseSpec base, const std::vector<long>& sizes,
-              const std::vector<Column>& columns, const BenchOptions& o, int& exit_code) {
+              const std::vector<Column>& columns, const BenchOptions& o, const ElementRegistry& registry,
+              int& exit_code) {
   {
-    Topology topo = load_topology(base.file, builtin_registry());
+    Topology topo = load_topology(base.file, registry);
     apply_overrides(topo.settings, base);
     std::printf("\n## %s (%s)\n", title, base.file.c_str());
     print_settings(settings_json(topo.settings, base));
@@ -575,7 +577,8 @@ Json run_part(const char* title, CaseSpec base, const std::vector<long>& sizes,
   Json cases = Json::array();
   for (long n : sizes) {
     base.segments = n;
-    Json c = base.part == "paper" ? run_paper_case(base, o) : run_one(base, o, run_case, "stepping_seconds");
+    Json c = base.part == "paper" ? run_paper_case(base, o, registry)
+                                  : run_one(base, o, registry, run_case, "stepping_seconds");
     c["segments"] = n;
     print_row(c, columns);
     if (c.contains("error")) {
@@ -589,7 +592,7 @@ Json run_part(const char* title, CaseSpec base, const std::vector<long>& sizes,
 
 }  // namespace
 
-int command_bench(const std::vector<std::string>& args) {
+int command_bench(const std::vector<std::string>& args, const ElementRegistry& registry) {
   bool help = false;
   const BenchOptions o = parse_options(args, &help);
   if (help) {
@@ -610,13 +613,13 @@ int command_bench(const std::vector<std::string>& args) {
   int exit_code = 0;
   if (o.paper) {
     const CaseSpec base{"paper", o.paper_file, 0, o.duration, -1, o.dt, o.paper_outputs, o.jacobian};
-    report["paper"] =
-        run_part("paper wave case, as a user runs it", base, o.paper_segments, kPaperColumns, o, exit_code);
+    report["paper"] = run_part("paper wave case, as a user runs it", base, o.paper_segments, kPaperColumns, o,
+                               registry, exit_code);
   }
   if (o.single) {
     const CaseSpec base{"single", o.single_file, 0, -1, o.steps, o.dt, o.single_outputs, o.jacobian};
     Json part = run_part("single tow, steps after the steady start", base, o.single_segments, kSingleColumns,
-                         o, exit_code);
+                         o, registry, exit_code);
     part["slope"] = fit_slopes(part["cases"], o.fit_from);
     const Json& slope = part["slope"];
     if (!slope.empty())

@@ -83,11 +83,11 @@ using Clock = std::chrono::steady_clock;
 /// The driver's loop (run/run_driver.hpp) with the command line's hooks: the stop signals,
 /// the progress bar and the report at the end. Returns the exit code.
 int drive(const Topology& topo, Simulation& sim, ResultsWriter& writer, RunOptions options, bool quiet,
-          long first_step, double next_checkpoint, double on_disk = -1.0,
+          const StopCheck& stop, long first_step, double next_checkpoint, double on_disk = -1.0,
           std::vector<ResultsCheckpoint::File> files_on_disk = {}) {
   Progress progress(quiet, isatty(STDERR_FILENO) != 0, sim.time(), topo.settings.duration);
   RunHooks hooks;
-  hooks.stop_signal = [] { return static_cast<int>(g_signal); };
+  hooks.stop_signal = stop;
   hooks.after_step = [&](double t) { progress.update(t); };
   RunDriver driver(topo, sim, &writer, std::move(options), std::move(hooks));
   driver.set_checkpoint_on_disk(std::move(files_on_disk));
@@ -135,15 +135,22 @@ void refuse_input_inside(const std::string& file, const std::string& dir) {
   }
 }
 
+/// The caller's stop check, or handlers for the stop signals and a check of their flag.
+StopCheck stop_check(StopCheck stop) {
+  if (stop) return stop;
+  handle_stop_signals();
+  return [] { return static_cast<int>(g_signal); };
+}
+
 /// `cablenet run --resume DIR`: everything is checked before any file is touched.
-int resume_run(const std::string& dir, bool quiet) {
+int resume_run(const std::string& dir, bool quiet, const ElementRegistry& registry, StopCheck stop) {
   const std::filesystem::path file = std::filesystem::path(dir) / kCheckpointFile;
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such results folder to resume");
   const FolderLock lock(dir);  // before anything is read: another process may be writing it
   const RunCheckpoint cp = read_checkpoint(file);
   if (!std::filesystem::exists(cp.topology_file))
     throw InputError(file.string() + ": the run's topology file " + cp.topology_file + " is missing");
-  Topology topo = load_topology(cp.topology_file, builtin_registry());
+  Topology topo = load_topology(cp.topology_file, registry);
   const std::string hash = fnv1a64_hex(topo.source_text);
   if (hash != cp.topology_hash)
     throw InputError(cp.topology_file + ": changed since the run in " + dir + " started (FNV-1a 64 " + hash +
@@ -164,7 +171,7 @@ int resume_run(const std::string& dir, bool quiet) {
                  "cablenet: warning: the checkpoint was written by cablenet %s (%s), this is %s (%s)\n",
                  cp.version.c_str(), cp.commit.c_str(), cablenet::build_version(), cablenet::build_commit());
 
-  handle_stop_signals();
+  stop = stop_check(std::move(stop));
   const Clock::time_point wall0 = Clock::now();
   Simulation sim(*topo.model, rs.solver);
   ResultsWriter writer(topo, sim, dir);
@@ -178,13 +185,14 @@ int resume_run(const std::string& dir, bool quiet) {
   if (!quiet)
     std::fprintf(stderr, "%s: resuming from the checkpoint at t = %.3f s in %s\n", topo.name.c_str(),
                  sim.time(), dir.c_str());
-  return drive(topo, sim, writer, RunOptions{cp.command, false, true, cp.wall_seconds, wall0}, quiet,
+  return drive(topo, sim, writer, RunOptions{cp.command, false, true, cp.wall_seconds, wall0}, quiet, stop,
                cp.outer_step, cp.next_checkpoint, sim.time(), cp.results.files);
 }
 
 }  // namespace
 
-int command_run(const std::vector<std::string>& args, bool steady_only) {
+int command_run(const std::vector<std::string>& args, bool steady_only, const ElementRegistry& registry,
+                StopCheck stop) {
   std::string file, out, resume;
   bool quiet = false;
   double duration = -1, dt = -1, alpha = -1;
@@ -222,7 +230,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
     if (!file.empty() || !out.empty() || duration > 0 || dt > 0 || alpha > 0)
       throw UsageError(
           "--resume DIR continues a run with its own topology file and settings; only --quiet goes with it");
-    return resume_run(resume, quiet);
+    return resume_run(resume, quiet, registry, std::move(stop));
   }
   if (file.empty()) throw UsageError("missing the topology file");
 
@@ -232,7 +240,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   if (duration > 0) overrides["duration"] = duration;
   if (dt > 0) overrides["dt"] = dt;
   if (alpha > 0) overrides["alpha"] = alpha;
-  Topology topo = load_topology(file, builtin_registry(), overrides);
+  Topology topo = load_topology(file, registry, overrides);
   RunSettings& rs = topo.settings;
   if (!out.empty()) rs.output.directory = out;
   if (steady_only) rs.duration = 0.0;
@@ -241,7 +249,7 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
   // The folder is locked for the whole run, before the steady solve: a second run into it is
   // refused at once (a folder this run creates is removed again if it stops before writing).
   const FolderLock lock(rs.output.directory);
-  handle_stop_signals();
+  stop = stop_check(std::move(stop));
   const Clock::time_point wall0 = Clock::now();  // the wall time includes the steady solve
   Simulation sim(*topo.model, rs.solver);
   const SteadyReport steady = sim.solve_steady();
@@ -258,10 +266,10 @@ int command_run(const std::vector<std::string>& args, bool steady_only) {
 
   return drive(topo, sim, writer,
                RunOptions{join(steady_only ? "steady" : "run", args), steady_only, true, 0.0, wall0}, quiet,
-               0, sim.time());
+               stop, 0, sim.time());
 }
 
-int command_validate(const std::vector<std::string>& args) {
+int command_validate(const std::vector<std::string>& args, const ElementRegistry& registry) {
   std::vector<std::string> files;
   for (const auto& a : args) {
     if (a == "--help" || a == "-h") {
@@ -272,7 +280,6 @@ int command_validate(const std::vector<std::string>& args) {
     files.push_back(a);
   }
   if (files.empty()) throw UsageError("missing the topology file");
-  const ElementRegistry& registry = builtin_registry();
   int bad = 0;
   for (const auto& f : files) {
     try {

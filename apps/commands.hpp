@@ -1,9 +1,15 @@
 #pragma once
+// The commands of the cablenet program as library functions (libcablenet_cli): a user's own
+// main() calls them with a registry holding its own element types and keeps run, steady,
+// --resume, checkpoints, validate and bench (docs/extending.md).
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace cablenet {
+
+class ElementRegistry;
 
 /// A command line the program cannot act on (exit code 1).
 class UsageError : public std::runtime_error {
@@ -11,8 +17,16 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-int command_run(const std::vector<std::string>& args, bool steady_only);
-int command_validate(const std::vector<std::string>& args);
-int command_bench(const std::vector<std::string>& args);
+/// Polled before every step of a run: a nonzero value (a signal number) stops it cleanly
+/// with a checkpoint, and the command returns 128 + that value.
+using StopCheck = std::function<int()>;
+
+/// `cablenet run ARGS` (`steady` with steady_only), `--resume` included: builds every element
+/// through `registry`. An empty `stop` installs handlers for SIGINT, SIGTERM, SIGHUP and
+/// SIGQUIT and stops on them; a given one is used instead (no handler is installed).
+int command_run(const std::vector<std::string>& args, bool steady_only, const ElementRegistry& registry,
+                StopCheck stop = {});
+int command_validate(const std::vector<std::string>& args, const ElementRegistry& registry);
+int command_bench(const std::vector<std::string>& args, const ElementRegistry& registry);
 
 }  // namespace cablenet

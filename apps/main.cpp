@@ -14,6 +14,7 @@
 #include "apps/commands.hpp"
 #include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
+#include "core/registry.hpp"
 #include "io/output_error.hpp"
 
 namespace {
@@ -49,11 +50,13 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   const std::string command = args[0];
   args.erase(args.begin());
+  // The program knows the shipped element types; a main() of one's own may add more.
+  const cablenet::ElementRegistry& registry = cablenet::builtin_registry();
   try {
-    if (command == "run") return cablenet::command_run(args, false);
-    if (command == "steady") return cablenet::command_run(args, true);
-    if (command == "validate") return cablenet::command_validate(args);
-    if (command == "bench") return cablenet::command_bench(args);
+    if (command == "run") return cablenet::command_run(args, false, registry);
+    if (command == "steady") return cablenet::command_run(args, true, registry);
+    if (command == "validate") return cablenet::command_validate(args, registry);
+    if (command == "bench") return cablenet::command_bench(args, registry);
     std::fprintf(stderr, "cablenet: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 1;
   } catch (const cablenet::UsageError& e) {
