@@ -8,6 +8,7 @@
 #include "core/blocks.hpp"
 #include "core/element.hpp"
 #include "core/environment.hpp"
+#include "core/spanning_forest.hpp"
 
 namespace cablenet {
 
@@ -27,6 +28,7 @@ class Model {
   std::vector<std::unique_ptr<NodeElement>> nodes;
   std::vector<std::unique_ptr<ClosurePath>> closures;  ///< steady closure conditions (owned)
   std::vector<CableLink> links;                        ///< one per cable, same order as `cables`
+  SpanningForest forest;  ///< of `links`, computed once by the builder (core/network.hpp build_forest)
   BlockRegistry blocks;
 
   /// Every element, in evaluation order (cables, then nodes).

@@ -11,6 +11,13 @@ int node_index(const Model& model, const NodeElement* node) {
   return -1;
 }
 
+int own_port(const Model& model, int i) {
+  const int l = model.forest.parent_link[i];
+  if (l < 0) return 0;
+  const CableLink& link = model.links[l];
+  return link.end == model.nodes[i].get() ? link.end_port : link.start_port;
+}
+
 SpanningForest build_forest(const Model& model) {
   const int n = static_cast<int>(model.nodes.size());
   SpanningForest f;

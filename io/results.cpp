@@ -138,7 +138,7 @@ Json vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); 
 std::string safe_file_name(const std::string& id) { return safe_name(id); }
 
 ResultsWriter::ResultsWriter(const Topology& topology, Simulation& sim, std::string directory)
-    : topology_(&topology), sim_(&sim), dir_(std::move(directory)), forest_(build_forest(*topology.model)) {
+    : topology_(&topology), sim_(&sim), dir_(std::move(directory)) {
   shape_times_ = topology.settings.output.shape_times;
   std::sort(shape_times_.begin(), shape_times_.end());
 }
@@ -177,25 +177,16 @@ std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
   const StateView state = sim_->view();
   auto offset_of_port = [&](int node, int port) {
     const NodeElement* n = m.nodes[node].get();
-    const int l = forest_.parent_link[node];
-    const int own = l < 0 ? 0 : (m.links[l].end == n ? m.links[l].end_port : m.links[l].start_port);
-    return Eigen::Vector3d(n->port_position(port) - n->port_position(own));
+    return Eigen::Vector3d(n->port_position(port) - n->port_position(own_port(m, node)));
   };
-  for (int i : forest_.order) {
-    const int l = forest_.parent_link[i];
-    if (l < 0) {
-      rec[i] = m.nodes[i]->port_position(0);
-      continue;
-    }
-    const CableLink& link = m.links[l];
-    const bool node_at_end = link.end == m.nodes[i].get();
-    const int parent = node_index(m, node_at_end ? link.start : link.end);
-    const Eigen::Vector3d parent_port =
-        rec[parent] + offset_of_port(parent, node_at_end ? link.start_port : link.end_port);
-    link.cable->shape(state, Eigen::Vector3d::Zero(), positions, tensions);
-    rec[i] = node_at_end ? Eigen::Vector3d(parent_port + positions.back())
-                         : Eigen::Vector3d(parent_port - positions.back());
-  }
+  walk_forest(
+      m, [&](int i) { rec[i] = m.nodes[i]->port_position(0); },
+      [&](const ForestEdge& e) {
+        const Eigen::Vector3d parent_port = rec[e.parent] + offset_of_port(e.parent, e.parent_port);
+        e.link->cable->shape(state, Eigen::Vector3d::Zero(), positions, tensions);
+        rec[e.node] = e.node_at_end ? Eigen::Vector3d(parent_port + positions.back())
+                                    : Eigen::Vector3d(parent_port - positions.back());
+      });
   return rec;
 }
 
@@ -293,9 +284,7 @@ void ResultsWriter::write_histories(bool force) {
     const NodeElement& n = *m.nodes[i];
     NodeTrack& tr = nodes_[i];
     const Eigen::Vector3d p = n.position();
-    const int l = forest_.parent_link[i];
-    const int own_port = l < 0 ? 0 : (m.links[l].end == &n ? m.links[l].end_port : m.links[l].start_port);
-    const double gap = (n.port_position(own_port) - rec[i]).norm();
+    const double gap = (n.port_position(own_port(m, static_cast<int>(i))) - rec[i]).norm();
     tr.max_gap = std::max(tr.max_gap, gap);
     tr.t.push_back(t);
     tr.x.push_back(p.x());

@@ -123,7 +123,6 @@ class ResultsWriter {
   const Topology* topology_;
   Simulation* sim_;
   std::string dir_;
-  SpanningForest forest_;
   std::vector<NodeTrack> nodes_;
   std::vector<CableTrack> cables_;
   OutputFile shapes_, solver_;

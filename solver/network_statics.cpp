@@ -33,8 +33,8 @@ struct CoreCable {
 
 class NetworkStatics {
  public:
-  NetworkStatics(Model& model, const SpanningForest& forest, double t0)
-      : model_(model), forest_(forest), t0_(t0), n_(static_cast<int>(model.nodes.size())) {}
+  NetworkStatics(Model& model, double t0)
+      : model_(model), forest_(model.forest), t0_(t0), n_(static_cast<int>(model.nodes.size())) {}
 
   /// Steps 1-2 of docs/model.md 5.1: the tree guess of every cable from the leaves (as for a
   /// tow), node positions along the forest, and which nodes and cables form the core.
@@ -57,7 +57,7 @@ class NetworkStatics {
       on_parent_[i] = link.cable->guess_from(from, needed, U, x.data(), offsets);
       child_pull[parent(i)] += on_parent_[i];
     }
-    place_nodes(model_, forest_, StateView(offsets, x.data(), x.data()), t0_);
+    place_nodes(model_, StateView(offsets, x.data(), x.data()), t0_);
     classify();
   }
 
@@ -121,7 +121,7 @@ class NetworkStatics {
     const auto& offsets = dofs.unknown_offsets();
     for (const CoreCable& c : cables_)
       if (c.span) model_.links[c.link].cable->write_span(c.span->start_force, c.U, x.data(), offsets);
-    place_nodes(model_, forest_, StateView(offsets, x.data(), x.data()), t0_);
+    place_nodes(model_, StateView(offsets, x.data(), x.data()), t0_);
     if (report.converged) report.above_surface = buoyant_node_above_surface(model_);
     return report;
   }
@@ -335,9 +335,8 @@ std::string buoyant_node_above_surface(const Model& model) {
   return "";
 }
 
-NetworkStaticsReport guess_steady_state(Model& model, const SpanningForest& forest, const DofMap& dofs,
-                                        Eigen::VectorXd& x, double t0) {
-  NetworkStatics statics(model, forest, t0);
+NetworkStaticsReport guess_steady_state(Model& model, const DofMap& dofs, Eigen::VectorXd& x, double t0) {
+  NetworkStatics statics(model, t0);
   statics.tree_guess(dofs, x);
   if (!statics.has_core()) return {};
   return statics.solve(dofs, x);

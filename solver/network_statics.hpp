@@ -36,7 +36,6 @@ std::string buoyant_node_above_surface(const Model& model);
 
 /// Writes a first guess of every unknown into x for the steady tow of each root's velocity
 /// and places every node (forest order, docs/architecture.md).
-NetworkStaticsReport guess_steady_state(Model& model, const SpanningForest& forest, const DofMap& dofs,
-                                        Eigen::VectorXd& x, double t0);
+NetworkStaticsReport guess_steady_state(Model& model, const DofMap& dofs, Eigen::VectorXd& x, double t0);
 
 }  // namespace cablenet

@@ -67,9 +67,8 @@ std::string near_pole_hint(const Model& model, const StateView& state) {
 SteadyReport Simulation::solve_steady() {
   SteadyReport report;
   const double t0 = time_;
-  const SpanningForest forest = build_forest(*model_);
   x_.setZero();
-  report.statics = guess_steady_state(*model_, forest, assembler_.dofs(), x_, t0);
+  report.statics = guess_steady_state(*model_, assembler_.dofs(), x_, t0);
   if (!report.statics.slack.empty())
     throw SolverError("slack cable in the steady state: " + report.statics.slack +
                       ". This cable model cannot represent slack (T multiplies the angle derivatives and there is no "
@@ -134,7 +133,7 @@ SteadyReport Simulation::solve_steady() {
                         ". This cable model cannot represent slack (T multiplies the angle derivatives and "
                         "there is no regularisation).");
   accept_all(pure, x_);
-  place_nodes(*model_, forest, view(), t0);
+  place_nodes(*model_, view(), t0);
   // The guess checks this where its force balance converged; the full solve may still end there.
   if (const std::string above = buoyant_node_above_surface(*model_); !above.empty())
     throw SolverError("no steady state under water: " + above + ".");

@@ -12,27 +12,28 @@ Eigen::Vector3d reconstructed_end(const CableLink& link, const StateView& state,
   return at_end ? positions.back() : positions.front();
 }
 
-void place_nodes(Model& model, const SpanningForest& forest, const StateView& state, double t0) {
+void place_nodes(Model& model, const StateView& state, double t0) {
   std::vector<Eigen::Vector3d> positions;
   std::vector<double> tensions;
-  for (int i : forest.order) {
-    NodeElement* node = model.nodes[i].get();
-    const int l = forest.parent_link[i];
-    if (l < 0) {
-      node->place(0, node->prescribed_position(t0));
-      continue;
-    }
-    const CableLink& link = model.links[l];
-    if (link.end == node) {
-      link.cable->shape(state, link.start->port_position(link.start_port), positions, tensions);
-      node->place(link.end_port, positions.back());
-    } else {
-      // The parent holds the cable's end: build the shape from the origin and shift it.
-      link.cable->shape(state, Eigen::Vector3d::Zero(), positions, tensions);
-      const Eigen::Vector3d shift = link.end->port_position(link.end_port) - positions.back();
-      node->place(link.start_port, positions.front() + shift);
-    }
-  }
+  walk_forest(
+      model,
+      [&](int i) {
+        NodeElement* node = model.nodes[i].get();
+        node->place(0, node->prescribed_position(t0));
+      },
+      [&](const ForestEdge& e) {
+        NodeElement* node = model.nodes[e.node].get();
+        const CableLink& link = *e.link;
+        if (e.node_at_end) {
+          link.cable->shape(state, link.start->port_position(link.start_port), positions, tensions);
+          node->place(link.end_port, positions.back());
+        } else {
+          // The parent holds the cable's end: build the shape from the origin and shift it.
+          link.cable->shape(state, Eigen::Vector3d::Zero(), positions, tensions);
+          const Eigen::Vector3d shift = link.end->port_position(link.end_port) - positions.back();
+          node->place(link.start_port, positions.front() + shift);
+        }
+      });
 }
 
 }  // namespace cablenet

@@ -9,8 +9,8 @@
 
 namespace cablenet {
 
-/// Places every node from its root's position along the forest's cables.
-void place_nodes(Model& model, const SpanningForest& forest, const StateView& state, double t0);
+/// Places every node from its root's position along the model's forest (walk_forest).
+void place_nodes(Model& model, const StateView& state, double t0);
 
 /// Position of each end of a link's cable reconstructed along the forest [m].
 Eigen::Vector3d reconstructed_end(const CableLink& link, const StateView& state, bool at_end);

@@ -211,7 +211,8 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
   // port 0 is never a closure port (the forest's tree edges come first).
   // Cables first: their end nodes' blocks must exist before ports hand them out.
   for (auto& c : model->cables) c->declare(model->blocks);
-  const SpanningForest forest = build_forest(*model);
+  model->forest = build_forest(*model);  // once: the solver and the results read this one
+  const SpanningForest& forest = model->forest;
   std::vector<std::vector<int>> links_of(model->nodes.size());
   for (std::size_t i = 0; i < model->nodes.size(); ++i) {
     if (forest.parent_link[i] >= 0) links_of[i].push_back(forest.parent_link[i]);
