@@ -96,7 +96,7 @@ Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p) {
 }
 
 Vehicle6Dof::Vehicle6Dof(std::string id, std::string where, const VehicleParams& params)
-    : NodeElement(std::move(id), std::move(where)), params_(params) {
+    : NodeElement(std::move(id), std::move(where)), params_(params), constant_control_(params.control_forces) {
   const VehicleParams& p = params_;
   mass_ = vehicle_mass_matrix(p);
   gauss_legendre(std::max(1, p.quadrature_points), quad_x_, quad_w_);
@@ -113,7 +113,6 @@ Vehicle6Dof::Vehicle6Dof(std::string id, std::string where, const VehicleParams&
       tow_point_ids_.push_back(t.id);
     }
   }
-  control_ = std::make_unique<ConstantControl>(p.control_forces);
   angles_ = guess_attitude(p);
 }
 

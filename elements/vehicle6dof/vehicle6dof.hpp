@@ -107,7 +107,9 @@ class ConstantControl final : public ControlSurfaces {
   std::array<double, 6> f_;
 };
 
-class Vehicle6Dof final : public NodeElement {
+/// Not final: a body built on the vehicle (a towfish with a fin, a vehicle with a thruster)
+/// derives from it, adds its forces with set_control and gives its own type() name.
+class Vehicle6Dof : public NodeElement {
  public:
   Vehicle6Dof(std::string id, std::string where, const VehicleParams& params);
 
@@ -153,7 +155,8 @@ class Vehicle6Dof final : public NodeElement {
   /// Appends u, v, w [m/s], p, q, r [deg/s], roll, pitch, yaw [deg].
   void extra_values(const StateView& state, std::vector<double>& out) const override;
 
-  /// Replaces the control-surface model (default: the constant `control_forces`).
+  /// Adds a control-surface model (a fin, a controller) to the constant `control_forces`,
+  /// which stay; a second call replaces the model the first added.
   void set_control(std::unique_ptr<ControlSurfaces> control) {
     control_ = std::move(control);
     old_body_.invalidate();
@@ -204,11 +207,12 @@ class Vehicle6Dof final : public NodeElement {
   mutable OldForces old_body_;
   mutable std::vector<OldForces> old_tow_;  ///< per port
   Eigen::Matrix<double, 6, 6> mass_;
-  std::vector<double> quad_x_, quad_w_;      ///< nodes [m] and weights [m] on [-L/2, L/2]
-  double crossflow_coef_ = 0.0;              ///< 1/2 rho CDv Dv [kg/m^3 * m]
-  std::vector<Eigen::Vector3d> tow_points_;  ///< r_T per tow point [m, body frame]
-  std::vector<std::string> tow_point_ids_;   ///< their ids; empty for the anonymous one
-  std::unique_ptr<ControlSurfaces> control_;
+  std::vector<double> quad_x_, quad_w_;       ///< nodes [m] and weights [m] on [-L/2, L/2]
+  double crossflow_coef_ = 0.0;               ///< 1/2 rho CDv Dv [kg/m^3 * m]
+  std::vector<Eigen::Vector3d> tow_points_;   ///< r_T per tow point [m, body frame]
+  std::vector<std::string> tow_point_ids_;    ///< their ids; empty for the anonymous one
+  ConstantControl constant_control_;          ///< JSON `control_forces`, always applied
+  std::unique_ptr<ControlSurfaces> control_;  ///< added by set_control; null: none
   Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
 
   UnknownBlock state_;
@@ -317,7 +321,8 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
   S c[6];
   rigid_body_terms(x, c);
   for (int i = 0; i < 6; ++i) f[i] -= c[i];
-  control_->add(x, t, f);
+  constant_control_.add(x, t, f);
+  if (control_) control_->add(x, t, f);
 }
 
 template <class S>
