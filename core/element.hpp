@@ -93,11 +93,11 @@ struct ClosurePath {
   Eigen::Vector3d target_at(double t) const;
   std::vector<UnknownBlock> reads() const;
   /// Adds gain (sum of signed chords - target at t_new) to rows 0..2 of `eq`: the closure (M9)
-  /// itself in a steady problem (gain 1), its drift correction in a time step (M34).
+  /// itself in a steady problem (gain 1), its drift correction in a time step (M37).
   void evaluate(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double gain = 1.0) const;
 };
 
-/// Gain of the loop-closure drift correction in a time step (docs/model.md M34): the closure
+/// Gain of the loop-closure drift correction in a time step (docs/model.md M37): the closure
 /// error is pulled back over one step, 1/dt [1/s].
 inline double closure_drift_gain(const TimeLevels& tl) { return tl.inv_dt; }
 

@@ -66,7 +66,7 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
       const auto v0 = port_velocity(p0, y + kCableUnknowns);
       for (int i = 0; i < 3; ++i) r[i] = va[i] - v0[i];
     });
-    if (pa.closure) pa.closure->evaluate(ctx, sink, eq, closure_drift_gain(tl));  // M34
+    if (pa.closure) pa.closure->evaluate(ctx, sink, eq, closure_drift_gain(tl));  // M37
   }
 
   // Force balance. A massless body is algebraic (new level only); a body with mass is

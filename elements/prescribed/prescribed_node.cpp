@@ -63,7 +63,7 @@ void PrescribedNode::evaluate(const EvalContext& ctx, ResidualSink& sink) const 
       const auto v = port_velocity(port, y);
       for (int i = 0; i < 3; ++i) r[i] = wn * v[i] + c[i];
     });
-    if (port.closure) port.closure->evaluate(ctx, sink, eq, closure_drift_gain(tl));  // M34
+    if (port.closure) port.closure->evaluate(ctx, sink, eq, closure_drift_gain(tl));  // M37
   }
 }
 

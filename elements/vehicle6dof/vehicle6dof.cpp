@@ -260,7 +260,7 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
     const V3<double> rtv{rt.x(), rt.y(), rt.z()};
     const V3<S> vp = port_velocity(port, x + kVehicleUnknowns);
     // A loop's closing end is matched in the inertial frame, the frame of its drift
-    // correction (M34) added below; elsewhere in the body frame, as the vehicle's equations are.
+    // correction (M37) added below; elsewhere in the body frame, as the vehicle's equations are.
     const V3<S> res = closes_loop ? vp - body_to_inertial(x[kRoll], x[kPitch], x[kYaw], vb + cross(om, rtv))
                                   : vb + cross(om, rtv) - inertial_to_body(x[kRoll], x[kPitch], x[kYaw], vp);
     for (int k = 0; k < 3; ++k) r[k] = res[k];

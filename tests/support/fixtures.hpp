@@ -77,7 +77,7 @@ struct Run {
   }
   /// Largest distance between a cable's far end, rebuilt from the node at its start along the
   /// cable (M5), and the node it is attached to, placed by that node's own motion (M19):
-  /// zero for forest cables by construction, for loop-closing ones by M9 (steady) and M34.
+  /// zero for forest cables by construction, for loop-closing ones by M9 (steady) and M37.
   double largest_end_gap() {
     double worst = 0.0;
     for (const auto& link : topology.model->links)

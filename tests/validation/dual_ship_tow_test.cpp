@@ -2,7 +2,7 @@
 // cable to one tow point of a vehicle's bridle, in the paper's waves. The steady start
 // closes the loop ship - cable - bridle - cable - ship through the vehicle's attitude (M9,
 // M33); in time the two cables, integrated from their ships, must keep meeting the vehicle at
-// its two tow points, which the vehicle carries by its own motion (M8, M19, M34).
+// its two tow points, which the vehicle carries by its own motion (M8, M19, M37).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -30,7 +30,7 @@ TEST_CASE("dual-ship tow: both cables meet the vehicle's tow points over an hour
   }
   INFO("largest tow-point gap " << worst << " m, lowest end tension " << lowest_tension << " N");
   CHECK(run.sim->time() == Approx(3600.0));
-  // Measured over the hour: 1.6e-7 m. Without the closure's drift correction (M34) the second
+  // Measured over the hour: 1.6e-7 m. Without the closure's drift correction (M37) the second
   // tow point, carried rigidly by the integrated attitude (M28) while its cable end moves with
   // (u, v, w) + omega x r_T (M8), drifted 3.9e-5 m (the two integrate differently at O(dt^2)).
   CHECK(worst < 1e-6);

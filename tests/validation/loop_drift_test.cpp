@@ -1,7 +1,7 @@
-// Validation of the loop-closure drift correction (docs/model.md M34): towed networks with
+// Validation of the loop-closure drift correction (docs/model.md M37): towed networks with
 // loops, driven by a ship in waves, keep every cable's far end (rebuilt from its start node
 // along the cable, M5) on the node it is attached to (placed by the node's own integrated
-// motion, M19), through a run. Without M34 the error of the two discretisations accumulates.
+// motion, M19), through a run. Without M37 the error of the two discretisations accumulates.
 #include <catch2/catch.hpp>
 #include <string>
 
