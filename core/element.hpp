@@ -93,7 +93,8 @@ struct ClosurePath {
 /// A cable's steady span between two placed ends (CableBase::steady_span, docs/model.md 5.1, M31).
 struct SteadySpan {
   Eigen::Vector3d start_force = Eigen::Vector3d::Zero();  ///< T t at the start [N]: the pull on what is there
-  Eigen::Vector3d end_force = Eigen::Vector3d::Zero();    ///< T t at the end; what is there is pulled by -end_force
+  Eigen::Vector3d end_force =
+      Eigen::Vector3d::Zero();  ///< T t at the end; what is there is pulled by -end_force
   Eigen::Matrix3d start_stiffness = Eigen::Matrix3d::Zero();  ///< d start_force / d chord [N/m]
   Eigen::Matrix3d end_stiffness = Eigen::Matrix3d::Zero();    ///< d end_force / d chord [N/m]
   int iterations = 0;                                         ///< Newton iterations of the search
@@ -124,26 +125,32 @@ class CableBase : public Element {
                      std::vector<Eigen::Vector3d>& positions, std::vector<double>& tensions) const = 0;
   /// Steady-start guess: integrate the steady equations along the cable from `from`,
   /// where the attached body needs the cable to pull on it with `pull` [N, inertial],
-  /// for a rigid tow at velocity U. Writes every node's 6 unknowns and returns the pull
-  /// the cable then exerts on what is attached at its other end.
+  /// for a rigid tow at velocity U, with `from_depth` the depth of that end (the drag sees the
+  /// flow U minus the current, docs/model.md M34). Writes every node's 6 unknowns and returns
+  /// the pull the cable then exerts on what is attached at its other end.
   virtual Eigen::Vector3d guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
-                                     double* x, const std::vector<int>& offsets) const = 0;
+                                     double from_depth, double* x, const std::vector<int>& offsets) const = 0;
   /// Guess for a cable hanging between two known points at rest (a catenary).
   virtual void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                              const std::vector<int>& offsets) const = 0;
   /// The steady shape of the cable between two placed ends in a rigid tow at U (docs/model.md
   /// M31): the force T t at the start for which the steady equations, integrated from the
   /// start, reach the end `chord` (end - start) [m] away, with the stiffness of the span.
-  /// `start_force_hint` warm-starts the search. nullopt (with `why` set, if given) where the
-  /// element offers no such solve or none was found.
-  virtual std::optional<SteadySpan> steady_span(const Eigen::Vector3d& /*chord*/, const Eigen::Vector3d& /*U*/,
+  /// `start_depth`: the start's depth (where the current is read, M34). `start_force_hint`
+  /// warm-starts the search. nullopt (with `why` set, if given) where the element offers no
+  /// such solve or none was found.
+  virtual std::optional<SteadySpan> steady_span(const Eigen::Vector3d& /*chord*/,
+                                                const Eigen::Vector3d& /*U*/, double /*start_depth*/,
                                                 const Eigen::Vector3d* /*start_force_hint*/,
                                                 std::string* /*why*/) const {
     return std::nullopt;
   }
   /// Writes every node's unknowns for the span steady_span found (its start_force).
-  virtual void write_span(const Eigen::Vector3d& /*start_force*/, const Eigen::Vector3d& /*U*/, double* /*x*/,
-                          const std::vector<int>& /*offsets*/) const {}
+  virtual void write_span(const Eigen::Vector3d& /*start_force*/, const Eigen::Vector3d& /*U*/,
+                          double /*start_depth*/, double* /*x*/, const std::vector<int>& /*offsets*/) const {}
+  /// The water's velocity at every mesh node, start to end [m/s, inertial], held until the
+  /// next call (docs/model.md M36: the solver sets it from the nodes' depths).
+  virtual void set_water_velocity(const std::vector<Eigen::Vector3d>& /*per_node*/) {}
   /// Slack check after a converged step (docs/reliability.md, "Slack cables"): T <= 0 makes
   /// the cable rows singular (T multiplies the angle derivatives, model.md M14). Describes the
   /// first mesh node whose tension is at or below `slack_tension` [N] (or not finite) as
@@ -178,8 +185,9 @@ class NodeElement : public Element {
   /// Velocity of the rigid steady tow this node imposes (prescribed nodes) [m/s].
   virtual Eigen::Vector3d steady_velocity() const { return Eigen::Vector3d::Zero(); }
 
-  /// Steady-start guess: external force [N, inertial] on the node in a rigid tow at
-  /// velocity U (weight, buoyancy, drag). The cables must balance it.
+  /// Steady-start guess: external force [N, inertial] on the node moving at velocity U
+  /// through the water (weight, buoyancy, drag; U is the tow velocity minus the current,
+  /// docs/model.md M34). The cables must balance it.
   virtual Eigen::Vector3d steady_external_force(const Eigen::Vector3d& /*U*/) const {
     return Eigen::Vector3d::Zero();
   }
@@ -212,6 +220,9 @@ class NodeElement : public Element {
   virtual std::vector<std::string> extra_columns() const { return {}; }
   virtual void extra_values(const StateView& /*state*/, std::vector<double>& /*out*/) const {}
 
+  /// The water's velocity at the node [m/s, inertial], held until the next call (docs/model.md
+  /// M36); drag and hydrodynamics read the velocity relative to it.
+  virtual void set_water_velocity(const Eigen::Vector3d& /*u*/) {}
   /// Integrates the position trapezoidally with the scheme's weights (model.md M5).
   void accept(const EvalContext& ctx) override;
   /// The integrated position (3 values); bodies with more state extend both.

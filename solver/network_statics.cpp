@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -16,7 +17,10 @@ namespace {
 
 constexpr int kMaxStaticsIterations = 200;
 constexpr double kStaticsTolerance = 1e-10;  ///< force imbalance / force scale of every core node
-constexpr double kMaxMoveFraction = 0.5;     ///< a Newton step moves a node at most this part of its shortest cable
+constexpr double kMaxMoveFraction =
+    0.5;                             ///< a Newton step moves a node at most this part of its shortest cable
+constexpr int kMaxDepthPasses = 30;  ///< tree guesses in a sheared current (M36)
+constexpr double kGuessDepthTolerance = 1e-6;  ///< [m] depth change at which the guess's passes stop
 
 std::string cable_name(const CableBase& c) { return "cable '" + c.id() + "' (" + c.where() + ")"; }
 std::string node_name(const NodeElement& n) {
@@ -28,6 +32,7 @@ struct CoreCable {
   int link = -1;
   int start = -1, end = -1;  ///< node indices
   Eigen::Vector3d U = Eigen::Vector3d::Zero();
+  double start_depth = 0.0;  ///< where the span was last shot from (the current there, M34)
   std::optional<SteadySpan> span;
 };
 
@@ -52,9 +57,13 @@ class NetworkStatics {
       const CableLink& link = model_.links[l];
       const NodeElement* node = model_.nodes[i].get();
       const Eigen::Vector3d U = velocity(i);
-      const Eigen::Vector3d needed = -(node->steady_external_force(U) + child_pull[i]);
       const CableEnd from = link.end == node ? CableEnd::kEnd : CableEnd::kStart;
-      on_parent_[i] = link.cable->guess_from(from, needed, U, x.data(), offsets);
+      // The depth of the node's attachment at the last placement (M36; the caller repeats
+      // the guess in a sheared current until the depths settle).
+      const double depth = node->port_position(from == CableEnd::kEnd ? link.end_port : link.start_port).z();
+      const Eigen::Vector3d needed =
+          -(node->steady_external_force(through_water(U, node->position().z())) + child_pull[i]);
+      on_parent_[i] = link.cable->guess_from(from, needed, U, depth, x.data(), offsets);
       child_pull[parent(i)] += on_parent_[i];
     }
     place_nodes(model_, forest_, StateView(offsets, x.data(), x.data()), t0_);
@@ -112,7 +121,8 @@ class NetworkStatics {
         report.converged = false;
         report.residual = scaled_max(R);
         report.failure = "the core nodes' force balance stalled after " + std::to_string(it) +
-                         " iterations; largest imbalance at " + worst_node(R) + (why.empty() ? "" : "; " + why);
+                         " iterations; largest imbalance at " + worst_node(R) +
+                         (why.empty() ? "" : "; " + why);
         break;
       }
     }
@@ -120,7 +130,8 @@ class NetworkStatics {
     // solve may still get there).
     const auto& offsets = dofs.unknown_offsets();
     for (const CoreCable& c : cables_)
-      if (c.span) model_.links[c.link].cable->write_span(c.span->start_force, c.U, x.data(), offsets);
+      if (c.span)
+        model_.links[c.link].cable->write_span(c.span->start_force, c.U, c.start_depth, x.data(), offsets);
     place_nodes(model_, forest_, StateView(offsets, x.data(), x.data()), t0_);
     if (report.converged) report.above_surface = buoyant_node_above_surface(model_);
     return report;
@@ -128,6 +139,10 @@ class NetworkStatics {
 
  private:
   Eigen::Vector3d velocity(int i) const { return model_.nodes[forest_.root[i]]->steady_velocity(); }
+  /// The velocity U through the water at depth z: U minus the current there (M34).
+  Eigen::Vector3d through_water(const Eigen::Vector3d& U, double z) const {
+    return U - model_.env.current.at_depth(z);
+  }
   int parent(int i) const {
     const CableLink& link = model_.links[forest_.parent_link[i]];
     return node_index(model_, link.end == model_.nodes[i].get() ? link.start : link.end);
@@ -140,7 +155,8 @@ class NetworkStatics {
   void classify() {
     std::vector<bool> marked(n_, false);
     for (int l : forest_.closing_links)
-      for (NodeElement* e : {model_.links[l].start, model_.links[l].end}) marked[node_index(model_, e)] = true;
+      for (NodeElement* e : {model_.links[l].start, model_.links[l].end})
+        marked[node_index(model_, e)] = true;
     for (auto it = forest_.order.rbegin(); it != forest_.order.rend(); ++it)
       if (marked[*it] && forest_.parent_link[*it] >= 0) marked[parent(*it)] = true;
     core_index_.assign(n_, -1);
@@ -151,7 +167,8 @@ class NetworkStatics {
       }
     pendant_pull_.assign(n_, Eigen::Vector3d::Zero());
     for (int i = 0; i < n_; ++i)
-      if (!prescribed(i) && core_index_[i] < 0 && forest_.parent_link[i] >= 0) pendant_pull_[parent(i)] += on_parent_[i];
+      if (!prescribed(i) && core_index_[i] < 0 && forest_.parent_link[i] >= 0)
+        pendant_pull_[parent(i)] += on_parent_[i];
     for (std::size_t l = 0; l < model_.links.size(); ++l) {
       const int a = node_index(model_, model_.links[l].start), b = node_index(model_, model_.links[l].end);
       const bool in_a = prescribed(a) || core_index_[a] >= 0, in_b = prescribed(b) || core_index_[b] >= 0;
@@ -170,7 +187,9 @@ class NetworkStatics {
       for (std::size_t p = 0; p < node.ports().size(); ++p)
         offsets_[i].push_back(node.port_position(static_cast<int>(p)) - node.position());
       double& s = scale_[core_index_[i]];
-      s = std::max(s, (node.steady_external_force(velocity(i)) + pendant_pull_[i]).norm());
+      s = std::max(
+          s, (node.steady_external_force(through_water(velocity(i), node.position().z())) + pendant_pull_[i])
+                 .norm());
     }
     for (const CoreCable& c : cables_) {
       const double w = model_.links[c.link].cable->tension_scale();
@@ -206,7 +225,8 @@ class NetworkStatics {
     for (int k = 0; k < m; ++k) {
       const int i = core_[k];
       const Eigen::Vector3d root = model_.nodes[forest_.root[i]]->prescribed_position(t0_);
-      const Eigen::Vector3d harmonic = ldlt.info() == Eigen::Success ? Eigen::Vector3d(H.row(k).transpose()) : root;
+      const Eigen::Vector3d harmonic =
+          ldlt.info() == Eigen::Success ? Eigen::Vector3d(H.row(k).transpose()) : root;
       X.segment<3>(3 * k) = model_.nodes[i]->position() + (harmonic - root);
     }
     return X;
@@ -223,17 +243,22 @@ class NetworkStatics {
     R = Eigen::VectorXd::Zero(X.size());
     for (int k = 0; k < core_nodes(); ++k) {
       const int i = core_[k];
-      R.segment<3>(3 * k) = model_.nodes[i]->steady_external_force(velocity(i)) + pendant_pull_[i];
+      const double z = X[3 * k + 2];
+      R.segment<3>(3 * k) =
+          model_.nodes[i]->steady_external_force(through_water(velocity(i), z)) + pendant_pull_[i];
     }
     for (CoreCable& c : cables_) {
       const CableLink& link = model_.links[c.link];
-      const Eigen::Vector3d chord = attachment(X, c.end, link.end_port) - attachment(X, c.start, link.start_port);
+      const Eigen::Vector3d start = attachment(X, c.start, link.start_port);
+      const Eigen::Vector3d chord = attachment(X, c.end, link.end_port) - start;
       std::string reason;
       const Eigen::Vector3d* hint = c.span ? &c.span->start_force : nullptr;
-      std::optional<SteadySpan> span = link.cable->steady_span(chord, c.U, hint, &reason);
-      if (!span && hint) span = link.cable->steady_span(chord, c.U, nullptr, &reason);
+      std::optional<SteadySpan> span = link.cable->steady_span(chord, c.U, start.z(), hint, &reason);
+      if (!span && hint) span = link.cable->steady_span(chord, c.U, start.z(), nullptr, &reason);
+      c.start_depth = start.z();
       if (!span) {
-        if (reason.rfind(kSlackSpan, 0) == 0) slack_ = cable_name(*link.cable) + ": " + reason.substr(std::strlen(kSlackSpan));
+        if (reason.rfind(kSlackSpan, 0) == 0)
+          slack_ = cable_name(*link.cable) + ": " + reason.substr(std::strlen(kSlackSpan));
         if (why) *why = cable_name(*link.cable) + ": " + reason;
         return false;
       }
@@ -309,7 +334,7 @@ class NetworkStatics {
   const SpanningForest& forest_;
   double t0_;
   int n_;
-  std::vector<Eigen::Vector3d> on_parent_;     ///< per node: its parent cable's pull on the parent (tree guess)
+  std::vector<Eigen::Vector3d> on_parent_;  ///< per node: its parent cable's pull on the parent (tree guess)
   std::vector<Eigen::Vector3d> pendant_pull_;  ///< per node: pull of the parts hanging from it
   std::vector<int> core_;                      ///< core node indices
   std::vector<int> core_index_;                ///< per node: index in core_ or -1
@@ -327,7 +352,8 @@ std::string buoyant_node_above_surface(const Model& model) {
     const double lift = -n->steady_external_force(Eigen::Vector3d::Zero()).z();
     if (n->prescribed() || !(lift > 0.0) || !(n->position().z() < 0.0)) continue;
     std::ostringstream m;
-    m << node_name(*n) << " would float " << -n->position().z() << " m above the surface in the steady state (its "
+    m << node_name(*n) << " would float " << -n->position().z()
+      << " m above the surface in the steady state (its "
       << "net buoyancy " << lift << " N pulls its cables up until they hold it there); the model has no free "
       << "surface: shorten its lines, reduce its buoyancy or anchor it deeper";
     return m.str();
@@ -337,10 +363,24 @@ std::string buoyant_node_above_surface(const Model& model) {
 
 NetworkStaticsReport guess_steady_state(Model& model, const SpanningForest& forest, const DofMap& dofs,
                                         Eigen::VectorXd& x, double t0) {
-  NetworkStatics statics(model, forest, t0);
-  statics.tree_guess(dofs, x);
-  if (!statics.has_core()) return {};
-  return statics.solve(dofs, x);
+  auto statics = std::make_unique<NetworkStatics>(model, forest, t0);
+  statics->tree_guess(dofs, x);
+  if (model.env.current.sheared()) {
+    // The tree guess reads the current at each node's depth from the last placement (M36):
+    // repeat it until the depths settle (the full steady solve iterates the same way).
+    for (int pass = 0; pass < kMaxDepthPasses; ++pass) {
+      std::vector<double> before;
+      for (const auto& n : model.nodes) before.push_back(n->position().z());
+      statics = std::make_unique<NetworkStatics>(model, forest, t0);
+      statics->tree_guess(dofs, x);
+      double change = 0.0;
+      for (std::size_t i = 0; i < model.nodes.size(); ++i)
+        change = std::max(change, std::abs(model.nodes[i]->position().z() - before[i]));
+      if (change < kGuessDepthTolerance) break;
+    }
+  }
+  if (!statics->has_core()) return {};
+  return statics->solve(dofs, x);
 }
 
 }  // namespace cablenet

@@ -6,9 +6,10 @@
 
 #include "core/diagnostics.hpp"
 #include "core/network.hpp"
-#include "solver/simulation_checkpoint.hpp"
 #include "solver/network_statics.hpp"
+#include "solver/simulation_checkpoint.hpp"
 #include "solver/steady_start.hpp"
+#include "solver/water_velocity.hpp"
 
 namespace cablenet {
 
@@ -30,6 +31,9 @@ void Simulation::accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old
 }
 
 namespace {
+
+constexpr int kMaxSteadyDepthPasses = 50;       ///< steady solves in a sheared current (M36)
+constexpr double kSteadyDepthTolerance = 1e-9;  ///< [m] depth change at which they stop
 
 /// One sentence on the first guess (docs/model.md 5.1) for a failure message.
 std::string guess_summary(const NetworkStaticsReport& s) {
@@ -57,8 +61,10 @@ std::string near_pole_hint(const Model& model, const StateView& state) {
       }
   if (names.empty()) return "";
   return " The first guess of " + names +
-         " turns through the pole of its angle frame (vertical by default), where its azimuth is undefined; give "
-         "it an \"angle_frame\": {\"pole\": [...]} along a direction its shape does not take (e.g. [0, 1, 0] for "
+         " turns through the pole of its angle frame (vertical by default), where its azimuth is undefined; "
+         "give "
+         "it an \"angle_frame\": {\"pole\": [...]} along a direction its shape does not take (e.g. [0, 1, 0] "
+         "for "
          "a cable that bends in the x-z plane).";
 }
 
@@ -71,16 +77,18 @@ SteadyReport Simulation::solve_steady() {
   x_.setZero();
   report.statics = guess_steady_state(*model_, forest, assembler_.dofs(), x_, t0);
   if (!report.statics.slack.empty())
-    throw SolverError("slack cable in the steady state: " + report.statics.slack +
-                      ". This cable model cannot represent slack (T multiplies the angle derivatives and there is no "
-                      "regularisation).");
+    throw SolverError(
+        "slack cable in the steady state: " + report.statics.slack +
+        ". This cable model cannot represent slack (T multiplies the angle derivatives and there is no "
+        "regularisation).");
   if (!report.statics.above_surface.empty())
     throw SolverError("no steady state under water: " + report.statics.above_surface + ".");
 
   const std::string pole_hint = near_pole_hint(*model_, view());
   const TimeLevels pure{Mode::kSteady, t0, t0, 0.0, 1.0, 0.0};
-  const double tol = settings_.newton.tolerance;
-  int row = -1;
+  const bool sheared = model_->env.current.sheared();
+  if (sheared) set_water_velocity(*model_, view(), 0.0, depths_);
+  double tau = settings_.steady.initial_pseudo_step;
   if (settings_.steady.method == "newton") {
     const NewtonResult r = newton_.solve(pure, x_, x_);
     report.newton_iterations = r.iterations;
@@ -90,42 +98,7 @@ SteadyReport Simulation::solve_steady() {
                         describe_row(r.worst_row) + ". " + guess_summary(report.statics) +
                         " The steady Jacobian may be singular; try \"method\": \"pseudo_transient\".");
   } else {
-    // Pseudo-transient continuation with switched evolution relaxation: the pseudo
-    // step grows as the steady residual falls (model.md section 5).
-    double tau = settings_.steady.initial_pseudo_step;
-    double r_prev = newton_.scaled_residual(pure, x_, x_, &row);
-    report.residual = r_prev;
-    while (r_prev >= tol) {
-      if (report.pseudo_steps >= settings_.steady.max_pseudo_steps || tau < 1e-9) {
-        std::ostringstream m;
-        m << "steady state (pseudo-transient continuation) did not converge after " << report.pseudo_steps
-          << " pseudo-time steps (last pseudo step " << tau << " s); scaled residual " << r_prev
-          << ", largest in " << describe_row(row) << ". " << guess_summary(report.statics)
-          << " Tried: pseudo-time steps from " << settings_.steady.initial_pseudo_step
-          << " s, grown by the fall of the residual and cut to a quarter when Newton failed, down to 1e-9 s. "
-          << "You can: check that each cable can reach between the points it joins and that the loads can be "
-             "carried (a float held down, a weight held up); give the cables more segments; raise "
-             "simulation.steady.max_pseudo_steps (now "
-          << settings_.steady.max_pseudo_steps << ")." << pole_hint;
-        throw SolverError(m.str());
-      }
-      x_old_ = x_;
-      x_guess_ = x_;
-      const TimeLevels pseudo{Mode::kSteady, t0, t0, 1.0 / tau, 1.0, 0.0};
-      const NewtonResult r = newton_.solve(pseudo, x_guess_, x_old_);
-      ++report.pseudo_steps;
-      report.newton_iterations += r.iterations;
-      if (!r.converged) {
-        tau *= 0.25;
-        continue;
-      }
-      x_ = x_guess_;
-      const double res = newton_.scaled_residual(pure, x_, x_, &row);
-      tau = std::min(settings_.steady.max_pseudo_step,
-                     tau * std::clamp(r_prev / std::max(res, 1e-300), 0.5, 10.0));
-      r_prev = res;
-    }
-    report.residual = r_prev;
+    continue_pseudo_transient(report, pure, tau, pole_hint);
   }
   // slack check (docs/reliability.md): a steady state with a slack cable cannot be stepped.
   for (const auto& c : model_->cables)
@@ -135,6 +108,29 @@ SteadyReport Simulation::solve_steady() {
                         "there is no regularisation).");
   accept_all(pure, x_);
   place_nodes(*model_, forest, view(), t0);
+  // A sheared current is read at the depths of the last placement (M36): solve again from
+  // there until the shape and the depths agree.
+  for (int pass = 0; sheared; ++pass) {
+    const double change = set_water_velocity(*model_, view(), 0.0, depths_);
+    if (change < kSteadyDepthTolerance) break;
+    if (pass == kMaxSteadyDepthPasses) {
+      std::ostringstream m;
+      m << "steady state in a sheared current: the depths of the shape did not settle after " << pass
+        << " solves (last change " << change << " m). A current that changes fast with depth can push a "
+        << "slack or light cable between shapes; check environment.current.profile.";
+      throw SolverError(m.str());
+    }
+    ++report.depth_passes;
+    if (settings_.steady.method == "newton") {
+      const NewtonResult r = newton_.solve(pure, x_, x_);
+      report.newton_iterations += r.iterations;
+      if (!r.converged) throw SolverError("steady state in a sheared current (plain Newton): " + r.failure);
+    } else {
+      continue_pseudo_transient(report, pure, tau, pole_hint);
+    }
+    accept_all(pure, x_);
+    place_nodes(*model_, forest, view(), t0);
+  }
   // The guess checks this where its force balance converged; the full solve may still end there.
   if (const std::string above = buoyant_node_above_surface(*model_); !above.empty())
     throw SolverError("no steady state under water: " + above + ".");
@@ -143,8 +139,52 @@ SteadyReport Simulation::solve_steady() {
   return report;
 }
 
+void Simulation::continue_pseudo_transient(SteadyReport& report, const TimeLevels& pure, double& tau,
+                                           const std::string& pole_hint) {
+  // Pseudo-transient continuation with switched evolution relaxation: the pseudo
+  // step grows as the steady residual falls (model.md section 5).
+  const double t0 = pure.t_old;
+  const double tol = settings_.newton.tolerance;
+  int row = -1;
+  double r_prev = newton_.scaled_residual(pure, x_, x_, &row);
+  report.residual = r_prev;
+  while (r_prev >= tol) {
+    if (report.pseudo_steps >= settings_.steady.max_pseudo_steps || tau < 1e-9) {
+      std::ostringstream m;
+      m << "steady state (pseudo-transient continuation) did not converge after " << report.pseudo_steps
+        << " pseudo-time steps (last pseudo step " << tau << " s); scaled residual " << r_prev
+        << ", largest in " << describe_row(row) << ". " << guess_summary(report.statics)
+        << " Tried: pseudo-time steps from " << settings_.steady.initial_pseudo_step
+        << " s, grown by the fall of the residual and cut to a quarter when Newton failed, down to 1e-9 s. "
+        << "You can: check that each cable can reach between the points it joins and that the loads can be "
+           "carried (a float held down, a weight held up); give the cables more segments; raise "
+           "simulation.steady.max_pseudo_steps (now "
+        << settings_.steady.max_pseudo_steps << ")." << pole_hint;
+      throw SolverError(m.str());
+    }
+    x_old_ = x_;
+    x_guess_ = x_;
+    const TimeLevels pseudo{Mode::kSteady, t0, t0, 1.0 / tau, 1.0, 0.0};
+    const NewtonResult r = newton_.solve(pseudo, x_guess_, x_old_);
+    ++report.pseudo_steps;
+    report.newton_iterations += r.iterations;
+    if (!r.converged) {
+      tau *= 0.25;
+      continue;
+    }
+    x_ = x_guess_;
+    const double res = newton_.scaled_residual(pure, x_, x_, &row);
+    tau = std::min(settings_.steady.max_pseudo_step,
+                   tau * std::clamp(r_prev / std::max(res, 1e-300), 0.5, 10.0));
+    r_prev = res;
+  }
+  report.residual = r_prev;
+}
+
 bool Simulation::try_step(double dt, NewtonResult& result) {
   const TimeLevels tl = transient(time_, dt);
+  // A sheared current at each node's depth predicted to the weighted level of the step (M36).
+  if (model_->env.current.sheared()) set_water_velocity(*model_, view(), settings_.alpha * dt, depths_);
   if (settings_.extrapolate && have_prev_)
     x_guess_ = x_ + (dt / last_dt_) * (x_ - x_prev_);
   else

@@ -34,6 +34,7 @@ struct SteadyReport {
   int pseudo_steps = 0;
   int newton_iterations = 0;
   double residual = 0.0;  ///< scaled max residual of the steady equations
+  int depth_passes = 0;   ///< solves repeated at the depths of the last shape (sheared current, M36)
 };
 
 struct SimulationCheckpoint;  // solver/simulation_checkpoint.hpp
@@ -80,6 +81,10 @@ class Simulation {
 
  private:
   bool try_step(double dt, NewtonResult& result);
+  /// Pseudo-time steps from x_ until the steady residual is below tolerance, from pseudo
+  /// step tau (updated); throws SolverError naming what was tried.
+  void continue_pseudo_transient(SteadyReport& report, const TimeLevels& pure, double& tau,
+                                 const std::string& pole_hint);
   /// The retries of a failed step: halvings down to the floor (throws SolverError).
   void retry_halving(double dt, NewtonResult& result);
   void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old);
@@ -95,6 +100,7 @@ class Simulation {
   SolverStats stats_;
   int last_iterations_ = 0;
   double last_residual_ = 0.0;
+  std::vector<double> depths_;  ///< where the water's velocity was last read (M36)
   int klu_offset_[2] = {0, 0};  ///< full, re-factorisations before a restored checkpoint
 };
 

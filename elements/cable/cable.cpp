@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
@@ -27,6 +28,7 @@ struct Coefficients {
   V3<double> k_c;   ///< inertial down (+k) in the angle frame: [C]^T (0,0,1)
   bool paper_tdot = false;
   bool normal_acc = false;
+  bool still = true;  ///< no current: the velocity through the water is (vt, vn, vb) itself
 };
 
 /// What the segment rows need from one node's unknowns y (model.md M14).
@@ -36,32 +38,44 @@ struct NodeTerms {
   V3<S> v;          ///< velocity [D](vt, vn, vb), angle frame [m/s]
   V3<S> g;          ///< (1 + eT) t, angle frame (geometry, model.md M13)
   S q[3];           ///< rows 1, 5, 6 of Q (tangential, binormal, normal) [N/m]
+  S vr[3];          ///< velocity relative to the water in (t, n, b) (model.md M34) [m/s]
 };
 
+/// `water`: the water's velocity at the node in the angle frame ([C]^T U_c, model.md M34, M36).
 template <class S>
-NodeTerms<S> node_terms(const Coefficients& c, const S* y) {
+NodeTerms<S> node_terms(const Coefficients& c, const S* y, const V3<double>& water) {
   using std::sqrt;
   NodeTerms<S> out;
   out.f = cable_frame(y[kTheta], y[kPhi]);
   out.v = from_local(out.f, y[kVt], y[kVn], y[kVb]);
+  // The velocity through the water, (vt, vn, vb) - [D]^T [C]^T U_c (model.md M34): drag and
+  // the inertia rows both read it, so a uniform current is exactly a change of frame.
+  if (c.still) {
+    for (int i = 0; i < 3; ++i) out.vr[i] = y[kVt + i];
+  } else {
+    out.vr[0] = y[kVt] - dot(out.f.t, water);
+    out.vr[1] = y[kVn] - dot(out.f.n, water);
+    out.vr[2] = y[kVb] - dot(out.f.b, water);
+  }
   const S stretch = 1.0 + c.e * y[kTension];
   out.g = stretch * out.f.t;
   // Drag of model.md M3 with the zero-safe functions of model.md M16; the weight's
   // local components use k_c so that a rotated angle frame is handled (model.md M11).
   const S sq = sqrt(stretch);
-  const S un = hypot_safe(y[kVn], y[kVb]);
-  out.q[0] = -c.w * dot(out.f.t, c.k_c) + c.ct * signed_square(y[kVt]) * sq;
-  out.q[1] = -c.w * dot(out.f.b, c.k_c) + c.cn * y[kVb] * un * sq;
-  out.q[2] = -c.w * dot(out.f.n, c.k_c) + c.cn * y[kVn] * un * sq;
+  const S un = hypot_safe(out.vr[1], out.vr[2]);
+  out.q[0] = -c.w * dot(out.f.t, c.k_c) + c.ct * signed_square(out.vr[0]) * sq;
+  out.q[1] = -c.w * dot(out.f.b, c.k_c) + c.cn * out.vr[2] * un * sq;
+  out.q[2] = -c.w * dot(out.f.n, c.k_c) + c.cn * out.vr[1] * un * sq;
   return out;
 }
 
-/// Rows 1, 5, 6 of N(y) applied to dy (model.md M14, with the two flags).
-/// `f` is the node's frame (its n_z = cos phi and t_z = sin phi, model.md M11).
+/// Rows 1, 5, 6 of N(y) applied to dy (model.md M14, with the two flags), with the velocity
+/// through the water vr (model.md M34) in place of (vt, vn, vb); dy's velocity entries are
+/// differences of vr. `f` is the node's frame (its n_z = cos phi and t_z = sin phi, model.md M11).
 template <class A, class S>
-void n_apply(const Coefficients& c, const A* y, const CableFrame<A>& f, const S* dy, S* out) {
+void n_apply(const Coefficients& c, const A* y, const A* vr, const CableFrame<A>& f, const S* dy, S* out) {
   const A cp = f.n.z, sp = f.t.z;
-  const A vt = y[kVt], vn = y[kVn], vb = y[kVb];
+  const A vt = vr[0], vn = vr[1], vb = vr[2];
   // Momentum form (default): d/dt(m V + rho A V_N); the normal-acceleration form puts
   // the added mass on the normal acceleration only (model.md M14), changing 4 entries.
   const double a_tan = c.normal_acc ? c.m : c.m1;
@@ -104,15 +118,17 @@ struct OldNode {
 }  // namespace
 
 /// A node's old-level terms (frame, drag, weight), keyed on its six old unknowns.
-struct Cable::OldCache : OldLevelCache<kCableUnknowns, NodeTerms<double>> {};
+/// The key also holds the water's velocity at the node, which a sheared current changes from
+/// step to step (model.md M36).
+struct Cable::OldCache : OldLevelCache<kCableUnknowns + 3, NodeTerms<double>> {};
 
 namespace {
 
 /// Fills `out` (every field: the slot is reused from node to node).
 template <class S>
-void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, const OldNode& old,
-                       NodeContribution<S>& out) {
-  const NodeTerms<S> t = node_terms(c, y);
+void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, const V3<double>& water,
+                       const OldNode& old, NodeContribution<S>& out) {
+  const NodeTerms<S> t = node_terms(c, y, water);
   out.tension = y[kTension];
   out.theta = y[kTheta];
   out.phi = y[kPhi];
@@ -122,12 +138,14 @@ void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, 
   if (tl.inv_dt != 0.0) {
     S d[kCableUnknowns];
     for (int i = 0; i < kCableUnknowns; ++i) d[i] = y[i] - old.y[i];
+    // The velocity differences through the water, each level in its own frame (model.md M34).
+    for (int i = 0; i < 3; ++i) d[kVt + i] = t.vr[i] - old.terms->vr[i];
     S n_new[3];
-    n_apply(c, y, t.f, d, n_new);
+    n_apply(c, y, t.vr, t.f, d, n_new);
     out.nd = {tl.w_new * n_new[0], tl.w_new * n_new[1], tl.w_new * n_new[2]};
     if (tl.w_old != 0.0) {
       S n_old[3];
-      n_apply(c, old.y, old.terms->f, d, n_old);
+      n_apply(c, old.y, old.terms->vr, old.terms->f, d, n_old);
       out.nd = out.nd + V3<S>{tl.w_old * n_old[0], tl.w_old * n_old[1], tl.w_old * n_old[2]};
     }
     out.dg = t.g - old.terms->g;
@@ -230,7 +248,8 @@ void segment_residual_dual(const TimeLevels& tl, double ds, const NodeContributi
   fill(b, 1.0, kCableUnknowns);
 }
 
-Coefficients make_coefficients(const CableProperties& p, const CableOptions& o, double rho, double w) {
+Coefficients make_coefficients(const CableProperties& p, const CableOptions& o, double rho, double w,
+                               bool still) {
   Coefficients c;
   const double area = 0.25 * kPi * p.diameter * p.diameter;
   c.m = p.mass_per_length;
@@ -243,6 +262,7 @@ Coefficients make_coefficients(const CableProperties& p, const CableOptions& o, 
   c.k_c = {C(2, 0), C(2, 1), C(2, 2)};
   c.paper_tdot = o.paper_tdot_terms;
   c.normal_acc = o.normal_acceleration_added_mass;
+  c.still = still;
   return c;
 }
 
@@ -270,7 +290,8 @@ Cable::Cable(std::string id, std::string where, CableProperties props, std::vect
       opts_(opts),
       segment_lengths_(std::move(segment_lengths)),
       rho_(env.water_density),
-      g_(env.gravity) {
+      g_(env.gravity),
+      current_(env.current) {
   const std::string who = "cable '" + this->id() + "': ";
   if (!(props_.mass_per_length > 0.0) || !(props_.diameter > 0.0) || !(props_.axial_stiffness > 0.0) ||
       !(props_.tangential_drag >= 0.0) || !(props_.normal_drag >= 0.0))
@@ -310,19 +331,32 @@ void Cable::declare(BlockRegistry& blocks) {
                                                 {t_ref, 1.0, 1.0, 1.0, t_ref, t_ref},
                                                 {nodes_[j], nodes_[j + 1]}));
   old_cache_.assign(nodes_.size(), OldCache{});
+  // Until the solver places the nodes (model.md M36), the water at the surface: exact for a
+  // uniform current.
+  set_water_velocity(std::vector<Eigen::Vector3d>(nodes_.size(), current_.at_depth(0.0)));
+}
+
+void Cable::set_water_velocity(const std::vector<Eigen::Vector3d>& inertial) {
+  water_.resize(inertial.size());
+  for (std::size_t k = 0; k < inertial.size(); ++k)
+    water_[k] = make_v3<double>(opts_.angle_frame.transpose() * inertial[k]);
 }
 
 void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   // One pass along the cable with a two-node window: each node's contribution is
   // computed once and shared by the segments on either side of it.
-  const Coefficients c = make_coefficients(props_, opts_, rho_, w_);
+  const Coefficients c = make_coefficients(props_, opts_, rho_, w_, current_.still());
   const TimeLevels& tl = ctx.time;
   const bool need_old = tl.w_old != 0.0 || tl.inv_dt != 0.0;
   auto old_node = [&](int k) {
     OldNode o;
     if (need_old) {
       o.y = ctx.state.old(nodes_[k]);
-      o.terms = &old_cache_[k].get(o.y, [&](NodeTerms<double>& terms) { terms = node_terms(c, o.y); });
+      std::array<double, kCableUnknowns + 3> key;
+      std::copy(o.y, o.y + kCableUnknowns, key.begin());
+      for (int i = 0; i < 3; ++i) key[kCableUnknowns + i] = water_[k][i];
+      o.terms = &old_cache_[k].get(key.data(),
+                                   [&](NodeTerms<double>& terms) { terms = node_terms(c, o.y, water_[k]); });
     }
     return o;
   };
@@ -331,11 +365,11 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   OldNode old[2] = {old_node(0), {}};
   if (!sink.wants_jacobian()) {
     NodeContribution<double> node[2];
-    node_contribution(c, tl, ctx.state.cur(nodes_[0]), old[0], node[0]);
+    node_contribution(c, tl, ctx.state.cur(nodes_[0]), water_[0], old[0], node[0]);
     for (int j = 0; j < segments(); ++j) {
       const int a = j & 1, b = a ^ 1;
       old[b] = old_node(j + 1);
-      node_contribution(c, tl, ctx.state.cur(nodes_[j + 1]), old[b], node[b]);
+      node_contribution(c, tl, ctx.state.cur(nodes_[j + 1]), water_[j + 1], old[b], node[b]);
       double r[kCableUnknowns];
       segment_residual(tl, segment_lengths_[j], node[a], node[b], old[a], old[b], r);
       add_rows(ctx, sink, segment_eqs_[j], r);
@@ -346,7 +380,7 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
     const double* v = ctx.state.cur(nodes_[k]);
     NodeDual y[kCableUnknowns];
     for (int i = 0; i < kCableUnknowns; ++i) y[i] = NodeDual::variable(v[i], i);
-    node_contribution(c, tl, y, o, out);
+    node_contribution(c, tl, y, water_[k], o, out);
   };
   NodeContribution<NodeDual> node[2];
   contribution(0, old[0], node[0]);

@@ -66,15 +66,20 @@ class Cable final : public CableBase {
   void add_chord(const EvalContext& ctx, ResidualSink& sink, EquationBlock eq, double sign) const override;
   void shape(const StateView& state, const Eigen::Vector3d& start, std::vector<Eigen::Vector3d>& positions,
              std::vector<double>& tensions) const override;
-  Eigen::Vector3d guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U, double* x,
-                             const std::vector<int>& offsets) const override;
+  Eigen::Vector3d guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
+                             double from_depth, double* x, const std::vector<int>& offsets) const override;
   void guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                      const std::vector<int>& offsets) const override;
   /// Shooting on the steady force ODE (cable_span.cpp, docs/model.md M31).
   std::optional<SteadySpan> steady_span(const Eigen::Vector3d& chord, const Eigen::Vector3d& U,
-                                        const Eigen::Vector3d* start_force_hint, std::string* why) const override;
-  void write_span(const Eigen::Vector3d& start_force, const Eigen::Vector3d& U, double* x,
+                                        double start_depth, const Eigen::Vector3d* start_force_hint,
+                                        std::string* why) const override;
+  void write_span(const Eigen::Vector3d& start_force, const Eigen::Vector3d& U, double start_depth, double* x,
                   const std::vector<int>& offsets) const override;
+  /// The water's velocity at every mesh node [m/s, inertial] (model.md M36).
+  void set_water_velocity(const std::vector<Eigen::Vector3d>& inertial) override;
+  /// The water's velocity field the cable was built in (docs/model.md M34).
+  const Current& current() const { return current_; }
   /// Slack check over every mesh node (cable_slack.cpp, docs/reliability.md).
   std::optional<std::string> slack_report(const StateView& state, double slack_tension) const override;
 
@@ -107,7 +112,8 @@ class Cable final : public CableBase {
   };
   /// RK4 of the steady force ODE and of dR/ds = (1 + eT) t from end `from`, where T t = F
   /// (t pointing towards increasing s); writes every node's unknowns when x is given.
-  MarchResult march(CableEnd from, Eigen::Vector3d F, const Eigen::Vector3d& U, double* x,
+  /// `from_depth`: the depth of that end, where the current is read (M34).
+  MarchResult march(CableEnd from, Eigen::Vector3d F, const Eigen::Vector3d& U, double from_depth, double* x,
                     const std::vector<int>* offsets) const;
   /// A first start force for steady_span: the inextensible catenary in still water (its
   /// vertical mirror for a buoyant cable), or a straight taut cable carrying its weight.
@@ -117,9 +123,11 @@ class Cable final : public CableBase {
   CableOptions opts_;
   std::vector<double> segment_lengths_;
   double length_ = 0.0;
-  double rho_ = 0.0;  ///< water density [kg/m^3]
-  double g_ = 0.0;    ///< gravity [m/s^2]
-  double w_ = 0.0;    ///< submerged weight per length [N/m]
+  double rho_ = 0.0;               ///< water density [kg/m^3]
+  double g_ = 0.0;                 ///< gravity [m/s^2]
+  Current current_;                ///< the water's velocity (model.md M34)
+  std::vector<V3<double>> water_;  ///< per mesh node: the water's velocity there, angle frame (M36)
+  double w_ = 0.0;                 ///< submerged weight per length [N/m]
   std::vector<UnknownBlock> nodes_;
   std::vector<EquationBlock> segment_eqs_;
   struct OldCache;  // cable.cpp: one node's old-level terms, reused while the old level stays

@@ -64,7 +64,8 @@ Eigen::Vector3d Cable::steady_rhs(const Eigen::Vector3d& F, const Eigen::Vector3
                                   const Eigen::Vector3d& t_fallback) const {
   // model.md 2.2 at rest in the moving frame: (T t)' + w k + F_D = 0. The drag is written
   // frame-free: U_t = (U.t) t, U_perp = U - U_t, since vn n + vb b = U_perp and
-  // hypot(vn, vb) = |U_perp| for the local components of U.
+  // hypot(vn, vb) = |U_perp| for the local components of U; U is the velocity through the
+  // water, the tow velocity minus the current at the point (M31, M34).
   const double T = F.norm();
   const Eigen::Vector3d t = T > 1e-12 ? Eigen::Vector3d(F / T) : t_fallback;
   const double sq = std::sqrt(1.0 + T / props_.axial_stiffness);
@@ -99,8 +100,8 @@ double Cable::write_node(int j, double T, const Eigen::Vector3d& t, const Eigen:
   return theta;
 }
 
-Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::Vector3d& U, double* x,
-                                const std::vector<int>* offsets) const {
+Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::Vector3d& U, double from_depth,
+                                double* x, const std::vector<int>* offsets) const {
   const int n = segments();
   const bool forward = from == CableEnd::kStart;
   // Direction used while |F| is below the clamp. Seen from the towed body, the cable
@@ -108,8 +109,11 @@ Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::V
   // (w < 0) it. t points that way when s increases away from the body (body at the
   // start) and the opposite way when the body is at the end.
   const double sgn = forward ? -1.0 : 1.0;
-  Eigen::Vector3d t_last = U.norm() > 0.0
-                               ? Eigen::Vector3d(-sgn * U.normalized())
+  // The flow through the water at depth z (M31 with M34).
+  auto flow = [&](double z) { return Eigen::Vector3d(U - current_.at_depth(z)); };
+  const Eigen::Vector3d flow0 = flow(from_depth);
+  Eigen::Vector3d t_last = flow0.norm() > 0.0
+                               ? Eigen::Vector3d(-sgn * flow0.normalized())
                                : Eigen::Vector3d(sgn * (w_ >= 0.0 ? 1.0 : -1.0) * Eigen::Vector3d::UnitZ());
   auto clamp_force = [&](Eigen::Vector3d& f) {
     const double T = f.norm();
@@ -130,14 +134,16 @@ Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::V
     const int m = substeps(segment_lengths_[seg]);
     const double h = (forward ? 1.0 : -1.0) * segment_lengths_[seg] / m;
     for (int i = 0; i < m; ++i) {
-      const Eigen::Vector3d k1 = steady_rhs(F, U, t_last);
+      // RK4 of (F, R) together: in a sheared current the drag depends on the depth (M34).
+      const double z = from_depth + r.z();
+      const Eigen::Vector3d k1 = steady_rhs(F, flow(z), t_last), g1 = tangent(F);
       const Eigen::Vector3d F2 = F + 0.5 * h * k1;
-      const Eigen::Vector3d k2 = steady_rhs(F2, U, t_last);
+      const Eigen::Vector3d k2 = steady_rhs(F2, flow(z + 0.5 * h * g1.z()), t_last), g2 = tangent(F2);
       const Eigen::Vector3d F3 = F + 0.5 * h * k2;
-      const Eigen::Vector3d k3 = steady_rhs(F3, U, t_last);
+      const Eigen::Vector3d k3 = steady_rhs(F3, flow(z + 0.5 * h * g2.z()), t_last), g3 = tangent(F3);
       const Eigen::Vector3d F4 = F + h * k3;
-      const Eigen::Vector3d k4 = steady_rhs(F4, U, t_last);
-      r += (h / 6.0) * (tangent(F) + 2.0 * tangent(F2) + 2.0 * tangent(F3) + tangent(F4));
+      const Eigen::Vector3d k4 = steady_rhs(F4, flow(z + h * g3.z()), t_last), g4 = tangent(F4);
+      r += (h / 6.0) * (g1 + 2.0 * g2 + 2.0 * g3 + g4);
       F += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       clamp_force(F);
     }
@@ -148,10 +154,11 @@ Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::V
 }
 
 Eigen::Vector3d Cable::guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
-                                  double* x, const std::vector<int>& offsets) const {
+                                  double from_depth, double* x, const std::vector<int>& offsets) const {
   const bool forward = from == CableEnd::kStart;
   // At a start the cable pulls with +T t, at an end with -T t (model.md 4).
-  const Eigen::Vector3d F = march(from, forward ? pull : Eigen::Vector3d(-pull), U, x, &offsets).force;
+  const Eigen::Vector3d F =
+      march(from, forward ? pull : Eigen::Vector3d(-pull), U, from_depth, x, &offsets).force;
   // Pull on what is attached at the other end: +T t at a start, -T t at an end.
   return forward ? Eigen::Vector3d(-F) : F;
 }
@@ -169,7 +176,8 @@ void Cable::guess_straight(const Eigen::Vector3d& start, const Eigen::Vector3d& 
 
 void Cable::guess_between(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double* x,
                           const std::vector<int>& offsets) const {
-  const std::optional<InextensibleCatenary> c = w_ > 0.0 ? catenary_through(end - start, length_) : std::nullopt;
+  const std::optional<InextensibleCatenary> c =
+      w_ > 0.0 ? catenary_through(end - start, length_) : std::nullopt;
   if (!c) {
     guess_straight(start, end, x, offsets);
     return;

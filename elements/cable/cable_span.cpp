@@ -13,13 +13,14 @@ namespace cablenet {
 namespace {
 
 constexpr int kMaxSpanIterations = 60;
-constexpr double kSpanTolerance = 1e-11;   ///< end position error / max(L, |chord|)
-constexpr double kStallTolerance = 1e-8;   ///< accepted when no step improves on it
+constexpr double kSpanTolerance = 1e-11;  ///< end position error / max(L, |chord|)
+constexpr double kStallTolerance = 1e-8;  ///< accepted when no step improves on it
 
 }  // namespace
 
 std::optional<SteadySpan> Cable::steady_span(const Eigen::Vector3d& chord, const Eigen::Vector3d& U,
-                                             const Eigen::Vector3d* start_force_hint, std::string* why) const {
+                                             double start_depth, const Eigen::Vector3d* start_force_hint,
+                                             std::string* why) const {
   auto fail = [&](const std::string& reason) -> std::optional<SteadySpan> {
     if (why) *why = reason;
     return std::nullopt;
@@ -27,13 +28,16 @@ std::optional<SteadySpan> Cable::steady_span(const Eigen::Vector3d& chord, const
   const double scale = std::max(length_, chord.norm());
   // Neutrally buoyant to rounding (m = rho A computed in another order gives |w| ~ 1e-16 N/m).
   const bool weightless = std::abs(w_) <= 1e-9 * props_.mass_per_length * g_;
-  if (weightless && U.norm() == 0.0 && chord.norm() < length_) {
+  const bool no_flow = !current_.sheared() && (U - current_.at_depth(start_depth)).norm() == 0.0;
+  if (weightless && no_flow && chord.norm() < length_) {
     std::ostringstream m;
-    m << kSlackSpan << "it weighs nothing in water and is longer (" << length_ << " m) than the " << chord.norm()
-      << " m between its ends, with no flow to pull it taut: it would hang slack";
+    m << kSlackSpan << "it weighs nothing in water and is longer (" << length_ << " m) than the "
+      << chord.norm() << " m between its ends, with no flow to pull it taut: it would hang slack";
     return fail(m.str());
   }
-  auto reach = [&](const Eigen::Vector3d& F0) { return march(CableEnd::kStart, F0, U, nullptr, nullptr); };
+  auto reach = [&](const Eigen::Vector3d& F0) {
+    return march(CableEnd::kStart, F0, U, start_depth, nullptr, nullptr);
+  };
   // d(chord)/d(F0) and d(end force)/d(F0) by central differences: the march is smooth in F0
   // away from the 1 N clamp, and each column costs two marches of a few microseconds.
   auto derivatives = [&](const Eigen::Vector3d& F0, Eigen::Matrix3d& dchord, Eigen::Matrix3d& dend) {
@@ -96,9 +100,9 @@ std::optional<SteadySpan> Cable::steady_span(const Eigen::Vector3d& chord, const
   return span;
 }
 
-void Cable::write_span(const Eigen::Vector3d& start_force, const Eigen::Vector3d& U, double* x,
-                       const std::vector<int>& offsets) const {
-  march(CableEnd::kStart, start_force, U, x, &offsets);
+void Cable::write_span(const Eigen::Vector3d& start_force, const Eigen::Vector3d& U, double start_depth,
+                       double* x, const std::vector<int>& offsets) const {
+  march(CableEnd::kStart, start_force, U, start_depth, x, &offsets);
 }
 
 }  // namespace cablenet

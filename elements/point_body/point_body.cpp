@@ -88,7 +88,7 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
       c = -wo * to_eigen(port_pull(p, y_old));
       if (body) {
         const V3<double> v_old = port_velocity(p, y_old);
-        c -= m_rate * to_eigen(v_old) + wo * to_eigen(body_force(v_old));
+        c -= m_rate * to_eigen(v_old) + wo * to_eigen(body_force(v_old - water_));
       }
     }
     add_autodiff<kCableUnknowns>(ctx, sink, force_eq_, {p.node}, [&](const auto* y, auto* r) {
@@ -96,7 +96,8 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
       V3<S> res = (-wn) * port_pull(p, y);
       if (body) {
         const V3<S> v = port_velocity(p, y);
-        res = res + m_rate * v - wn * body_force(v);
+        // Drag on the velocity through the water (model.md M34), inertia on V itself.
+        res = res + m_rate * v - wn * body_force(v - water_);
       }
       for (int i = 0; i < 3; ++i) r[i] = res[i] + c[i];
     });

@@ -37,7 +37,7 @@ class PointBody : public NodeElement {
   int max_ports() const override { return max_ports_; }
   const PointBodyParams& params() const { return params_; }
 
-  /// W k - 1/2 rho CdA |U| U [N, inertial] (weight, buoyancy and drag in a rigid tow at U).
+  /// W k - 1/2 rho CdA |U| U [N, inertial] (weight, buoyancy and drag moving at U through the water).
   Eigen::Vector3d steady_external_force(const Eigen::Vector3d& U) const override {
     return to_eigen(body_force(V3<double>{U.x(), U.y(), U.z()}));
   }
@@ -52,11 +52,14 @@ class PointBody : public NodeElement {
   /// or -f(new) = 0 when m + ma = 0 (algebraic, model.md section 1).
   void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
 
+  void set_water_velocity(const Eigen::Vector3d& u) override { water_ = {u.x(), u.y(), u.z()}; }
+
   EquationBlock force_equation() const { return force_eq_; }
   /// Continuity block of port a >= 1 (valid after declare()).
   EquationBlock continuity_equation(int a) const { return continuity_eqs_.at(a - 1); }
 
-  /// W k - 1/2 rho CdA |V| V for any scalar (model.md M16: finite derivative at V = 0).
+  /// W k - 1/2 rho CdA |V| V for any scalar, V the velocity through the water (model.md M16:
+  /// finite derivative at V = 0; M34).
   template <class S>
   V3<S> body_force(const V3<S>& v) const {
     const S speed = norm3_safe(v.x, v.y, v.z);
@@ -70,6 +73,7 @@ class PointBody : public NodeElement {
   PointBodyParams params_;
   int min_ports_, max_ports_;
   double drag_factor_;  ///< 1/2 rho CdA [kg/m]
+  V3<double> water_{};  ///< the water's velocity at the body (model.md M36) [m/s]
   EquationBlock force_eq_;
   std::vector<EquationBlock> continuity_eqs_;  ///< ports 1..k-1
 };

@@ -13,6 +13,13 @@ constexpr double kPi = 3.14159265358979323846;
 
 Environment env_of(const BuildContext& ctx) { return ctx.env ? *ctx.env : Environment{}; }
 
+/// The body, in the water at the surface until the solver places it (exact for a uniform
+/// current, docs/model.md M36).
+std::unique_ptr<NodeElement> in_water(std::unique_ptr<PointBody> body, const BuildContext& ctx) {
+  body->set_water_velocity(env_of(ctx).current.at_depth(0.0));
+  return body;
+}
+
 /// model.md M23: sphere of diameter D; drag on pi D^2/4, added mass C1 rho pi D^3/6.
 std::unique_ptr<NodeElement> make_ball_depressor(const std::string& id, Params& p, const BuildContext& ctx) {
   const Environment env = env_of(ctx);
@@ -37,7 +44,7 @@ std::unique_ptr<NodeElement> make_ball_depressor(const std::string& id, Params& 
   }
   p.accept("mass");
   p.finish();
-  return std::make_unique<PointBody>(id, p.pointer(), "ball_depressor", b, 1, 1);
+  return in_water(std::make_unique<PointBody>(id, p.pointer(), "ball_depressor", b, 1, 1), ctx);
 }
 
 /// model.md M7: optional lumped body at a junction of 2..64 cable ends.
@@ -49,7 +56,7 @@ std::unique_ptr<NodeElement> make_junction(const std::string& id, Params& p, con
   b.weight_in_water = p.number("weight_in_water", 0.0);
   b.drag_area = p.non_negative("drag_area", 0.0);
   p.finish();
-  return std::make_unique<PointBody>(id, p.pointer(), "junction", b, 2, PointBody::kMaxPorts);
+  return in_water(std::make_unique<PointBody>(id, p.pointer(), "junction", b, 2, PointBody::kMaxPorts), ctx);
 }
 
 /// model.md section 3.5: the tail of a cable ends on a drag body with little or no mass.
@@ -63,7 +70,7 @@ std::unique_ptr<NodeElement> make_drogue(const std::string& id, Params& p, const
   b.added_mass = p.non_negative("added_mass", 0.0);
   b.weight_in_water = p.number("weight_in_water", 0.0);
   p.finish();
-  return std::make_unique<PointBody>(id, p.pointer(), "drogue", b, 1, 1);
+  return in_water(std::make_unique<PointBody>(id, p.pointer(), "drogue", b, 1, 1), ctx);
 }
 
 }  // namespace

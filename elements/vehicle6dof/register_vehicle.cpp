@@ -13,7 +13,11 @@ void register_vehicle_elements(ElementRegistry& registry) {
         const Environment env = ctx.env ? *ctx.env : Environment{};
         const VehicleParams vp = parse_vehicle_params(p, env);
         p.finish();
-        return std::make_unique<Vehicle6Dof>(id, p.pointer(), vp);
+        auto vehicle = std::make_unique<Vehicle6Dof>(id, p.pointer(), vp);
+        // The water at the surface until the solver places the vehicle (exact for a uniform
+        // current, docs/model.md M36).
+        vehicle->set_water_velocity(env.current.at_depth(0.0));
+        return vehicle;
       });
 }
 

@@ -202,14 +202,19 @@ std::array<double, Vehicle6Dof::kOldKey> Vehicle6Dof::old_key(const double* x, c
 void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) const {
   // M_tot (nu_new - nu_old) inv_dt - [w_new Phi(new) + w_old Phi(old)] = 0 (model.md 3.3,
   // 5.1); this call holds everything but the tow wrench, added per port below.
+  // Every term reads the velocity through the water, (u, v, w) - [E] U_c (model.md M35): the
+  // still-water equations of the relative motion, so a uniform current is a change of frame.
   const TimeLevels& tl = ctx.time;
-  const double* old = ctx.state.old(state_);
+  double old[kVehicleUnknowns];
+  through_water(ctx.state.old(state_), old);
   const std::array<double, 6>& phi_old =
       tl.w_old != 0.0 ? old_body_.get(old_key(old, nullptr, tl.t_old).data(),
                                       [&](std::array<double, 6>& f) { body_forces(old, tl.t_old, f.data()); })
                       : kNoForce;
-  add_autodiff<kVehicleUnknowns>(ctx, sink, dynamics_, {state_}, [&](const auto* x, auto* r) {
-    using S = std::decay_t<decltype(x[0])>;
+  add_autodiff<kVehicleUnknowns>(ctx, sink, dynamics_, {state_}, [&](const auto* x_abs, auto* r) {
+    using S = std::decay_t<decltype(x_abs[0])>;
+    S x[kVehicleUnknowns];
+    through_water(x_abs, x);
     S phi[6];
     body_forces(x, tl.t_new, phi);
     for (int i = 0; i < 6; ++i) {

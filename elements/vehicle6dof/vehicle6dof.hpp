@@ -183,6 +183,12 @@ class Vehicle6Dof final : public NodeElement {
   /// Euler-angle rates K(nu, Theta) of model.md 5.4 eqs. 29-31 [rad/s].
   template <class S>
   static void euler_rates(const S* x, S* k);
+  /// The water's velocity at the vehicle (model.md M36) [m/s, inertial].
+  void set_water_velocity(const Eigen::Vector3d& u) override { water_ = u; }
+  /// The 9 unknowns with (u, v, w) replaced by the velocity through the water,
+  /// (u, v, w) - [E] U_c (model.md M35); a copy of x in still water.
+  template <class S>
+  void through_water(const S* x, S* out) const;
 
  private:
   template <class S>
@@ -210,6 +216,7 @@ class Vehicle6Dof final : public NodeElement {
   std::vector<std::string> tow_point_ids_;   ///< their ids; empty for the anonymous one
   std::unique_ptr<ControlSurfaces> control_;
   Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d water_ = Eigen::Vector3d::Zero();  ///< the water's velocity here (M36) [m/s]
 
   UnknownBlock state_;
   std::vector<EquationBlock> coupling_;
@@ -332,6 +339,16 @@ void Vehicle6Dof::tow_wrench(int i, const S* x, const S* y, S* f) const {
     f[k] = fb[k];
     f[3 + k] = mb[k];
   }
+}
+
+template <class S>
+void Vehicle6Dof::through_water(const S* x, S* out) const {
+  for (int i = 0; i < kVehicleUnknowns; ++i) out[i] = x[i];
+  if (water_ == Eigen::Vector3d::Zero()) return;
+  const V3<S> wb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(water_));
+  out[kU] = x[kU] - wb.x;
+  out[kV] = x[kV] - wb.y;
+  out[kW] = x[kW] - wb.z;
 }
 
 template <class S>

@@ -45,7 +45,8 @@ struct Rig {
   std::unique_ptr<ChordProbe> probe;
   std::unique_ptr<DenseEvaluator> ev;
 
-  explicit Rig(CableOptions opts, bool with_probe = false) {
+  explicit Rig(CableOptions opts, bool with_probe = false, Current current = {}) {
+    env.current = std::move(current);
     cable = std::make_unique<Cable>("c", "/cables/0", paper_cable(),
                                     std::vector<double>{70.0, 130.0, 40.0, 210.0, 100.0}, env, opts);
     cable->declare(blocks);
@@ -131,8 +132,16 @@ void check_state(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x,
 }
 
 /// The states of the brief for one option set, in all three evaluation modes.
-void check_all_states(const CableOptions& opts, const std::string& label) {
-  Rig rig(opts);
+/// In a current, mesh node k reads the water at depth 25 k m (docs/model.md M36: a constant
+/// of the evaluation per node, different from node to node in a sheared current).
+void check_all_states(const CableOptions& opts, const std::string& label, const Current& current = {}) {
+  Rig rig(opts, false, current);
+  if (!current.still()) {
+    std::vector<Eigen::Vector3d> water;
+    for (std::size_t k = 0; k < rig.cable->node_blocks().size(); ++k)
+      water.push_back(current.at_depth(25.0 * k));
+    rig.cable->set_water_velocity(water);
+  }
   std::mt19937 rng(12345);
   std::vector<std::pair<std::string, std::pair<Eigen::VectorXd, Eigen::VectorXd>>> cases;
   for (int k = 0; k < 3; ++k) {
@@ -151,7 +160,7 @@ void check_all_states(const CableOptions& opts, const std::string& label) {
   }
   {
     Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
-    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 300.0, -19620.0}, {-6.28, 0.4, 0.0}, x.data(),
+    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 300.0, -19620.0}, {-6.28, 0.4, 0.0}, 0.0, x.data(),
                           rig.offsets());
     cases.push_back({"steady tow guess", {x, nudged(x, rng, 0.02)}});
   }
@@ -159,7 +168,7 @@ void check_all_states(const CableOptions& opts, const std::string& label) {
     // In-line tow guess: vb = 0 and theta = 0 exactly where C = I (a zero cross-flow
     // component in every binormal drag term).
     Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
-    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 0.0, -19620.0}, {-6.28, 0.0, 0.0}, x.data(),
+    rig.cable->guess_from(CableEnd::kEnd, {-7000.0, 0.0, -19620.0}, {-6.28, 0.0, 0.0}, 0.0, x.data(),
                           rig.offsets());
     cases.push_back({"in-line tow guess", {x, x}});
   }
@@ -197,6 +206,18 @@ TEST_CASE("cable Jacobian: paper T-dot terms and normal-acceleration added mass"
   both.paper_tdot_terms = true;
   both.angle_frame = angle_frame_from_pole({0.0, 1.0, 0.0});
   check_all_states(both, "both flags, pole j");
+}
+
+TEST_CASE("cable Jacobian: in a uniform and in a sheared current (model.md M34)", "[conformance]") {
+  check_all_states(CableOptions{}, "uniform current", Current::uniform({1.2, -0.7, 0.1}));
+  Current sheared;
+  sheared.depths = {0.0, 30.0, 90.0};
+  sheared.velocities = {{1.5, 0.4, 0.0}, {0.6, -0.3, 0.05}, {0.0, 0.0, 0.0}};
+  check_all_states(CableOptions{}, "sheared current", sheared);
+  CableOptions o;
+  o.angle_frame = angle_frame_from_pole({0.3, -1.0, 0.2});
+  o.normal_acceleration_added_mass = true;
+  check_all_states(o, "sheared current, oblique pole, normal acceleration", sheared);
 }
 
 TEST_CASE("cable Jacobian: off-centred weights (alpha = 0.55)", "[conformance]") {

@@ -57,7 +57,7 @@ class FakeCable : public CableBase {
   }
   void shape(const StateView&, const Eigen::Vector3d&, std::vector<Eigen::Vector3d>&,
              std::vector<double>&) const override {}
-  Eigen::Vector3d guess_from(CableEnd, const Eigen::Vector3d& pull, const Eigen::Vector3d&, double*,
+  Eigen::Vector3d guess_from(CableEnd, const Eigen::Vector3d& pull, const Eigen::Vector3d&, double, double*,
                              const std::vector<int>&) const override {
     return pull;
   }
@@ -213,6 +213,14 @@ TEST_CASE("ship and anchor: autodiff Jacobian matches central differences", "[co
   }
 }
 
+namespace {
+
+const Json kLumpedJunction = {{"id", "j"},          {"type", "junction"},        {"mass", 50.0},
+                              {"added_mass", 10.0}, {"weight_in_water", -300.0}, {"drag_area", 0.2}};
+const Json kDrogue = {{"id", "d"}, {"type", "drogue"}, {"drag_coefficient", 1.2}, {"area", 0.3}};
+
+}  // namespace
+
 TEST_CASE("point bodies: autodiff Jacobian matches central differences", "[conformance]") {
   SECTION("ball depressor on a cable end") {
     Rig rig({{"id", "ball"}, {"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", 19620.0}},
@@ -225,13 +233,7 @@ TEST_CASE("point bodies: autodiff Jacobian matches central differences", "[confo
     check_all_levels(rig, 5);
   }
   SECTION("junction of three ends with a lumped body and a closure on port 2") {
-    Rig rig({{"id", "j"},
-             {"type", "junction"},
-             {"mass", 50.0},
-             {"added_mass", 10.0},
-             {"weight_in_water", -300.0},
-             {"drag_area", 0.2}},
-            {CableEnd::kEnd, CableEnd::kStart, CableEnd::kStart}, 2);
+    Rig rig(kLumpedJunction, {CableEnd::kEnd, CableEnd::kStart, CableEnd::kStart}, 2);
     check_all_levels(rig, 6);
   }
   SECTION("massless junction of two ends") {
@@ -239,8 +241,20 @@ TEST_CASE("point bodies: autodiff Jacobian matches central differences", "[confo
     check_all_levels(rig, 7);
   }
   SECTION("drogue on a cable tail") {
-    Rig rig({{"id", "d"}, {"type", "drogue"}, {"drag_coefficient", 1.2}, {"area", 0.3}}, {CableEnd::kEnd});
+    Rig rig(kDrogue, {CableEnd::kEnd});
     check_all_levels(rig, 8);
+  }
+  // The drag reads the velocity through the water (docs/model.md M34); the water's velocity
+  // is a constant of the evaluation (M36), so these are the same checks in a current.
+  SECTION("drogue in a current") {
+    Rig rig(kDrogue, {CableEnd::kEnd});
+    rig.node->set_water_velocity(Eigen::Vector3d(0.6, -0.4, 0.1));
+    check_all_levels(rig, 9);
+  }
+  SECTION("junction with a lumped body in a current") {
+    Rig rig(kLumpedJunction, {CableEnd::kEnd, CableEnd::kStart});
+    rig.node->set_water_velocity(Eigen::Vector3d(-0.3, 0.8, 0.0));
+    check_all_levels(rig, 10);
   }
 }
 

@@ -53,7 +53,7 @@ class FakeCable final : public CableBase {
   }
   void shape(const StateView&, const Eigen::Vector3d&, std::vector<Eigen::Vector3d>&,
              std::vector<double>&) const override {}
-  Eigen::Vector3d guess_from(CableEnd, const Eigen::Vector3d& pull, const Eigen::Vector3d&, double*,
+  Eigen::Vector3d guess_from(CableEnd, const Eigen::Vector3d& pull, const Eigen::Vector3d&, double, double*,
                              const std::vector<int>&) const override {
     return -pull;
   }
@@ -265,13 +265,17 @@ void random_closure_states(const DenseEvaluator& ev, const std::vector<const Fak
 
 TEST_CASE("vehicle6dof Jacobian at random states, transient and steady", "[conformance]") {
   std::mt19937 gen(7);
-  // Variant 4: the inertial added-mass form on the offset vehicle.
-  for (int variant = 0; variant < 5; ++variant) {
-    VehicleParams p = variant == 0 ? VehicleParams::defaults(2.0, 0.3, Environment{})
-                                   : offset_params(variant == 2 || variant == 3);
+  // Variant 4: the inertial added-mass form on the offset vehicle. Variants 5 and 6: the
+  // default and the offset vehicle (Munk terms) in a current: (u, v, w) - [E] U_c at the
+  // unknown attitude (docs/model.md M35).
+  for (int variant = 0; variant < 7; ++variant) {
+    VehicleParams p = variant == 0 || variant == 5
+                          ? VehicleParams::defaults(2.0, 0.3, Environment{})
+                          : offset_params(variant == 2 || variant == 3 || variant == 6);
     if (variant == 4) p.added_mass_form = AddedMassForm::kInertial;
     const CableEnd end = variant == 3 ? CableEnd::kStart : CableEnd::kEnd;
     Rig rig(p, end, variant == 3 ? tilted_frame() : Eigen::Matrix3d::Identity());
+    if (variant >= 5) rig.vehicle.set_water_velocity(Eigen::Vector3d(0.7, -0.5, 0.2));
     for (int trial = 0; trial < 3; ++trial) {
       Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n()), xo = x;
       randomize(rig, x, gen);

@@ -217,7 +217,7 @@ double newton(const Rig& rig, Eigen::VectorXd& x, int max_iter = 30) {
 Eigen::VectorXd tow_guess(const Rig& rig, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
                           Eigen::Vector3d* top_pull = nullptr) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n());
-  const Eigen::Vector3d p = rig.cable->guess_from(CableEnd::kEnd, pull, U, x.data(), rig.offsets());
+  const Eigen::Vector3d p = rig.cable->guess_from(CableEnd::kEnd, pull, U, 0.0, x.data(), rig.offsets());
   if (top_pull) *top_pull = p;
   return x;
 }
@@ -380,7 +380,7 @@ TEST_CASE("cable guess_from: a body at the start gives the mirrored cable", "[un
   Eigen::Vector3d top_f, top_r;
   const Eigen::VectorXd xf = tow_guess(fwd, pull, U, &top_f);
   Eigen::VectorXd xr = Eigen::VectorXd::Zero(rev.n());
-  top_r = rev.cable->guess_from(CableEnd::kStart, pull, U, xr.data(), rev.offsets());
+  top_r = rev.cable->guess_from(CableEnd::kStart, pull, U, 0.0, xr.data(), rev.offsets());
   CHECK((top_f - top_r).norm() < 1e-9 * top_f.norm());
   std::vector<Eigen::Vector3d> pf, pr;
   std::vector<double> tf, tr;

@@ -8,6 +8,7 @@
 
 #include "core/network.hpp"
 #include "topologies/loader/memory_estimate.hpp"
+#include "topologies/loader/read_current.hpp"
 #include "topologies/loader/safe_id.hpp"
 #include "topologies/loader/steady_feasibility.hpp"
 
@@ -20,6 +21,7 @@ Environment read_environment(Params& root) {
   Environment env;
   env.water_density = p.positive("water_density", 1025.0);
   env.gravity = p.positive("gravity", 9.81);
+  if (p.has("current")) env.current = read_current(p);
   p.finish();
   return env;
 }
@@ -100,7 +102,8 @@ int bind_attachment(const NodeElement& n, const std::optional<std::string>& name
     if (points[k] == *name) return static_cast<int>(k);
   const std::string hint = did_you_mean(*name, points);
   diag.add(where, "node \"" + n.id() + "\" has no attachment point \"" + *name + "\"" +
-                      (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") + "; it has " + quoted_list(points));
+                      (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") + "; it has " +
+                      quoted_list(points));
   return -1;
 }
 
@@ -245,8 +248,9 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
       if (attachment >= 0 && !n->attachment_points().empty()) {
         auto [it, fresh] = taken.emplace(attachment, where);
         if (!fresh)
-          diag.add(where, "attachment point \"" + n->attachment_points()[attachment] + "\" of node \"" + n->id() +
-                              "\" already holds the cable end at " + it->second + "; each takes one cable end");
+          diag.add(where, "attachment point \"" + n->attachment_points()[attachment] + "\" of node \"" +
+                              n->id() + "\" already holds the cable end at " + it->second +
+                              "; each takes one cable end");
       }
       (at_start ? link.start_port : link.end_port) = static_cast<int>(n->ports().size());
       CablePort port = link.cable->port(at_start ? CableEnd::kStart : CableEnd::kEnd);
