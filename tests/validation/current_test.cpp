@@ -307,7 +307,8 @@ TEST_CASE("cross-current: a neutrally buoyant tail on a drogue trails at atan(Vc
   Run run(drogue_tow(V, Vc), "drogue in a cross-current");
   const double expected = std::atan(Vc / V) * 180.0 / kPi;  // 14.04 deg
   constexpr double kBound = 0.2;                            // [deg], the brief's
-  INFO("steady tail angle " << tail_angle(run) << " deg, expected " << expected);
+  INFO("steady tail angle " << tail_angle(run) << " deg, expected " << expected << " (difference "
+                            << tail_angle(run) - expected << " deg)");
   CHECK(std::abs(tail_angle(run) - expected) < kBound);
   // And so it stays: a minute of the time scheme keeps it there.
   for (int k = 0; k < 120; ++k) run.sim->step(0.5);
