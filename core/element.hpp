@@ -152,7 +152,16 @@ class CableBase : public Element {
                                                   double /*slack_tension*/) const {
     return std::nullopt;
   }
+  /// The largest axial strain e T = T / EA over the cable's mesh nodes in `state` (model.md 2.1:
+  /// a segment stretches by the factor 1 + e T, M5); 0 for an element without axial stiffness. The
+  /// results writer warns above kStrainWarning (docs/reliability.md, "Implausible strain").
+  virtual double max_strain(const StateView& /*state*/) const { return 0.0; }
 };
+
+/// Axial strain above which a run warns (log and summary.json "warnings"): 1%, where steel
+/// wire is near its break and a synthetic rope is well past a working load; a strain above it
+/// usually means a cable too short for its span or an EA given in the wrong unit.
+inline constexpr double kStrainWarning = 0.01;
 
 /// Tension [N] at or below which a cable node counts as slack: 1 mN, far below any working
 /// tension, 100x above Newton's resolution of T (tolerance 1e-8 x a tension scale of at least

@@ -28,6 +28,7 @@ class Model {
   std::vector<std::unique_ptr<ClosurePath>> closures;  ///< steady closure conditions (owned)
   std::vector<CableLink> links;                        ///< one per cable, same order as `cables`
   BlockRegistry blocks;
+  std::vector<std::string> data_files;  ///< paths of the data files the elements read (BuildContext)
 
   /// Every element, in evaluation order (cables, then nodes).
   std::vector<const Element*> elements() const;

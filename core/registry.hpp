@@ -29,6 +29,9 @@ struct BuildContext {
   const Environment* env = nullptr;
   const std::map<std::string, CableType>* cable_types = nullptr;
   std::string base_dir;  ///< folder of the topology file, for relative data paths
+  /// Where an element notes every data file it reads (a time series): a checkpoint records
+  /// their hashes, so `--resume` refuses a file changed since the run started.
+  std::vector<std::string>* data_files = nullptr;
 };
 
 using NodeFactory =

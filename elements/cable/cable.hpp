@@ -77,6 +77,8 @@ class Cable final : public CableBase {
                   const std::vector<int>& offsets) const override;
   /// Slack check over every mesh node (cable_slack.cpp, docs/reliability.md).
   std::optional<std::string> slack_report(const StateView& state, double slack_tension) const override;
+  /// max_j T_j / EA over the mesh nodes (cable_strain.cpp).
+  double max_strain(const StateView& state) const override;
 
   /// Unstretched segment lengths dS_j [m], j = 0..N-1.
   const std::vector<double>& segment_lengths() const override { return segment_lengths_; }

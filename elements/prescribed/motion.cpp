@@ -231,6 +231,7 @@ std::unique_ptr<MotionLaw> parse_time_series(Params& p, const BuildContext& ctx)
   }
   std::filesystem::path path(file);
   if (path.is_relative() && !ctx.base_dir.empty()) path = std::filesystem::path(ctx.base_dir) / path;
+  if (ctx.data_files) ctx.data_files->push_back(path.string());
   return TimeSeriesMotion::load(path.string(), quantity, p.pointer("file"), p.diagnostics());
 }
 

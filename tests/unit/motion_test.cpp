@@ -258,4 +258,23 @@ TEST_CASE("motion JSON: required keys, bad types and unknown keys are reported",
   CHECK(d2.problems()[0].pointer == "/nodes/0/motion/type");
 }
 
+TEST_CASE("time series: the file read is noted in BuildContext::data_files (for the checkpoint)", "[unit]") {
+  TempFile f("noted.csv", "t,vx,vy,vz\n0, 1, 0, 0\n5, 1, 0, 0\n");
+  Environment env;
+  std::vector<std::string> files;
+  BuildContext ctx{&env, nullptr, f.path.parent_path().string(), &files};
+  Diagnostics diag;
+  const Json series = {
+      {"type", "time_series"}, {"file", f.path.filename().string()}, {"quantity", "velocity"}};
+  Params p(series, "/nodes/0/motion", diag);  // Params keeps a reference to its Json
+  REQUIRE(parse_motion(p, ctx) != nullptr);
+  // Resolved against the topology's folder, as it was opened.
+  REQUIRE(files.size() == 1);
+  CHECK(std::filesystem::path(files[0]) == f.path);
+  // Other motion laws read no file.
+  Params wave(kTable1, "/nodes/0/motion", diag);
+  REQUIRE(parse_motion(wave, ctx) != nullptr);
+  CHECK(files.size() == 1);
+}
+
 }  // namespace cablenet

@@ -112,7 +112,7 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
   auto model = std::make_unique<Model>();
   model->env = read_environment(root);
   const std::map<std::string, CableType> cable_types = read_cable_types(root, model->env.water_density);
-  BuildContext ctx{&model->env, &cable_types, base_dir};
+  BuildContext ctx{&model->env, &cable_types, base_dir, &model->data_files};
   std::map<std::string, std::string> ids;  // id -> pointer of its definition
 
   auto claim_id = [&](Params& p, const std::string& what) -> std::string {
