@@ -106,6 +106,15 @@ void encode_results(Encoder& e, const ResultsCheckpoint& r) {
   for (const auto& f : r.files) {
     e.put(f.path);
     e.put(f.bytes);
+    e.put(f.hash);
+  }
+  e.put(r.run.run_id);
+  for (const std::vector<HashedFile>* list : {&r.run.data_files, &r.run.plugins}) {
+    e.put(static_cast<std::uint64_t>(list->size()));
+    for (const HashedFile& f : *list) {
+      e.put(f.path);
+      e.put(f.hash);
+    }
   }
 }
 
@@ -125,10 +134,19 @@ ResultsCheckpoint decode_results(Decoder& d) {
   r.max_gaps = d.reals();
   r.track_samples = d.u64();
   r.tracks_hash = d.u64();
-  r.files.resize(d.count(16));
+  r.files.resize(d.count(24));
   for (auto& f : r.files) {
     f.path = d.str();
     f.bytes = d.u64();
+    f.hash = d.u64();
+  }
+  r.run.run_id = d.str();
+  for (std::vector<HashedFile>* list : {&r.run.data_files, &r.run.plugins}) {
+    list->resize(d.count(16));
+    for (HashedFile& f : *list) {
+      f.path = d.str();
+      f.hash = d.str();
+    }
   }
   return r;
 }

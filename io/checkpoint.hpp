@@ -1,7 +1,8 @@
 #pragma once
 // The checkpoint file DIR/checkpoint.bin of `cablenet run` and `run --resume DIR`
 // (docs/outputs.md, "Checkpoints and --resume"): the full state of a run between two
-// steps, with what identifies the run (topology path and hash, effective settings).
+// steps, with what identifies the run (run id, topology path and hash, data files' hashes,
+// effective settings, the hash of every results file up to its length).
 //
 // Format (version 4): the 8 bytes "CBLNCKPT", a little-endian uint32 format version, a
 // uint64 payload length, the payload, and the 16 hex digits of the payload's FNV-1a 64
@@ -19,8 +20,10 @@ namespace cablenet {
 
 // 2: with the reused factorisation; 3: the summary's samples in checkpoint-tracks.bin;
 // 4: every hash (topology, tracks, checksum) the standard FNV-1a 64, whose offset basis
-// versions 1 to 3 had one digit short of (a version-3 file is refused, naming both versions)
-inline constexpr std::uint32_t kCheckpointVersion = 4;
+// versions 1 to 3 had one digit short of (a version-3 file is refused, naming both versions);
+// 5: the run's identity (run id, data files' and plug-ins' hashes) and each file's hash up to
+// its length
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct RunCheckpoint {

@@ -88,7 +88,8 @@ OutputFile::OutputFile(const std::string& path, Mode mode) : path_(path) {
   }
 }
 
-OutputFile::OutputFile(OutputFile&& o) noexcept : fd_(o.fd_), path_(std::move(o.path_)), size_(o.size_) {
+OutputFile::OutputFile(OutputFile&& o) noexcept
+    : fd_(o.fd_), path_(std::move(o.path_)), size_(o.size_), hash_(o.hash_) {
   o.fd_ = -1;
 }
 
@@ -98,6 +99,7 @@ OutputFile& OutputFile::operator=(OutputFile&& o) noexcept {
     fd_ = o.fd_;
     path_ = std::move(o.path_);
     size_ = o.size_;
+    hash_ = o.hash_;
     o.fd_ = -1;
   }
   return *this;
@@ -120,6 +122,7 @@ void OutputFile::write(std::string_view bytes) {
     const ssize_t n = ::write(fd_, bytes.data() + done, allowed - done);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw output_failure("write", path_, errno);
+    hash_ = fnv1a64(bytes.substr(done, static_cast<std::size_t>(n)), hash_);
     done += static_cast<std::size_t>(n);
     size_ += static_cast<std::uint64_t>(n);
   }

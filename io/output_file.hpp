@@ -12,6 +12,8 @@
 #include <string>
 #include <string_view>
 
+#include "io/fnv1a64.hpp"
+
 namespace cablenet {
 
 class OutputFile {
@@ -34,11 +36,17 @@ class OutputFile {
   const std::string& path() const { return path_; }
   /// Its length: what was there when opened for appending plus what was written since.
   std::uint64_t size() const { return size_; }
+  /// FNV-1a 64 of its bytes, 0 to size() (a checkpoint records it, so that --resume can tell a
+  /// file changed in place). Kept up to date by write(); a file opened for appending starts
+  /// from `continue_hash`, the hash of what was there (verified by the caller).
+  std::uint64_t hash() const { return hash_; }
+  void continue_hash(std::uint64_t state) { hash_ = state; }
 
  private:
   int fd_ = -1;
   std::string path_;
   std::uint64_t size_ = 0;
+  std::uint64_t hash_ = kFnv1a64Offset;
 };
 
 /// rename(2), checked (and subject to CABLENET_FAULT_WRITE's "rename").

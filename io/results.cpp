@@ -200,6 +200,7 @@ std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
 }
 
 void ResultsWriter::begin(const SteadyReport& steady) {
+  run_ = new_run_identity(*topology_);
   steady_ = steady;
   steady_state_ = sim_->state();
   create_folder(dir_);
@@ -463,6 +464,12 @@ Json ResultsWriter::summary_head(const std::string& command_line) const {
   summary["input"] = {{"file", topology_->file},
                       {"name", topology_->name},
                       {"hash_fnv1a64", fnv1a64_hex(topology_->source_text)}};
+  Json data = Json::array();
+  for (const HashedFile& f : run_.data_files) data.push_back({{"file", f.path}, {"hash_fnv1a64", f.hash}});
+  summary["input"]["data_files"] = data;
+  // The CSVs carry no run id of their own (every reader takes their first line as the header):
+  // this one names the run all the folder's files belong to, as checkpoint.bin does.
+  summary["run_id"] = run_.run_id;
   summary["command"] = command_line;
   return summary;
 }

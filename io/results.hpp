@@ -13,6 +13,7 @@
 
 #include "core/network.hpp"
 #include "io/output_file.hpp"
+#include "io/run_metadata.hpp"
 #include "solver/simulation.hpp"
 #include "topologies/loader/topology.hpp"
 
@@ -24,7 +25,9 @@ struct ResultsCheckpoint {
   struct File {
     std::string path;         ///< relative to the results folder
     std::uint64_t bytes = 0;  ///< its length at the checkpoint
+    std::uint64_t hash = 0;   ///< FNV-1a 64 of those bytes (--resume refuses a file changed in place)
   };
+  RunIdentity run;  ///< the run the folder's files belong to
   SteadyReport steady;
   Eigen::VectorXd steady_state;
   std::vector<Eigen::Vector3d> steady_positions;
@@ -53,7 +56,8 @@ class ResultsWriter {
  public:
   ResultsWriter(const Topology& topology, Simulation& sim, std::string directory);
   ~ResultsWriter();
-  /// Creates the folder and the CSV headers; records the steady state as t = t0.
+  /// Creates the folder and the CSV headers; records the steady state as t = t0. Starts a new
+  /// run: a new run id, the hashes of the data files the topology read.
   void begin(const SteadyReport& steady);
   /// Records the state after an accepted step.
   void record_step(double dt);
@@ -61,13 +65,16 @@ class ResultsWriter {
   void finish(bool completed, const std::string& stop_reason, double wall_seconds,
               const std::string& command_line);
   const std::string& directory() const { return dir_; }
+  const RunIdentity& run() const { return run_; }
 
   /// Flushes every file and returns what a resumed run needs (io/results_resume.cpp); the
   /// summary then names the checkpoint's time.
   ResultsCheckpoint checkpoint();
   /// Instead of begin(): cuts every file back to its length at the checkpoint, reopens it
-  /// for appending and restores the accumulators. InputError when a file is missing or
-  /// shorter than it was.
+  /// for appending and restores the accumulators. InputError, before any file is touched,
+  /// when the folder's summary.json names another run, a data file changed since the run
+  /// started, or a file is missing, shorter than it was, or its bytes up to the checkpoint's
+  /// length are not those the checkpoint recorded.
   void resume(const ResultsCheckpoint& c);
   /// Wall time of the processes before a resume [s], added to the summary's.
   void set_earlier_wall_time(double seconds) { earlier_wall_ = seconds; }
@@ -108,6 +115,10 @@ class ResultsWriter {
   void discard_tracks();
   /// Appends the samples recorded since the last call to checkpoint-tracks.bin.
   void save_tracks();
+  /// InputError when the folder's summary.json names a run other than `c`'s.
+  void check_same_run(const ResultsCheckpoint& c) const;
+  /// InputError when a file's first c.files[i].bytes bytes do not hash to c.files[i].hash.
+  void check_file_prefixes(const ResultsCheckpoint& c) const;
   /// The checkpoint's share of checkpoint-tracks.bin, verified; InputError when it does not match.
   std::string read_tracks(const ResultsCheckpoint& c) const;
   /// Puts those samples back into the tracks and reopens the file for appending.
@@ -123,6 +134,7 @@ class ResultsWriter {
   const Topology* topology_;
   Simulation* sim_;
   std::string dir_;
+  RunIdentity run_;
   SpanningForest forest_;
   std::vector<NodeTrack> nodes_;
   std::vector<CableTrack> cables_;

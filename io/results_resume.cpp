@@ -2,6 +2,7 @@
 // (docs/outputs.md, "Checkpoints and --resume"). A resumed run cuts every file it appends
 // to back to its length at the checkpoint and restores the accumulators the summary is
 // computed from, so its files and summary are those of the uninterrupted run.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -32,8 +33,6 @@ std::vector<std::string> appended_files(const Model& m) {
 
 /// Doubles per sample in checkpoint-tracks.bin: t, x, y, z per node, t, T_start, T_end per cable.
 std::size_t sample_doubles(const Model& m) { return 4 * m.nodes.size() + 3 * m.cables.size(); }
-
-OutputFile open_append(const fs::path& p) { return OutputFile(p.string(), OutputFile::Mode::kAppend); }
 
 }  // namespace
 
@@ -97,6 +96,7 @@ void ResultsWriter::load_tracks(const ResultsCheckpoint& c, const std::string& b
   tracks_saved_ = c.track_samples;
   tracks_hash_ = c.tracks_hash;
   open_tracks(true);
+  tracks_file_.continue_hash(c.tracks_hash);
 }
 
 ResultsCheckpoint ResultsWriter::checkpoint() {
@@ -115,15 +115,55 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
   c.track_samples = tracks_saved_;
   c.tracks_hash = tracks_hash_;
   // The lengths the writer itself wrote (each write checked), not what the folder says.
-  for (const NodeTrack& n : nodes_) c.files.push_back({"", n.csv.size()});
-  for (const CableTrack& t : cables_) c.files.push_back({"", t.csv.size()});
-  c.files.push_back({"", shapes_.size()});
-  c.files.push_back({"", solver_.size()});
-  c.files.push_back({"", tracks_file_.size()});
+  for (const NodeTrack& n : nodes_) c.files.push_back({"", n.csv.size(), n.csv.hash()});
+  for (const CableTrack& t : cables_) c.files.push_back({"", t.csv.size(), t.csv.hash()});
+  for (const OutputFile* f : {&shapes_, &solver_, &tracks_file_})
+    c.files.push_back({"", f->size(), f->hash()});
+  c.run = run_;
   const std::vector<std::string> names = appended_files(*topology_->model);
   for (std::size_t i = 0; i < names.size(); ++i) c.files[i].path = names[i];
   checkpoint_time_ = sim_->time();
   return c;
+}
+
+void ResultsWriter::check_same_run(const ResultsCheckpoint& c) const {
+  // summary.json is written when a run stops (completed, interrupted or failed); a run killed
+  // outright has none, and then the files' hashes below tell a foreign checkpoint.
+  const fs::path summary = fs::path(dir_) / "summary.json";
+  std::ifstream in(summary);
+  if (!in) return;
+  const Json s = Json::parse(in, nullptr, false);
+  if (!s.is_object() || !s.contains("run_id") || !s["run_id"].is_string()) return;
+  const std::string folder_run = s["run_id"].get<std::string>();
+  if (folder_run != c.run.run_id)
+    throw InputError("it belongs to run " + c.run.run_id + ", the results in " + dir_ + " to run " +
+                     folder_run + " (" + summary.string() +
+                     "): a checkpoint of another run (copied from another results folder?) would append "
+                     "that run's rows to these files");
+}
+
+void ResultsWriter::check_file_prefixes(const ResultsCheckpoint& c) const {
+  std::string buf(1 << 16, '\0');
+  // The last file, checkpoint-tracks.bin, is verified as it is read (read_tracks).
+  for (std::size_t i = 0; i + 1 < c.files.size(); ++i) {
+    const ResultsCheckpoint::File& f = c.files[i];
+    const fs::path p = fs::path(dir_) / f.path;
+    std::ifstream in(p, std::ios::binary);
+    std::uint64_t state = kFnv1a64Offset, left = f.bytes;
+    while (in && left > 0) {
+      const auto chunk = static_cast<std::streamsize>(std::min<std::uint64_t>(left, buf.size()));
+      in.read(buf.data(), chunk);
+      state = fnv1a64(std::string_view(buf.data(), static_cast<std::size_t>(in.gcount())), state);
+      left -= static_cast<std::uint64_t>(in.gcount());
+    }
+    if (left == 0 && state == f.hash) continue;
+    throw InputError(p.string() + ": its first " + std::to_string(f.bytes) +
+                     " bytes are not those the checkpoint recorded (FNV-1a 64 " + hex64(state) +
+                     ", recorded " + hex64(f.hash) +
+                     "): the file was changed after the checkpoint, or the checkpoint belongs "
+                     "to another run (run " +
+                     c.run.run_id + ")");
+  }
 }
 
 void ResultsWriter::resume(const ResultsCheckpoint& c) {
@@ -137,6 +177,8 @@ void ResultsWriter::resume(const ResultsCheckpoint& c) {
                           c.steady_positions.size() == m.nodes.size() &&
                           c.files.back().bytes == c.track_samples * sample_doubles(m) * sizeof(double);
   if (!consistent) throw InputError("the checkpoint's histories do not fit the topology");
+  check_same_run(c);
+  check_data_files_unchanged(c.run, dir_);
   // Check every file before cutting any, so a refused resume changes nothing.
   for (std::size_t i = 0; i < files.size(); ++i) {
     const fs::path p = fs::path(dir_) / files[i];
@@ -150,27 +192,34 @@ void ResultsWriter::resume(const ResultsCheckpoint& c) {
       throw InputError(p.string() + ": " + std::to_string(size) + " bytes, shorter than the " +
                        std::to_string(c.files[i].bytes) + " it had at the checkpoint");
   }
+  check_file_prefixes(c);
   const std::string tracks = read_tracks(c);
   for (std::size_t i = 0; i < files.size(); ++i)
     resize_output((fs::path(dir_) / files[i]).string(), c.files[i].bytes);
 
+  auto open_append = [&](std::size_t i) {
+    OutputFile f((fs::path(dir_) / files[i]).string(), OutputFile::Mode::kAppend);
+    f.continue_hash(c.files[i].hash);  // check_file_prefixes verified it
+    return f;
+  };
   nodes_.clear();
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     NodeTrack tr;
-    tr.csv = open_append(fs::path(dir_) / files[i]);
+    tr.csv = open_append(i);
     tr.max_gap = c.max_gaps[i];
     nodes_.push_back(std::move(tr));
   }
   cables_.clear();
   for (std::size_t i = 0; i < m.cables.size(); ++i) {
     CableTrack tr;
-    tr.csv = open_append(fs::path(dir_) / files[m.nodes.size() + i]);
+    tr.csv = open_append(m.nodes.size() + i);
     cables_.push_back(std::move(tr));
   }
   reserve_tracks();
   load_tracks(c, tracks);
-  shapes_ = open_append(fs::path(dir_) / "shapes.csv");
-  solver_ = open_append(fs::path(dir_) / "solver.csv");
+  shapes_ = open_append(files.size() - 3);
+  solver_ = open_append(files.size() - 2);
+  run_ = c.run;
 
   steady_ = c.steady;
   steady_state_ = c.steady_state;

@@ -2,26 +2,47 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
+#include <random>
 #include <system_error>
 
+#include "core/diagnostics.hpp"
 #include "io/output_error.hpp"
 #include "io/output_file.hpp"
 
 namespace cablenet {
 
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state) {
-  for (unsigned char c : bytes) {
-    state ^= c;
-    state *= kFnv1a64Prime;
-  }
-  return state;
+RunIdentity new_run_identity(const Topology& topology) {
+  // Two runs of one topology must differ: 64 bits from the system's entropy source.
+  std::random_device entropy;
+  const std::uint64_t id = (std::uint64_t{entropy()} << 32) ^ std::uint64_t{entropy()};
+  RunIdentity run;
+  run.run_id = hex64(id);
+  for (const std::string& f : topology.model->data_files) run.data_files.push_back({f, file_content_hash(f)});
+  return run;
 }
 
-std::string fnv1a64_hex(std::string_view bytes) {
-  const std::uint64_t h = fnv1a64(bytes);
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+std::string file_content_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t state = kFnv1a64Offset;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0)
+    state = fnv1a64(std::string_view(buf, static_cast<std::size_t>(in.gcount())), state);
+  return hex64(state);
+}
+
+void check_data_files_unchanged(const RunIdentity& run, const std::string& dir) {
+  for (const HashedFile& f : run.data_files) {
+    const std::string now = file_content_hash(f.path);
+    if (now == f.hash) continue;
+    throw InputError(f.path + ": " +
+                     (now.empty() ? std::string("missing or unreadable")
+                                  : "changed since the run in " + dir + " started (FNV-1a 64 " + now +
+                                        ", the checkpoint recorded " + f.hash + ")") +
+                     "; the run read this data file, and resuming would continue it with other data. Start "
+                     "a new run instead.");
+  }
 }
 
 Json settings_json(const RunSettings& s) {

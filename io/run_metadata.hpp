@@ -5,21 +5,36 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/params.hpp"
+#include "io/fnv1a64.hpp"
 #include "topologies/loader/topology.hpp"
 
 namespace cablenet {
 
-/// 64-bit FNV-1a of the bytes, as 16 hex digits (identifies the input exactly).
-std::string fnv1a64_hex(std::string_view bytes);
-/// FNV-1a 64 of `bytes` continued from `state` (the hash of what came before them), so a
-/// file's hash can be kept up to date as it is appended to. The standard constants (Fowler,
-/// Noll, Vo): offset basis 14695981039346656037, prime 1099511628211; fnv1a64_hex("a") is
-/// af63dc4c8601ec8c (tests/unit/fnv1a64_test.cpp).
-inline constexpr std::uint64_t kFnv1a64Offset = 14695981039346656037ull;
-inline constexpr std::uint64_t kFnv1a64Prime = 1099511628211ull;
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state = kFnv1a64Offset);
+/// A file a run depends on, identified by its content.
+struct HashedFile {
+  std::string path;
+  std::string hash;  ///< fnv1a64_hex of its bytes
+};
+
+/// What names a run (docs/outputs.md, "Run identity"): made when the run starts, kept across
+/// every --resume, recorded in summary.json and in each checkpoint.
+struct RunIdentity {
+  std::string run_id;                  ///< 16 hex digits, random
+  std::vector<HashedFile> data_files;  ///< every data file the topology reads (time series)
+  std::vector<HashedFile> plugins;     ///< reserved for plug-in libraries: empty today
+};
+
+/// A fresh identity for a run of `topology`: a new random run id, the data files' hashes.
+RunIdentity new_run_identity(const Topology& topology);
+/// fnv1a64_hex of the file's bytes; "" when it cannot be read.
+std::string file_content_hash(const std::string& path);
+/// InputError naming the first data file whose content is not what `run` recorded (a time
+/// series edited since the run started), before a resume of the results in `dir`.
+void check_data_files_unchanged(const RunIdentity& run, const std::string& dir);
+
 /// Every setting of a run, as JSON (recorded in summary.json).
 Json settings_json(const RunSettings& s);
 /// Writes to FILE.tmp then renames over FILE, so readers see the old or the new file, never half.

@@ -51,6 +51,7 @@ std::string two_part_tow_file(const TempDir& dir, double checkpoint_interval) {
 nlohmann::json comparable_summary(const fs::path& dir) {
   nlohmann::json s = nlohmann::json::parse(slurp(dir / "summary.json"));
   s.erase("command");
+  s.erase("run_id");  // two runs of one case (a resume keeps its own: run_identity_test.cpp)
   s.erase("resumed_from [s]");
   s["settings"]["output"].erase("directory");
   s["solver"].erase("wall_time [s]");
