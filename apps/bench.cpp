@@ -24,6 +24,7 @@
 #include "core/diagnostics.hpp"
 #include "core/registry.hpp"
 #include "io/results.hpp"
+#include "topologies/loader/duplicate_keys.hpp"
 #include "topologies/loader/topology.hpp"
 
 // Under valgrind --tool=callgrind --instr-atstart=no (scripts/callgrind_slope.sh) only the
@@ -249,8 +250,11 @@ Json edited_topology(const CaseSpec& spec) {
   std::stringstream buf;
   buf << in.rdbuf();
   Json j = Json::parse(buf.str(), nullptr, false);
-  if (j.is_discarded() || !j.contains("cables") || !j["cables"].is_array() || j["cables"].empty() ||
-      !j["cables"][0].is_object() || j["cables"][0].value("segments", Json()) == Json(spec.segments))
+  // A file with a repeated key goes to the loader as it is, which refuses it (dumping the
+  // parsed object would silently keep only the last of the two).
+  if (j.is_discarded() || !duplicate_keys(buf.str()).empty() || !j.contains("cables") ||
+      !j["cables"].is_array() || j["cables"].empty() || !j["cables"][0].is_object() ||
+      j["cables"][0].value("segments", Json()) == Json(spec.segments))
     return Json();
   Json& cable = j["cables"][0];
   cable["segments"] = spec.segments;

@@ -31,11 +31,20 @@ IGNORED_KEYS = {"$schema", "description", "comment"}  # accepted anywhere, ignor
 
 
 def load_strict(path):
-    """Parses like the loader (nlohmann): NaN/Infinity literals are not JSON."""
+    """Parses like the loader: NaN/Infinity literals are not JSON (nlohmann), and a key repeated
+    in an object is refused (topologies/loader/duplicate_keys.hpp), where json.load keeps the last."""
     def refuse(name):
         raise ValueError("not JSON: " + name)
+
+    def unique(pairs):
+        seen = set()
+        for key, _ in pairs:
+            if key in seen:
+                raise ValueError("duplicate key " + json.dumps(key))
+            seen.add(key)
+        return dict(pairs)
     with open(path, encoding="utf-8") as f:
-        return json.load(f, parse_constant=refuse)
+        return json.load(f, parse_constant=refuse, object_pairs_hook=unique)
 
 
 def schema_properties(node, out):

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "topologies/loader/builder.hpp"
+#include "topologies/loader/duplicate_keys.hpp"
 
 namespace cablenet {
 
@@ -152,6 +153,15 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
     Diagnostics d(label);
     d.add(where.pointer, "the number " + where.token + " does not fit in a double (" +
                              line_and_column(text, at) + "); expected a finite number");
+    throw InputError(d);
+  }
+  // The parser kept the last of two equal keys; the user meant one of them, not silently the last.
+  if (const std::vector<DuplicateKey> dups = duplicate_keys(text); !dups.empty()) {
+    Diagnostics d(label);
+    for (const DuplicateKey& k : dups)
+      d.add(k.pointer, "duplicate key \"" + k.key + "\" (" + line_and_column(text, k.byte) + "; first at " +
+                           line_and_column(text, k.first_byte) +
+                           "); an object may have each key once (the parser would keep only the last)");
     throw InputError(d);
   }
   if (!simulation_overrides.empty() && t.source.is_object()) {
