@@ -100,6 +100,8 @@ void encode_results(Encoder& e, const ResultsCheckpoint& r) {
   e.put(r.shapes_written);
   e.put(r.resumed_at);
   e.put(r.max_gaps);
+  e.put(r.max_strains);
+  e.put(r.strain_exceeded_at);
   e.put(r.track_samples);
   e.put(r.tracks_hash);
   e.put(static_cast<std::uint64_t>(r.files.size()));
@@ -132,6 +134,8 @@ ResultsCheckpoint decode_results(Decoder& d) {
   r.shapes_written = d.i32();
   r.resumed_at = d.reals();
   r.max_gaps = d.reals();
+  r.max_strains = d.reals();
+  r.strain_exceeded_at = d.reals();
   r.track_samples = d.u64();
   r.tracks_hash = d.u64();
   r.files.resize(d.count(24));

@@ -230,6 +230,8 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   steady_positions_.clear();
   for (const auto& n : m.nodes) steady_positions_.push_back(n->position());
   write_histories(true);
+  strain_.reset(m.cables.size());
+  strain_.check(m, sim_->view(), sim_->time());  // the steady state
   write_shapes(sim_->time());
   next_shape_ = sim_->time() + topology_->settings.output.shape_interval;
   flush_files();
@@ -272,6 +274,7 @@ void ResultsWriter::record_step(double dt) {
   solver_pending_ += line_;
   pending_bytes_ += line_.size();
   write_histories(false);
+  strain_.check(*topology_->model, sim_->view(), t);
   if (shape_due(t)) {
     write_shapes(t);
     const double interval = topology_->settings.output.shape_interval;
@@ -438,6 +441,7 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
     cables[m.cables[c]->id()] = {{"tension_start [N]", stats(cables_[c].t_start)},
                                  {"tension_end [N]", stats(cables_[c].t_end)}};
   summary["cables"] = cables;
+  summary["warnings"] = strain_.warnings(m);
   summary["solver"] = {{"steps", st.steps},
                        {"newton_iterations_mean", st.steps ? double(st.newton_iterations) / st.steps : 0.0},
                        {"newton_iterations_max", st.max_iterations},

@@ -14,6 +14,7 @@
 #include "core/network.hpp"
 #include "io/output_file.hpp"
 #include "io/run_metadata.hpp"
+#include "io/strain_watch.hpp"
 #include "solver/simulation.hpp"
 #include "topologies/loader/topology.hpp"
 
@@ -37,6 +38,7 @@ struct ResultsCheckpoint {
   int shapes_written = 0;
   std::vector<double> resumed_at;  ///< [s] checkpoint times earlier resumes started from
   std::vector<double> max_gaps;    ///< [m] per node, the largest position gap so far
+  std::vector<double> max_strains, strain_exceeded_at;  ///< per cable (io/strain_watch.hpp)
   /// The per-step samples the summary statistics are computed from are not in the checkpoint
   /// (they would make each checkpoint as long as the run so far) but appended, at each
   /// checkpoint, to the results folder's checkpoint-tracks.bin: this many samples, whose
@@ -156,6 +158,7 @@ class ResultsWriter {
   double checkpoint_time_ = -1.0;  ///< [s] of the last checkpoint; < 0: none
   std::vector<double> resumed_at_;
   double earlier_wall_ = 0.0;
+  StrainWatch strain_;
 };
 
 }  // namespace cablenet

@@ -112,6 +112,8 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
   c.shapes_written = shapes_written_;
   c.resumed_at = resumed_at_;
   for (const NodeTrack& n : nodes_) c.max_gaps.push_back(n.max_gap);
+  c.max_strains = strain_.max_strain;
+  c.strain_exceeded_at = strain_.first_exceeded;
   c.track_samples = tracks_saved_;
   c.tracks_hash = tracks_hash_;
   // The lengths the writer itself wrote (each write checked), not what the folder says.
@@ -169,7 +171,8 @@ void ResultsWriter::check_file_prefixes(const ResultsCheckpoint& c) const {
 void ResultsWriter::resume(const ResultsCheckpoint& c) {
   const Model& m = *topology_->model;
   const std::vector<std::string> files = appended_files(m);
-  if (c.max_gaps.size() != m.nodes.size() || c.files.size() != files.size())
+  if (c.max_gaps.size() != m.nodes.size() || c.files.size() != files.size() ||
+      c.max_strains.size() != m.cables.size() || c.strain_exceeded_at.size() != m.cables.size())
     throw InputError("the checkpoint records " + std::to_string(c.max_gaps.size()) + " nodes and " +
                      std::to_string(c.files.size()) + " result files, the topology has " +
                      std::to_string(m.nodes.size()) + " and " + std::to_string(files.size()));
@@ -230,6 +233,8 @@ void ResultsWriter::resume(const ResultsCheckpoint& c) {
   shapes_written_ = c.shapes_written;
   resumed_at_ = c.resumed_at;
   resumed_at_.push_back(sim_->time());
+  strain_.max_strain = c.max_strains;
+  strain_.first_exceeded = c.strain_exceeded_at;
   checkpoint_time_ = sim_->time();
 }
 
