@@ -14,6 +14,7 @@
 #include "apps/commands.hpp"
 #include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
+#include "core/out_of_memory.hpp"
 #include "io/output_error.hpp"
 
 namespace {
@@ -75,10 +76,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cablenet: output failed: %s\n",
                  cablenet::output_failure("use", e.path1().string(), e.code().value()).what());
     return 4;
-  } catch (const std::bad_alloc&) {
+  } catch (const std::bad_alloc& e) {
+    // OutOfMemory names the step ("out of memory while building the Jacobian pattern ...").
+    const bool named = dynamic_cast<const cablenet::OutOfMemory*>(&e) != nullptr;
     std::fprintf(stderr,
-                 "cablenet: out of memory (a memory or address-space limit, or a model too large for "
-                 "this machine); see docs/reliability.md, \"Memory\"\n");
+                 "cablenet: %s (a memory or address-space limit, or a model too large for this machine); "
+                 "see docs/reliability.md, \"Memory\"\n",
+                 named ? e.what() : "out of memory");
     return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cablenet: error: %s\n", e.what());

@@ -10,6 +10,7 @@
 
 #include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
+#include "core/out_of_memory.hpp"
 #include "io/format_number.hpp"
 #include "io/harmonic_fit.hpp"
 #include "io/output_error.hpp"
@@ -241,10 +242,12 @@ void ResultsWriter::reserve_tracks() {
   // One sample per step and the one at t = 0: reserved once, so that the tracks neither
   // copy themselves as they grow nor hold twice the memory they need.
   const auto samples = static_cast<std::size_t>(topology_->settings.steps()) + 1;
-  for (NodeTrack& n : nodes_)
-    for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->reserve(samples);
-  for (CableTrack& c : cables_)
-    for (std::vector<double>* v : {&c.t, &c.t_start, &c.t_end}) v->reserve(samples);
+  building("the results writer's per-step histories (the summary's samples)", [&] {
+    for (NodeTrack& n : nodes_)
+      for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->reserve(samples);
+    for (CableTrack& c : cables_)
+      for (std::vector<double>* v : {&c.t, &c.t_start, &c.t_end}) v->reserve(samples);
+  });
 }
 
 bool ResultsWriter::shape_due(double t) const {

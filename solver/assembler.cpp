@@ -2,13 +2,18 @@
 
 #include <algorithm>
 
+#include "core/out_of_memory.hpp"
+
 namespace cablenet {
 
-Assembler::Assembler(const Model& model)
+Assembler::Assembler(const Model& model) try
     : model_(&model), elements_(model.elements()), dofs_(model.blocks), pattern_(model.blocks, dofs_) {
   residual_ = Eigen::VectorXd::Zero(dofs_.equations());
   values_.assign(pattern_.nonzeros(), 0.0);
   sink_.bind(residual_.data(), dofs_.equation_offsets(), values_.data(), pattern_.couplings());
+  if (fault_injected("the Jacobian pattern")) throw std::bad_alloc();
+} catch (const std::bad_alloc&) {
+  throw OutOfMemory("the Jacobian pattern (the unknowns' numbering, the sparse matrix and its values)");
 }
 
 EvalContext Assembler::context(const TimeLevels& time, const Eigen::VectorXd& x,

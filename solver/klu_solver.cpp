@@ -1,5 +1,6 @@
 #include "solver/klu_solver.hpp"
 
+#include <new>
 #include <stdexcept>
 
 namespace cablenet {
@@ -28,6 +29,7 @@ void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
   col_ptr_ = col_ptr;
   row_index_ = row_index;
   symbolic_ = klu_analyze(n, const_cast<int*>(col_ptr), const_cast<int*>(row_index), &common_);
+  if (!symbolic_ && common_.status == KLU_OUT_OF_MEMORY) throw std::bad_alloc();  // the caller says of what
   if (!symbolic_)
     throw std::runtime_error("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")");
 }
@@ -59,6 +61,7 @@ bool KluSolver::factor(const double* values, bool check_growth) {
 bool KluSolver::pivot(const double* values) {
   klu_numeric* numeric = klu_factor(const_cast<int*>(col_ptr_), const_cast<int*>(row_index_),
                                     const_cast<double*>(values), symbolic_, &common_);
+  if (!numeric && common_.status == KLU_OUT_OF_MEMORY) throw std::bad_alloc();
   const bool ok = numeric != nullptr && common_.status == KLU_OK &&
                   lu_.build(n_, col_ptr_, row_index_, symbolic_, &numeric, &common_);
   // Only the pivots and patterns are kept (build frees KLU's factors): lu_ recomputes them.

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/out_of_memory.hpp"
+
 namespace cablenet {
 
 // Reading the clock costs about as much as a small Jacobian row: only when asked for.
@@ -17,7 +19,8 @@ void NewtonSolver::add_since(double& total, Clock::time_point t0) const {
 NewtonSolver::NewtonSolver(Assembler& assembler, NewtonSettings settings)
     : assembler_(&assembler), settings_(settings) {
   const auto& p = assembler.pattern();
-  klu_.analyze(p.size(), p.column_pointers().data(), p.row_indices().data());
+  building("the KLU symbolic analysis of the Jacobian",
+           [&] { klu_.analyze(p.size(), p.column_pointers().data(), p.row_indices().data()); });
   const int n = assembler.dofs().unknowns();
   dx_.resize(n);
   x_trial_.resize(n);
@@ -123,7 +126,9 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
       const auto t0 = stamp();
       // Modified Newton checks the pivots only when the step they give contracts poorly
       // (below); exact Newton overwrites the values before it could, so it checks here.
-      factor_valid_ = klu_.factor(assembler_->values().data(), !settings_.reuse_jacobian);
+      factor_valid_ = building("the KLU factorisation of the Jacobian", [&] {
+        return klu_.factor(assembler_->values().data(), !settings_.reuse_jacobian);
+      });
       add_since(timers_.factor, t0);
       factor_time_ = time;
       ++out.jacobians;

@@ -6,17 +6,20 @@
 
 #include "core/diagnostics.hpp"
 #include "core/network.hpp"
-#include "solver/simulation_checkpoint.hpp"
+#include "core/out_of_memory.hpp"
 #include "solver/network_statics.hpp"
+#include "solver/simulation_checkpoint.hpp"
 #include "solver/steady_start.hpp"
 
 namespace cablenet {
 
 Simulation::Simulation(Model& model, SolverSettings settings)
     : model_(&model), settings_(settings), assembler_(model), newton_(assembler_, settings.newton) {
-  const int n = assembler_.dofs().unknowns();
-  x_ = Eigen::VectorXd::Zero(n);
-  x_old_ = x_prev_ = x_guess_ = x_;
+  building("the solver's state vectors", [&] {
+    const int n = assembler_.dofs().unknowns();
+    x_ = Eigen::VectorXd::Zero(n);
+    x_old_ = x_prev_ = x_guess_ = x_;
+  });
 }
 
 TimeLevels Simulation::transient(double t_old, double dt) const {

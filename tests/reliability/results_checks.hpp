@@ -164,9 +164,11 @@ struct MeasuredRun {
 
 /// Runs the cablenet binary with `args`, `env` ("NAME=value" entries) added to its
 /// environment, and measures it. A `file_size_limit` > 0 [bytes] sets RLIMIT_FSIZE in the child
-/// and ignores SIGXFSZ there (as `ulimit -f` in a shell that ignores the signal).
+/// and ignores SIGXFSZ there (as `ulimit -f` in a shell that ignores the signal); an
+/// `address_space_limit` > 0 [bytes] sets RLIMIT_AS there (as `ulimit -v`).
 inline MeasuredRun measured_cablenet(const std::vector<std::string>& args,
-                                     const std::vector<std::string>& env = {}, rlim_t file_size_limit = 0) {
+                                     const std::vector<std::string>& env = {}, rlim_t file_size_limit = 0,
+                                     rlim_t address_space_limit = 0) {
   MeasuredRun r;
   char log_name[] = "/tmp/cablenet-measured-XXXXXX";
   const int log = mkstemp(log_name);
@@ -181,6 +183,10 @@ inline MeasuredRun measured_cablenet(const std::vector<std::string>& args,
       const rlimit limit{file_size_limit, file_size_limit};
       setrlimit(RLIMIT_FSIZE, &limit);
       signal(SIGXFSZ, SIG_IGN);
+    }
+    if (address_space_limit > 0) {
+      const rlimit limit{address_space_limit, address_space_limit};
+      setrlimit(RLIMIT_AS, &limit);
     }
     std::vector<char*> argv{const_cast<char*>(CABLENET_BINARY)};
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/out_of_memory.hpp"
 #include "topologies/loader/builder.hpp"
 #include "topologies/loader/duplicate_keys.hpp"
 
@@ -173,7 +174,8 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
   Diagnostics diag(label);
   Params root(t.source, "", diag);
   t.name = root.string("name", std::filesystem::path(label).stem().string());
-  t.model = build_model(root, registry, base_dir);
+  t.model = building("the model (its elements and cable meshes)",
+                     [&] { return build_model(root, registry, base_dir); });
   t.settings = read_settings(root, t.name);
   root.finish();
   diag.throw_if_any();
