@@ -115,6 +115,12 @@ if(CABLENET_FUZZ)
   target_link_libraries(cablenet_fuzz_loader PRIVATE cablenet_lib)
   target_compile_options(cablenet_fuzz_loader PRIVATE ${CABLENET_WARNINGS})
   target_link_options(cablenet_fuzz_loader PRIVATE -fsanitize=fuzzer)
+  # --resume on mutated checkpoints, through the command itself (apps/commands.cpp).
+  add_executable(cablenet_fuzz_resume ${CMAKE_SOURCE_DIR}/tests/fuzz/resume_fuzz.cpp
+                                      ${CMAKE_SOURCE_DIR}/apps/commands.cpp)
+  target_link_libraries(cablenet_fuzz_resume PRIVATE cablenet_lib)
+  target_compile_options(cablenet_fuzz_resume PRIVATE ${CABLENET_WARNINGS})
+  target_link_options(cablenet_fuzz_resume PRIVATE -fsanitize=fuzzer)
 endif()
 
 # Test groups, so that a failure names its group and each stays small.
