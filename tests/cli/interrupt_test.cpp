@@ -12,15 +12,11 @@
 
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/results_folder.hpp"
+
+using cablenet::testing::count_lines;
 
 namespace {
-
-int count_lines(const std::string& file) {
-  std::ifstream in(file);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
 
 /// Starts the shipped two-part tow for 100000 s into `out` and returns its pid once its vehicle
 /// history has rows beyond the header and the steady state (not after a fixed sleep).

@@ -15,20 +15,11 @@
 #include "tests/reliability/results_checks.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/results_folder.hpp"
 
 namespace fs = std::filesystem;
+using cablenet::testing::count_lines;
 using cablenet::testing::run_cablenet;
-
-namespace {
-
-int count_lines(const fs::path& file) {
-  std::ifstream in(file);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
-
-}  // namespace
 
 TEST_CASE("a second run or resume of a folder in use is refused at once, naming the process",
           "[reliability]") {

@@ -13,9 +13,11 @@
 #include "tests/reliability/results_checks.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/results_folder.hpp"
 
 namespace fs = std::filesystem;
 using cablenet::testing::check_results_folder;
+using cablenet::testing::has_tmp_file;
 using cablenet::testing::result_files;
 using cablenet::testing::run_cablenet;
 using cablenet::testing::slurp;
@@ -23,18 +25,9 @@ using cablenet::testing::TempDir;
 
 namespace {
 
-bool has_tmp_file(const fs::path& dir) {
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().extension() == ".tmp") return true;
-  return false;
-}
-
 /// The two-part tow with a checkpoint every 10 s of simulated time (each one written).
 std::string checkpointed_tow(const TempDir& dir) {
-  nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
-  j["output"]["checkpoint_interval"] = 10.0;
-  j["output"]["checkpoint_wall_interval"] = 0.0;
-  return dir.file("tow.json", j.dump(2));
+  return cablenet::testing::checkpointed_two_part_tow(dir, 10.0);
 }
 
 }  // namespace

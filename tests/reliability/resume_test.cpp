@@ -20,8 +20,10 @@
 #include "tests/reliability/results_checks.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/results_folder.hpp"
 
 namespace fs = std::filesystem;
+using cablenet::testing::count_lines;
 using cablenet::testing::result_files;
 using cablenet::testing::run_cablenet;
 using cablenet::testing::slurp;
@@ -29,21 +31,9 @@ using cablenet::testing::TempDir;
 
 namespace {
 
-int count_lines(const fs::path& file) {
-  std::ifstream in(file);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
-
-/// The two-part tow (junction, ball, 6-DOF vehicle: every kind of element state) with a
-/// checkpoint every 10 steps and shapes every 5 s, written into `dir`.
+/// The two-part tow with a checkpoint every `checkpoint_interval` s and shapes every 5 s.
 std::string two_part_tow_file(const TempDir& dir, double checkpoint_interval) {
-  nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
-  j["output"]["shape_interval"] = 5.0;
-  j["output"]["checkpoint_interval"] = checkpoint_interval;
-  j["output"]["checkpoint_wall_interval"] = 0.0;  // every scheduled checkpoint, however fast the run
-  return dir.file("tow.json", j.dump(2));
+  return cablenet::testing::checkpointed_two_part_tow(dir, checkpoint_interval, 5.0);
 }
 
 /// summary.json without what legitimately differs between two runs of the same case:

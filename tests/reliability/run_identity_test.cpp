@@ -13,6 +13,7 @@
 #include "tests/reliability/results_checks.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/results_folder.hpp"
 
 namespace fs = std::filesystem;
 using cablenet::testing::result_files;
@@ -26,30 +27,10 @@ namespace {
 /// the topology), a checkpoint every simulated second.
 std::string series_tow(const TempDir& dir) {
   dir.file("ship.csv", "t [s],vx [m/s],vy [m/s],vz [m/s]\n0,2,0,0\n100,2,0,0\n");
-  const nlohmann::json j = {
-      {"name", "series_tow"},
-      {"cable_types",
-       {{"steel",
-         {{"mass_per_length", 2.7},
-          {"diameter", 0.02},
-          {"tangential_drag", 0.02},
-          {"normal_drag", 2.0},
-          {"axial_stiffness", 2.0e7}}}}},
-      {"nodes",
-       {{{"id", "ship"},
-         {"type", "ship"},
-         {"position", {0.0, 0.0, 0.0}},
-         {"motion", {{"type", "time_series"}, {"quantity", "velocity"}, {"file", "ship.csv"}}}},
-        {{"id", "depressor"}, {"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", 19620.0}}}},
-      {"cables",
-       {{{"id", "tow"},
-         {"cable_type", "steel"},
-         {"from", "ship"},
-         {"to", "depressor"},
-         {"length", 100.0},
-         {"segments", 10}}}},
-      {"simulation", {{"duration", 3.0}, {"dt", 0.2}}},
-      {"output", {{"shape_interval", 1.0}, {"checkpoint_interval", 1.0}, {"checkpoint_wall_interval", 0.0}}}};
+  nlohmann::json j = cablenet::testing::depressor_tow(
+      "series_tow", {{"type", "time_series"}, {"quantity", "velocity"}, {"file", "ship.csv"}}, 2.0e7);
+  j["simulation"]["dt"] = 0.2;
+  j["output"] = {{"shape_interval", 1.0}, {"checkpoint_interval", 1.0}, {"checkpoint_wall_interval", 0.0}};
   return dir.file("tow.json", j.dump(2));
 }
 

@@ -9,6 +9,7 @@
 #include "core/element.hpp"
 #include "tests/reliability/results_checks.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/results_folder.hpp"
 
 namespace fs = std::filesystem;
 using cablenet::testing::run_cablenet;
@@ -20,29 +21,8 @@ namespace {
 /// A ship towing a 2 t (in water) ball depressor on 100 m of cable of axial stiffness `ea`
 /// [N] at 2 m/s, 3 s: the top tension is about 20 kN, so EA 1e6 N stretches it about 2%.
 std::string tow_with_stiffness(const TempDir& dir, double ea) {
-  const nlohmann::json j = {
-      {"name", "soft_tow"},
-      {"cable_types",
-       {{"soft",
-         {{"mass_per_length", 2.7},
-          {"diameter", 0.02},
-          {"tangential_drag", 0.02},
-          {"normal_drag", 2.0},
-          {"axial_stiffness", ea}}}}},
-      {"nodes",
-       {{{"id", "ship"},
-         {"type", "ship"},
-         {"position", {0.0, 0.0, 0.0}},
-         {"motion", {{"type", "constant_velocity"}, {"velocity", {-2.0, 0.0, 0.0}}}}},
-        {{"id", "depressor"}, {"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", 19620.0}}}},
-      {"cables",
-       {{{"id", "tow"},
-         {"cable_type", "soft"},
-         {"from", "ship"},
-         {"to", "depressor"},
-         {"length", 100.0},
-         {"segments", 10}}}},
-      {"simulation", {{"duration", 3.0}, {"dt", 0.3}}}};
+  const nlohmann::json j = cablenet::testing::depressor_tow(
+      "soft_tow", {{"type", "constant_velocity"}, {"velocity", {-2.0, 0.0, 0.0}}}, ea);
   return dir.file("tow.json", j.dump(2));
 }
 
