@@ -232,6 +232,22 @@ RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& lab
   } catch (const Truncated&) {
     throw refuse("its contents do not have the expected layout");
   }
+  // Its texts go into summary.json and messages: a damaged one (invalid UTF-8, which the JSON
+  // writer throws on) is refused here (found by tests/fuzz/resume_fuzz.cpp).
+  std::vector<const std::string*> texts = {
+      &c.version,       &c.commit,   &c.topology_file, &c.topology_label,
+      &c.topology_hash, &c.settings, &c.command,       &c.results.run.run_id};
+  for (const auto& f : c.results.files) texts.push_back(&f.path);
+  for (const auto* list : {&c.results.run.data_files, &c.results.run.plugins})
+    for (const HashedFile& f : *list) texts.insert(texts.end(), {&f.path, &f.hash});
+  for (const auto& el : c.sim.elements) texts.insert(texts.end(), {&el.id, &el.type});
+  for (const std::string* t : texts) {
+    try {
+      (void)Json(*t).dump();
+    } catch (const Json::exception&) {
+      throw refuse("a text in it is not valid UTF-8 (damaged)");
+    }
+  }
   return c;
 }
 

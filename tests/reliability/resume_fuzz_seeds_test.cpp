@@ -34,7 +34,9 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
       {"whole.bin", {0, ""}},
       {"flipped_bit.bin", {2, "corrupt (its checksum does not match its contents)"}},
       {"resealed_version.bin", {2, "checkpoint format version 4, this cablenet reads version 5"}},
-      {"truncated.bin", {2, "truncated or damaged"}}};
+      {"truncated.bin", {2, "truncated or damaged"}},
+      // libFuzzer's first finding: a re-sealed damaged string threw from the summary's JSON writer
+      {"resealed_invalid_utf8_text.bin", {2, "a text in it is not valid UTF-8 (damaged)"}}};
   int seeds = 0;
   for (const auto& e : fs::directory_iterator(cablenet::testing::source_path("tests/fuzz/resume_seeds"))) {
     ++seeds;
@@ -53,5 +55,5 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
     }
     if (r.exit_code == 0) CHECK(result_files(out) == files);  // a resumed run redoes the same bytes
   }
-  CHECK(seeds >= 8);
+  CHECK(seeds >= 9);
 }
