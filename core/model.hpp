@@ -30,6 +30,7 @@ class Model {
   std::vector<CableLink> links;                        ///< one per cable, same order as `cables`
   SpanningForest forest;  ///< of `links`, computed once by the builder (core/network.hpp build_forest)
   BlockRegistry blocks;
+  std::vector<std::string> data_files;  ///< paths of the data files the elements read (BuildContext)
 
   /// Every element, in evaluation order (cables, then nodes).
   std::vector<const Element*> elements() const;

@@ -100,12 +100,23 @@ void encode_results(Encoder& e, const ResultsCheckpoint& r) {
   e.put(r.shapes_written);
   e.put(r.resumed_at);
   e.put(r.max_gaps);
+  e.put(r.max_strains);
+  e.put(r.strain_exceeded_at);
   e.put(r.track_samples);
   e.put(r.tracks_hash);
   e.put(static_cast<std::uint64_t>(r.files.size()));
   for (const auto& f : r.files) {
     e.put(f.path);
     e.put(f.bytes);
+    e.put(f.hash);
+  }
+  e.put(r.run.run_id);
+  for (const std::vector<HashedFile>* list : {&r.run.data_files, &r.run.plugins}) {
+    e.put(static_cast<std::uint64_t>(list->size()));
+    for (const HashedFile& f : *list) {
+      e.put(f.path);
+      e.put(f.hash);
+    }
   }
 }
 
@@ -123,12 +134,23 @@ ResultsCheckpoint decode_results(Decoder& d) {
   r.shapes_written = d.i32();
   r.resumed_at = d.reals();
   r.max_gaps = d.reals();
+  r.max_strains = d.reals();
+  r.strain_exceeded_at = d.reals();
   r.track_samples = d.u64();
   r.tracks_hash = d.u64();
-  r.files.resize(d.count(16));
+  r.files.resize(d.count(24));
   for (auto& f : r.files) {
     f.path = d.str();
     f.bytes = d.u64();
+    f.hash = d.u64();
+  }
+  r.run.run_id = d.str();
+  for (std::vector<HashedFile>* list : {&r.run.data_files, &r.run.plugins}) {
+    list->resize(d.count(16));
+    for (HashedFile& f : *list) {
+      f.path = d.str();
+      f.hash = d.str();
+    }
   }
   return r;
 }
@@ -209,6 +231,22 @@ RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& lab
     if (!d.done()) throw Truncated{};
   } catch (const Truncated&) {
     throw refuse("its contents do not have the expected layout");
+  }
+  // Its texts go into summary.json and messages: a damaged one (invalid UTF-8, which the JSON
+  // writer throws on) is refused here (found by tests/fuzz/resume_fuzz.cpp).
+  std::vector<const std::string*> texts = {
+      &c.version,       &c.commit,   &c.topology_file, &c.topology_label,
+      &c.topology_hash, &c.settings, &c.command,       &c.results.run.run_id};
+  for (const auto& f : c.results.files) texts.push_back(&f.path);
+  for (const auto* list : {&c.results.run.data_files, &c.results.run.plugins})
+    for (const HashedFile& f : *list) texts.insert(texts.end(), {&f.path, &f.hash});
+  for (const auto& el : c.sim.elements) texts.insert(texts.end(), {&el.id, &el.type});
+  for (const std::string* t : texts) {
+    try {
+      (void)Json(*t).dump();
+    } catch (const Json::exception&) {
+      throw refuse("a text in it is not valid UTF-8 (damaged)");
+    }
   }
   return c;
 }

@@ -10,6 +10,7 @@
 
 #include "core/build_info.hpp"
 #include "core/diagnostics.hpp"
+#include "core/out_of_memory.hpp"
 #include "io/format_number.hpp"
 #include "io/harmonic_fit.hpp"
 #include "io/output_error.hpp"
@@ -191,6 +192,7 @@ std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
 }
 
 void ResultsWriter::begin(const SteadyReport& steady) {
+  run_ = new_run_identity(*topology_);
   steady_ = steady;
   steady_state_ = sim_->state();
   create_folder(dir_);
@@ -220,6 +222,8 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   steady_positions_.clear();
   for (const auto& n : m.nodes) steady_positions_.push_back(n->position());
   write_histories(true);
+  strain_.reset(m.cables.size());
+  strain_.check(m, sim_->view(), sim_->time());  // the steady state
   write_shapes(sim_->time());
   next_shape_ = sim_->time() + topology_->settings.output.shape_interval;
   flush_files();
@@ -229,10 +233,12 @@ void ResultsWriter::reserve_tracks() {
   // One sample per step and the one at t = 0: reserved once, so that the tracks neither
   // copy themselves as they grow nor hold twice the memory they need.
   const auto samples = static_cast<std::size_t>(topology_->settings.steps()) + 1;
-  for (NodeTrack& n : nodes_)
-    for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->reserve(samples);
-  for (CableTrack& c : cables_)
-    for (std::vector<double>* v : {&c.t, &c.t_start, &c.t_end}) v->reserve(samples);
+  building("the results writer's per-step histories (the summary's samples)", [&] {
+    for (NodeTrack& n : nodes_)
+      for (std::vector<double>* v : {&n.t, &n.x, &n.y, &n.z}) v->reserve(samples);
+    for (CableTrack& c : cables_)
+      for (std::vector<double>* v : {&c.t, &c.t_start, &c.t_end}) v->reserve(samples);
+  });
 }
 
 bool ResultsWriter::shape_due(double t) const {
@@ -262,6 +268,7 @@ void ResultsWriter::record_step(double dt) {
   solver_pending_ += line_;
   pending_bytes_ += line_.size();
   write_histories(false);
+  strain_.check(*topology_->model, sim_->view(), t);
   if (shape_due(t)) {
     write_shapes(t);
     const double interval = topology_->settings.output.shape_interval;
@@ -426,6 +433,7 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
     cables[m.cables[c]->id()] = {{"tension_start [N]", stats(cables_[c].t_start)},
                                  {"tension_end [N]", stats(cables_[c].t_end)}};
   summary["cables"] = cables;
+  summary["warnings"] = strain_.warnings(m);
   summary["solver"] = {{"steps", st.steps},
                        {"newton_iterations_mean", st.steps ? double(st.newton_iterations) / st.steps : 0.0},
                        {"newton_iterations_max", st.max_iterations},
@@ -452,6 +460,12 @@ Json ResultsWriter::summary_head(const std::string& command_line) const {
   summary["input"] = {{"file", topology_->file},
                       {"name", topology_->name},
                       {"hash_fnv1a64", fnv1a64_hex(topology_->source_text)}};
+  Json data = Json::array();
+  for (const HashedFile& f : run_.data_files) data.push_back({{"file", f.path}, {"hash_fnv1a64", f.hash}});
+  summary["input"]["data_files"] = data;
+  // The CSVs carry no run id of their own (every reader takes their first line as the header):
+  // this one names the run all the folder's files belong to, as checkpoint.bin does.
+  summary["run_id"] = run_.run_id;
   summary["command"] = command_line;
   return summary;
 }

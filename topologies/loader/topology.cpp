@@ -5,7 +5,9 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/out_of_memory.hpp"
 #include "topologies/loader/builder.hpp"
+#include "topologies/loader/duplicate_keys.hpp"
 
 namespace cablenet {
 
@@ -154,6 +156,15 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
                              line_and_column(text, at) + "); expected a finite number");
     throw InputError(d);
   }
+  // The parser kept the last of two equal keys; the user meant one of them, not silently the last.
+  if (const std::vector<DuplicateKey> dups = duplicate_keys(text); !dups.empty()) {
+    Diagnostics d(label);
+    for (const DuplicateKey& k : dups)
+      d.add(k.pointer, "duplicate key \"" + k.key + "\" (" + line_and_column(text, k.byte) + "; first at " +
+                           line_and_column(text, k.first_byte) +
+                           "); an object may have each key once (the parser would keep only the last)");
+    throw InputError(d);
+  }
   if (!simulation_overrides.empty() && t.source.is_object()) {
     Json& sim = t.source["simulation"];
     if (sim.is_null()) sim = Json::object();
@@ -163,7 +174,8 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
   Diagnostics diag(label);
   Params root(t.source, "", diag);
   t.name = root.string("name", std::filesystem::path(label).stem().string());
-  t.model = build_model(root, registry, base_dir);
+  t.model = building("the model (its elements and cable meshes)",
+                     [&] { return build_model(root, registry, base_dir); });
   t.settings = read_settings(root, t.name);
   root.finish();
   diag.throw_if_any();
