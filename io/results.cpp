@@ -170,7 +170,7 @@ void ResultsWriter::flush_if_due() {
 
 std::vector<Eigen::Vector3d> ResultsWriter::reconstructed_positions() const {
   // Position of each node's parent-link attachment reconstructed from its root along
-  // the cables (model.md 2.4), to compare with the node's time-integrated position.
+  // the cables (model.md M5), to compare with the node's time-integrated position.
   const Model& m = *topology_->model;
   std::vector<Eigen::Vector3d> rec(m.nodes.size());
   std::vector<Eigen::Vector3d> positions;

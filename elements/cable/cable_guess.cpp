@@ -1,4 +1,4 @@
-// Starting guesses of the cable (model.md section 6): the steady force ODE for a rigid
+// Starting guesses of the cable (model.md 2.5, 5.1): the steady force ODE for a rigid
 // tow, integrated by RK4 from a body's end, and the catenary between two points at rest.
 #include <algorithm>
 #include <cmath>
@@ -62,7 +62,7 @@ std::optional<InextensibleCatenary> catenary_through(const Eigen::Vector3d& d, d
 
 Eigen::Vector3d Cable::steady_rhs(const Eigen::Vector3d& F, const Eigen::Vector3d& U,
                                   const Eigen::Vector3d& t_fallback) const {
-  // model.md 2.2 at rest in the moving frame: (T t)' + w k + F_D = 0. The drag is written
+  // model.md M13 at rest in the moving frame: (T t)' + w k + F_D = 0. The drag is written
   // frame-free: U_t = (U.t) t, U_perp = U - U_t, since vn n + vb b = U_perp and
   // hypot(vn, vb) = |U_perp| for the local components of U; U is the velocity through the
   // water, the tow velocity minus the current at the point (M31, M34).
@@ -85,7 +85,7 @@ double Cable::write_node(int j, double T, const Eigen::Vector3d& t, const Eigen:
   double theta = theta_prev ? *theta_prev : 0.0;
   if (std::hypot(tl.x(), tl.y()) > 1e-12) {
     theta = std::atan2(tl.y(), tl.x());
-    // Keep theta continuous along the cable (model.md 3.3: no wrapping).
+    // Keep theta continuous along the cable (model.md 2.1: no wrapping).
     if (theta_prev) theta += 2.0 * kPi * std::round((*theta_prev - theta) / (2.0 * kPi));
   }
   const CableFrame<double> f = cable_frame(theta, phi);
@@ -156,7 +156,7 @@ Cable::MarchResult Cable::march(CableEnd from, Eigen::Vector3d F, const Eigen::V
 Eigen::Vector3d Cable::guess_from(CableEnd from, const Eigen::Vector3d& pull, const Eigen::Vector3d& U,
                                   double from_depth, double* x, const std::vector<int>& offsets) const {
   const bool forward = from == CableEnd::kStart;
-  // At a start the cable pulls with +T t, at an end with -T t (model.md 4).
+  // At a start the cable pulls with +T t, at an end with -T t (model.md M20).
   const Eigen::Vector3d F =
       march(from, forward ? pull : Eigen::Vector3d(-pull), U, from_depth, x, &offsets).force;
   // Pull on what is attached at the other end: +T t at a start, -T t at an end.

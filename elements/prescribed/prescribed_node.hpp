@@ -2,7 +2,7 @@
 // Prescribed-motion topology nodes: a ship's tow point (types "ship") and a fixed point
 // ("anchor"). The node owns no unknowns; per attached cable end it imposes the end's
 // velocity (model.md M6), or in a steady solve between fixed points the geometric
-// closure that replaces it (model.md section 5).
+// closure that replaces it (model.md M9).
 #include <Eigen/Core>
 #include <memory>
 #include <optional>

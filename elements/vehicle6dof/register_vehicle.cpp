@@ -8,7 +8,7 @@ namespace cablenet {
 void register_vehicle_elements(ElementRegistry& registry) {
   registry.add_node(
       "vehicle6dof",
-      "towed rigid vehicle, 6 DOF (Gertler & Hagen, cross-flow drag, hydrostatics; model.md 5)",
+      "towed rigid vehicle, 6 DOF (Gertler & Hagen, cross-flow drag, hydrostatics; model.md section 10)",
       [](const std::string& id, Params& p, const BuildContext& ctx) -> std::unique_ptr<NodeElement> {
         const Environment env = ctx.env ? *ctx.env : Environment{};
         const VehicleParams vp = parse_vehicle_params(p, env);

@@ -15,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kForceScale = 1000.0;  ///< natural size of the dynamics rows [N, N m]
 
-/// [E] of the given attitude as a matrix (model.md 1.3), from the one implementation.
+/// [E] of the given attitude as a matrix (model.md M12), from the one implementation.
 Eigen::Matrix3d rotation_e(const Eigen::Vector3d& a) {
   Eigen::Matrix3d e;
   for (int c = 0; c < 3; ++c) {
@@ -25,7 +25,7 @@ Eigen::Matrix3d rotation_e(const Eigen::Vector3d& a) {
   return e;
 }
 
-/// Attitude used by the steady-start guess: roll pinned, pitch = yaw = 0 (model.md 6).
+/// Attitude used by the steady-start guess: roll pinned, pitch = yaw = 0 (model.md section 5).
 Eigen::Vector3d guess_attitude(const VehicleParams& p) { return {p.steady_roll, 0.0, 0.0}; }
 
 }  // namespace
@@ -56,7 +56,7 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
 }
 
 VehicleParams VehicleParams::defaults(double length, double diameter, const Environment& env) {
-  // model.md 5.5: a neutrally buoyant uniform solid circular cylinder.
+  // model.md 10.7: a neutrally buoyant uniform solid circular cylinder.
   const double rho = env.water_density, g = env.gravity;
   const double a = 0.25 * kPi * diameter * diameter;  // section area pi (D/2)^2
   const double vol = a * length;
@@ -96,7 +96,9 @@ Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p) {
 }
 
 Vehicle6Dof::Vehicle6Dof(std::string id, std::string where, const VehicleParams& params)
-    : NodeElement(std::move(id), std::move(where)), params_(params), constant_control_(params.control_forces) {
+    : NodeElement(std::move(id), std::move(where)),
+      params_(params),
+      constant_control_(params.control_forces) {
   const VehicleParams& p = params_;
   mass_ = vehicle_mass_matrix(p);
   gauss_legendre(std::max(1, p.quadrature_points), quad_x_, quad_w_);
@@ -199,8 +201,8 @@ std::array<double, Vehicle6Dof::kOldKey> Vehicle6Dof::old_key(const double* x, c
 }
 
 void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) const {
-  // M_tot (nu_new - nu_old) inv_dt - [w_new Phi(new) + w_old Phi(old)] = 0 (model.md 3.3,
-  // 5.1); this call holds everything but the tow wrench, added per port below.
+  // M_tot (nu_new - nu_old) inv_dt - [w_new Phi(new) + w_old Phi(old)] = 0 (model.md M24,
+  // section 1); this call holds everything but the tow wrench, added per port below.
   // Every term reads the velocity through the water, (u, v, w) - [E] U_c (model.md M35): the
   // still-water equations of the relative motion, so a uniform current is a change of frame.
   const TimeLevels& tl = ctx.time;
@@ -225,7 +227,7 @@ void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) 
       r[i] = acc - (tl.w_new * phi[i] + tl.w_old * phi_old[i]);
     }
     // Steady: the roll of an axisymmetric vehicle towed on its axis is undetermined, its
-    // roll-moment row identically zero (model.md 6), so that row pins the roll instead
+    // roll-moment row identically zero (model.md 10.5), so that row pins the roll instead
     // (scaled so that the row's 1000 N m reads as 1 rad). The kinematic roll row stays: in a
     // steady state it is what sets p (to zero).
     if (tl.steady()) r[3] = kForceScale * (x[kRoll] - params_.steady_roll);
@@ -237,7 +239,7 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
   const CablePort& port = ports()[i];
   constexpr int kWidth = int(kVehicleUnknowns) + int(kCableUnknowns);
 
-  // Tow force and moment, time-averaged like the rest of Phi (model.md 4.4, 3.3).
+  // Tow force and moment, time-averaged like the rest of Phi (model.md M29, section 1).
   const double* x_old = ctx.state.old(state_);
   const double* y_old = ctx.state.old(port.node);
   const std::array<double, 6>& tow_old =
@@ -252,7 +254,7 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
     for (int k = 0; k < 6; ++k) r[k] = -(tl.w_new * f[k] + tl.w_old * tow_old[k]);
   });
 
-  // Kinematic coupling at the new level (model.md 4.4 eq. 7), or the steady closure.
+  // Kinematic coupling at the new level (model.md M8), or the steady closure.
   if (tl.steady() && port.closure) {
     port.closure->evaluate(ctx, sink, coupling_[i]);
     return;
@@ -274,7 +276,7 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
 }
 
 void Vehicle6Dof::evaluate_kinematics(const EvalContext& ctx, ResidualSink& sink) const {
-  // (Theta_new - Theta_old) inv_dt - [w_new K(new) + w_old K(old)] = 0 (model.md 5.4, 3.3),
+  // (Theta_new - Theta_old) inv_dt - [w_new K(new) + w_old K(old)] = 0 (model.md M28, section 1),
   // in every mode (the steady roll pin is in the dynamics block).
   const TimeLevels& tl = ctx.time;
   const double* old = ctx.state.old(state_);

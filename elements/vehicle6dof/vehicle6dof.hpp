@@ -1,12 +1,12 @@
 #pragma once
-// The towed 6-DOF vehicle "vehicle6dof" (model.md section 5, tow-point coupling 4.4,
+// The towed 6-DOF vehicle "vehicle6dof" (model.md section 10, tow-point coupling M8, M29,
 // body frame 1.3): Gertler & Hagen rigid-body equations with diagonal added mass,
 // cross-flow drag by Gauss-Legendre quadrature, hydrostatics, the tow force of every
 // attached cable end, an optional Munk term and a control-surface hook.
 //
 // Unknowns (block "state", 9): nu = (u, v, w, p, q, r) [m/s, rad/s, body frame] and the
 // Euler angles Theta = (roll, pitch, yaw) [rad]. Equations: per tow point 3 ("tow point
-// coupling", algebraic, model.md 4.4 eq. 7), 6 "dynamics" rows (trapezoidal, 3.3; in
+// coupling", algebraic, model.md M8), 6 "dynamics" rows (trapezoidal, section 1; in
 // steady mode the roll-moment row pins the roll, section 6) and 3 "kinematics" rows (5.4).
 // A vehicle has one anonymous tow point or a list of named ones (a bridle), one cable end
 // each; port i acts at tow point ports()[i].attachment (the builder's binding order).
@@ -40,8 +40,8 @@ enum class AddedMassForm {
   kInertial,   ///< like rigid mass at the origin: -A (omega x V), -omega x (A_rot omega) always
 };
 
-/// Everything that defines a vehicle, in SI units and body axes (model.md 1.3, 5).
-/// `defaults()` fills it from the geometry as model.md 5.5 does.
+/// Everything that defines a vehicle, in SI units and body axes (model.md M12, section 10).
+/// `defaults()` fills it from the geometry as model.md 10.7 does.
 struct VehicleParams {
   double length = 2.0;          ///< L [m]; the quadrature runs over x in [-L/2, L/2]
   double diameter = 0.3;        ///< Dv [m]
@@ -53,7 +53,7 @@ struct VehicleParams {
   Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();  ///< (xB, yB, zB) [m]
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();             ///< (Ix, Iy, Iz) [kg m^2] about the origin
   Eigen::Vector3d products = Eigen::Vector3d::Zero();            ///< (Ixy, Iyz, Ixz) [kg m^2]
-  /// (X_udot, Y_vdot, Z_wdot) [kg], (K_pdot, M_qdot, N_rdot) [kg m^2]; <= 0 (model.md 5.2).
+  /// (X_udot, Y_vdot, Z_wdot) [kg], (K_pdot, M_qdot, N_rdot) [kg m^2]; <= 0 (model.md M25).
   std::array<double, 6> added_mass{};
   double x_uu = 0.0;          ///< axial drag X_uu [kg/m] (> 0, magnitude; X_H = -X_uu u|u|)
   double crossflow_cd = 1.2;  ///< CDv, on the projected area Dv dx
@@ -62,15 +62,15 @@ struct VehicleParams {
   std::vector<TowPoint> tow_points;
   AddedMassForm added_mass_form = AddedMassForm::kPotential;  ///< JSON `added_mass_form`
   int quadrature_points = 16;              ///< Gauss-Legendre points of the cross-flow integrals
-  bool munk_terms = false;                 ///< add -C_A(nu) nu (model.md 5.2; potential form)
+  bool munk_terms = false;                 ///< add -C_A(nu) nu (model.md M26; potential form)
   std::array<double, 6> control_forces{};  ///< constant (X_C, Y_C, Z_C) [N], (K_C, M_C, N_C) [N m]
   double steady_roll = 0.0;                ///< roll pinned by the steady solve [rad]
 
-  /// The model.md 5.5 defaults for a neutrally buoyant solid cylinder of this size.
+  /// The model.md 10.7 defaults for a neutrally buoyant solid cylinder of this size.
   static VehicleParams defaults(double length, double diameter, const Environment& env);
 };
 
-/// Constant mass matrix M_tot (model.md 5.1, 5.2): the acceleration terms of the rigid
+/// Constant mass matrix M_tot (model.md M24, M25): the acceleration terms of the rigid
 /// body (with the xG, yG, zG couplings and the products of inertia) plus the diagonal
 /// added mass moved left. Rows surge..yaw, columns (u, v, w, p, q, r) rates; symmetric.
 Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p);
@@ -79,7 +79,7 @@ Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p);
 /// them and records every problem in p's diagnostics. Does not call p.finish().
 VehicleParams parse_vehicle_params(Params& p, const Environment& env);
 
-/// Control-surface forces and moments X_C..N_C [N, N m, body frame] (model.md 5.1): the
+/// Control-surface forces and moments X_C..N_C [N, N m, body frame] (model.md M24): the
 /// hook for a fin model. Both overloads must give the same function: the double one serves
 /// residual-only evaluations and the old time level, the dual one the Jacobian. A state-
 /// dependent model typically forwards both to one template. `state` is the vehicle's 9
@@ -123,7 +123,7 @@ class Vehicle6Dof : public NodeElement {
   void declare(BlockRegistry& blocks) override;
   void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
   /// Caches the Euler angles; in transient mode integrates the centre position
-  /// trapezoidally, dR/dt = [E]^T (u, v, w) (model.md 2.4, 5.4).
+  /// trapezoidally, dR/dt = [E]^T (u, v, w) (model.md M19, M28).
   void accept(const EvalContext& ctx) override;
   /// Checkpoints: the integrated position, then the cached attitude (6 values).
   void save_state(std::vector<double>& out) const override;
@@ -168,22 +168,22 @@ class Vehicle6Dof : public NodeElement {
   EquationBlock kinematics_block() const { return kinematics_; }
   EquationBlock coupling_block(int port) const { return coupling_[port]; }
   /// Constant mass matrix M_tot (rigid body incl. xG, yG, zG couplings and products of
-  /// inertia, plus the diagonal added mass), rows surge..yaw, columns u..r (model.md 5.1).
+  /// inertia, plus the diagonal added mass), rows surge..yaw, columns u..r (model.md M24).
   const Eigen::Matrix<double, 6, 6>& mass_matrix() const { return mass_; }
   const Eigen::Vector3d& attitude() const { return angles_; }  ///< cached (roll, pitch, yaw) [rad]
 
-  /// Phi without the tow force (model.md 5.1-5.3): hydrodynamics, hydrostatics, control,
+  /// Phi without the tow force (model.md M24-M27): hydrodynamics, hydrostatics, control,
   /// optional Munk terms, minus the non-acceleration rigid-body terms. x: the 9 state
   /// unknowns; f: 6 generalized forces [N, N m, body frame] (written, not added).
   template <class S>
   void body_forces(const S* x, double t, S* f) const;
-  /// Cross-flow drag (Y_H, Z_H, M_H, N_H) of model.md 5.2 by Gauss-Legendre quadrature.
+  /// Cross-flow drag (Y_H, Z_H, M_H, N_H) of model.md M25 by Gauss-Legendre quadrature.
   template <class S>
   void crossflow(const S& v, const S& w, const S& q, const S& r, S* yzmn) const;
-  /// Tow force [E] port_pull and moment r_T x F_T of port i (model.md 4.4) [body frame].
+  /// Tow force [E] port_pull and moment r_T x F_T of port i (model.md M29) [body frame].
   template <class S>
   void tow_wrench(int i, const S* x, const S* y, S* f) const;
-  /// Euler-angle rates K(nu, Theta) of model.md 5.4 eqs. 29-31 [rad/s].
+  /// Euler-angle rates K(nu, Theta) of model.md M28 [rad/s].
   template <class S>
   static void euler_rates(const S* x, S* k);
   /// The water's velocity at the vehicle (model.md M36) [m/s, inertial].
@@ -235,8 +235,8 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
 
 template <class S>
 void Vehicle6Dof::crossflow(const S& v, const S& w, const S& q, const S& r, S* yzmn) const {
-  // Local cross-flow of the body point (x, 0, 0) is (v + x r, w - x q) (model.md 5.2).
-  // hypot_safe: Ucf is exactly zero in a steady tow (model.md 3.2).
+  // Local cross-flow of the body point (x, 0, 0) is (v + x r, w - x q) (model.md M25).
+  // hypot_safe: Ucf is exactly zero in a steady tow (model.md M16).
   S fy(0.0), fz(0.0), mz(0.0), ny(0.0);
   for (std::size_t k = 0; k < quad_x_.size(); ++k) {
     const double xk = quad_x_[k], wk = quad_w_[k];
@@ -259,7 +259,7 @@ void Vehicle6Dof::crossflow(const S& v, const S& w, const S& q, const S& r, S* y
 
 template <class S>
 void Vehicle6Dof::rigid_body_terms(const S* x, S* c) const {
-  // The non-acceleration terms of the left sides of model.md 5.1 (Gertler & Hagen).
+  // The non-acceleration terms of the left sides of model.md M24 (Gertler & Hagen).
   const S &u = x[kU], &v = x[kV], &w = x[kW], &p = x[kP], &q = x[kQ], &r = x[kR];
   const double m = params_.mass;
   const double xg = params_.centre_of_gravity.x(), yg = params_.centre_of_gravity.y(),
@@ -286,7 +286,7 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
   using std::cos;
   using std::sin;
   const S &u = x[kU], &v = x[kV], &w = x[kW], &p = x[kP], &q = x[kQ], &r = x[kR];
-  // Hydrodynamics (model.md 5.2); the added-mass terms are in M_tot.
+  // Hydrodynamics (model.md M25); the added-mass terms are in M_tot.
   S cf[4];
   crossflow(v, w, q, r, cf);
   f[0] = -params_.x_uu * signed_square(u);
@@ -295,7 +295,7 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
   f[3] = S(0.0);
   f[4] = cf[2];
   f[5] = cf[3];
-  // Hydrostatics (model.md 5.3); theta = pitch, phi = roll.
+  // Hydrostatics (model.md M27); theta = pitch, phi = roll.
   const S sph = sin(x[kRoll]), cph = cos(x[kRoll]), sth = sin(x[kPitch]), cth = cos(x[kPitch]);
   const double wb = params_.weight - params_.buoyancy;
   const Eigen::Vector3d gw =
@@ -308,7 +308,7 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
   f[5] += gw.x() * (cth * sph) + gw.y() * sth;
   // Velocity terms of the added mass (README "Added mass: two forms"), with the added-mass
   // momenta p1 = A_lin V, p2 = A_rot omega (a_i = -X_udot, ...):
-  //  potential, `munk_terms` (model.md 5.2): -C_A(nu) nu = -(omega x p1), -(V x p1 + omega x p2);
+  //  potential, `munk_terms` (model.md M25): -C_A(nu) nu = -(omega x p1), -(V x p1 + omega x p2);
   //  inertial, always: -A_lin (omega x V), -(omega x p2), as the rigid mass's -m (omega x V).
   const bool inertial = params_.added_mass_form == AddedMassForm::kInertial;
   if (params_.munk_terms || inertial) {
@@ -324,7 +324,7 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
       f[3 + i] -= moment[i];
     }
   }
-  // Rigid-body non-acceleration terms move to the right (model.md 5.1).
+  // Rigid-body non-acceleration terms move to the right (model.md M24).
   S c[6];
   rigid_body_terms(x, c);
   for (int i = 0; i < 6; ++i) f[i] -= c[i];
@@ -334,7 +334,7 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
 
 template <class S>
 void Vehicle6Dof::tow_wrench(int i, const S* x, const S* y, S* f) const {
-  // F_T = [E] port_pull (= -[E][D](T,0,0) at a cable end), M_T = r_T x F_T (model.md 4.4).
+  // F_T = [E] port_pull (= -[E][D](T,0,0) at a cable end), M_T = r_T x F_T (model.md M29).
   const V3<S> pull = port_pull(ports()[i], y);
   const V3<S> fb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], pull);
   const Eigen::Vector3d& rt = tow_point(i);
@@ -361,7 +361,7 @@ void Vehicle6Dof::euler_rates(const S* x, S* k) {
   using std::cos;
   using std::sin;
   const S sph = sin(x[kRoll]), cph = cos(x[kRoll]), sth = sin(x[kPitch]), cth = cos(x[kPitch]);
-  const S qr = x[kQ] * sph + x[kR] * cph;  // singular at pitch = +-90 deg (model.md 5.4)
+  const S qr = x[kQ] * sph + x[kR] * cph;  // singular at pitch = +-90 deg (model.md M28)
   k[0] = x[kP] + qr * sth / cth;
   k[1] = x[kQ] * cph - x[kR] * sph;
   k[2] = qr / cth;

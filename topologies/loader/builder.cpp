@@ -282,7 +282,7 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
 
   for (auto& n : model->nodes) n->declare(model->blocks);
 
-  // Exactly as many equations as unknowns (model.md 4.5).
+  // Exactly as many equations as unknowns (model.md 3.5).
   std::map<const Element*, std::pair<int, int>> counts;
   int unknowns = 0, equations = 0;
   for (const auto& u : model->blocks.unknowns()) {
