@@ -464,3 +464,35 @@ TEST_CASE("two-part tow in still water with the 150 s sway: stable at dt = 20 s"
         1.02 * fitted_amplitude(coarse.t, coarse.vehicle_y, omega, 300, 600));
   CHECK(coarse.stats.retries == 0);
 }
+
+TEST_CASE("two-part tow: the vehicle's two added-mass forms side by side (docs/validation.md)",
+          "[validation]") {
+  // The table of docs/validation.md, "The vehicle's added mass": the shipped run in the
+  // potential form (default) and the inertial form, figures of summary.json over 300-600 s,
+  // each asserted to half a unit of the last digit the table gives.
+  struct Row {
+    const char* form;
+    double vehicle_heave, vehicle_heave_wave, depressor_heave, ratio, max_pitch;
+  };
+  const Row rows[] = {{"potential", 0.080, 0.031, 0.290, 0.274, 1.06},
+                      {"inertial", 0.046, 0.0009, 0.290, 0.159, 1.16}};
+  for (const Row& row : rows) {
+    DYNAMIC_SECTION(row.form) {
+      Json j = shipped();
+      for (auto& n : j["nodes"])
+        if (n["id"] == "vehicle") n["added_mass_form"] = row.form;
+      const History h = run_history(j, 600.0, 0.3, /*summary=*/true);
+      const Json& nodes = h.summary["nodes"];
+      const double vehicle = nodes["vehicle"]["heave_amplitude [m]"].get<double>();
+      const double wave = nodes["vehicle"]["heave_amplitude_wave_frequency [m]"].get<double>();
+      const double depressor = nodes["depressor"]["heave_amplitude [m]"].get<double>();
+      INFO("vehicle heave " << vehicle << " m, at the wave frequency " << wave << " m, depressor "
+                            << depressor << " m, max |pitch| " << max_abs(from(h, h.pitch, 300)) << " deg");
+      CHECK(std::abs(vehicle - row.vehicle_heave) <= 5e-4);
+      CHECK(std::abs(wave - row.vehicle_heave_wave) <= (row.vehicle_heave_wave < 0.01 ? 5e-5 : 5e-4));
+      CHECK(std::abs(depressor - row.depressor_heave) <= 5e-4);
+      CHECK(std::abs(vehicle / depressor - row.ratio) <= 5e-4);
+      CHECK(std::abs(max_abs(from(h, h.pitch, 300)) - row.max_pitch) <= 5e-3);
+    }
+  }
+}
