@@ -9,8 +9,7 @@
 
 TEST_CASE("towed loops stay closed through a run in waves", "[validation]") {
   for (const auto& layout : cablenet::testing::layouts::table()) {
-    const bool towed_loop =
-        layout.name.rfind("towed_loop", 0) == 0 || layout.name == "two_ships_100_tail";
+    const bool towed_loop = layout.name.rfind("towed_loop", 0) == 0 || layout.name == "two_ships_100_tail";
     if (!towed_loop) continue;
     DYNAMIC_SECTION(layout.name) {
       cablenet::Json j = layout.topology;
