@@ -122,9 +122,8 @@ if(CABLENET_FUZZ)
   target_compile_options(cablenet_fuzz_loader PRIVATE ${CABLENET_WARNINGS})
   target_link_options(cablenet_fuzz_loader PRIVATE -fsanitize=fuzzer)
   # --resume on mutated checkpoints, through the command itself (apps/commands.cpp).
-  add_executable(cablenet_fuzz_resume ${CMAKE_SOURCE_DIR}/tests/fuzz/resume_fuzz.cpp
-                                      ${CMAKE_SOURCE_DIR}/apps/commands.cpp)
-  target_link_libraries(cablenet_fuzz_resume PRIVATE cablenet_lib)
+  add_executable(cablenet_fuzz_resume ${CMAKE_SOURCE_DIR}/tests/fuzz/resume_fuzz.cpp)
+  target_link_libraries(cablenet_fuzz_resume PRIVATE cablenet_cli)
   target_compile_options(cablenet_fuzz_resume PRIVATE ${CABLENET_WARNINGS})
   target_link_options(cablenet_fuzz_resume PRIVATE -fsanitize=fuzzer)
 endif()

@@ -18,6 +18,7 @@
 
 #include "apps/commands.hpp"
 #include "core/diagnostics.hpp"
+#include "core/registry.hpp"
 #include "io/output_error.hpp"
 #include "tests/fuzz/resume_entry.hpp"
 
@@ -57,7 +58,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   g_dir = tmpl;
   write_bytes(g_dir / "tow.json", cablenet::fuzz::resume_fuzz_topology());
   const std::string out = (g_dir / "res").string();
-  if (cablenet::command_run({(g_dir / "tow.json").string(), "--out", out, "--quiet"}, false) != 0)
+  if (cablenet::command_run({(g_dir / "tow.json").string(), "--out", out, "--quiet"}, false,
+                            cablenet::builtin_registry()) != 0)
     fail("the fixed run failed");
   for (const auto& e : fs::recursive_directory_iterator(g_dir / "res"))
     if (e.is_regular_file()) g_files[fs::relative(e.path(), g_dir).string()] = read_bytes(e.path());
@@ -72,7 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   write_bytes(g_dir / "res" / "checkpoint.bin",
               cablenet::fuzz::mutated_checkpoint(g_files.at("res/checkpoint.bin"), edits));
   try {
-    cablenet::command_run({"--resume", (g_dir / "res").string(), "--quiet"}, false);
+    cablenet::command_run({"--resume", (g_dir / "res").string(), "--quiet"}, false,
+                          cablenet::builtin_registry());
   } catch (const cablenet::InputError&) {
   } catch (const cablenet::OutputError&) {
   } catch (const cablenet::SolverError&) {
