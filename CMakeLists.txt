@@ -48,10 +48,12 @@ message(STATUS "cablenet: instruction set ${CABLENET_ARCH}")
 # Sanitizer and fuzzing builds (docs/reliability.md). Both instrument every target, so the
 # library, the CLI and the tests are checked alike; both keep assert() on (-UNDEBUG), since a
 # failed assertion is a bug the sanitizers should stop at too.
+# -g1 (line tables only): the reports keep every frame's file and line; full -g costs 35-40% more
+# compile time under the sanitizers and adds nothing a report prints.
 option(CABLENET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (-O1)" OFF)
 option(CABLENET_FUZZ "Build the libFuzzer target cablenet_fuzz_loader (clang only; implies ASan/UBSan)" OFF)
 if(CABLENET_SANITIZE OR CABLENET_FUZZ)
-  add_compile_options(-O1 -g -UNDEBUG -fsanitize=address,undefined -fno-omit-frame-pointer
+  add_compile_options(-O1 -g1 -UNDEBUG -fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -30,7 +30,7 @@ void check_at_steady_state(const std::string& file) {
 
 }  // namespace
 
-TEST_CASE("Jacobians at the shipped steady states match finite differences", "[conformance]") {
+TEST_CASE("Jacobians at the shipped steady states match finite differences", "[conformance][slow]") {
   const std::vector<std::string> files = cablenet::testing::shipped_topology_files();
   CHECK(files.size() >= 4);  // two_part_tow, single_tow, catenary, paper/following_sea
   for (const std::string& f : files) check_at_steady_state(f);

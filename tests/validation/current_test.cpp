@@ -418,7 +418,7 @@ LegError check_leg(Run& run, const cablenet::CableLink& link, const cablenet::No
 }  // namespace
 
 TEST_CASE("topologies/moored_buoy_current.json: each leg and the float against the independent integration",
-          "[validation]") {
+          "[validation][slow]") {
   const std::string file = "topologies/moored_buoy_current.json";
   Run run(cablenet::testing::read_json_file(file), file);
   const auto& buoy = dynamic_cast<const cablenet::PointBody&>(run.node("float"));

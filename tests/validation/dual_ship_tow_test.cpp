@@ -9,7 +9,7 @@
 #include "solver/steady_start.hpp"
 #include "tests/support/fixtures.hpp"
 
-TEST_CASE("dual-ship tow: both cables meet the vehicle's tow points over an hour in waves", "[validation]") {
+TEST_CASE("dual-ship tow: both cables meet the vehicle's tow points over an hour in waves", "[validation][slow]") {
   cablenet::testing::Run run(cablenet::testing::read_json_file("topologies/dual_ship_tow.json"),
                              "dual_ship_tow.json");
   const auto& settings = run.topology.settings;

@@ -402,7 +402,7 @@ TEST_CASE("two-part tow, following sea: the vehicle heaves more than in head sea
   CHECK(following_sea().stats.retries == 0);
 }
 
-TEST_CASE("two-part tow: the convergence study bounds every documented tolerance", "[validation]") {
+TEST_CASE("two-part tow: the convergence study bounds every documented tolerance", "[validation][slow]") {
   // Each documented figure of the shipped run moves by no more than its tolerance when dt is
   // refined to 0.1 and 0.05 s or the segments to 60/6/10 and 120/12/20 (the tolerances are
   // these changes, rounded up: docs/validation.md). Iteration counts are studied in segments only.
