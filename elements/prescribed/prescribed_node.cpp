@@ -59,6 +59,11 @@ void PrescribedNode::accept(const EvalContext& ctx) {
   }
 }
 
+Eigen::Vector3d PrescribedNode::port_position(int a) const {
+  if (track_gap_.empty()) return position();
+  return position() - track_gap_.at(static_cast<std::size_t>(a));
+}
+
 void PrescribedNode::save_state(std::vector<double>& out) const {
   NodeElement::save_state(out);
   for (const Eigen::Vector3d& g : track_gap_) out.insert(out.end(), g.data(), g.data() + 3);

@@ -45,6 +45,11 @@ class PrescribedNode : public NodeElement {
 
   /// One 3-row block per port, reading the port's end node (and its closure path, if any).
   void declare(BlockRegistry& blocks) override;
+  /// Where cable end `a` is attached: the prescribed position, or under a velocity series the
+  /// port's integrated track, r(t) - g (M38). The cables, their shapes and the bodies behind
+  /// them follow the track; on a level right after a knot of the series it is off the path
+  /// by the bounded g of M38, so a reconstruction from r(t) would report g as a position gap.
+  Eigen::Vector3d port_position(int a) const override;
   /// Sets the position; for a velocity series also updates every port's track gap (M38).
   void accept(const EvalContext& ctx) override;
   /// The position, then (velocity series only) every port's track gap: 3 values per port.

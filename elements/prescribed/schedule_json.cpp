@@ -148,9 +148,12 @@ std::unique_ptr<MotionLaw> parse_schedule(Params& p) {
         legs.push_back(leg_from(s, ScheduleLeg::Kind::kStraight));  // straight on up to the start
         s = state_at(legs.back(), start);
       }
-    } else if (open_straight) {
-      diag.add(at,
-               "this leg has no \"start\" and the straight leg before it no \"duration\": say when one ends");
+    } else {
+      leg.accept("start");  // every leg may have one: the unknown-key message lists it
+      if (open_straight)
+        diag.add(
+            at,
+            "this leg has no \"start\" and the straight leg before it no \"duration\": say when one ends");
     }
     open_straight = false;
     ScheduleLeg l;
@@ -159,6 +162,13 @@ std::unique_ptr<MotionLaw> parse_schedule(Params& p) {
     } else if (type == "speed_change") {
       l = read_speed_change(leg, s);
     } else {
+      if (leg.has("speed")) {
+        leg.accept("speed");
+        diag.add(leg.pointer("speed"),
+                 "a straight leg keeps the speed the ship has when it starts; change the "
+                 "speed with a leg {\"type\": \"speed_change\", \"to_speed\": V, "
+                 "\"rate\": A} (or \"duration\": S)");
+      }
       l = leg_from(s, ScheduleLeg::Kind::kStraight);
       open_straight = !leg.has("duration");
       l.end = open_straight ? kInfinity : s.t + leg.non_negative("duration");

@@ -151,7 +151,11 @@ TEST_CASE("schedule: bad legs are reported at their pointers", "[unit]") {
   }
   CHECK_THAT(problems({{{"type", "zigzag"}}}), Catch::Contains("legs/0/type"));
   CHECK_THAT(problems({{{"type", "straight"}, {"duration", 5.0}, {"speed", 3.0}}}),
-             Catch::Contains("legs/0/speed"));
+             Catch::Contains("legs/0/speed: a straight leg keeps the speed") &&
+                 Catch::Contains("\"type\": \"speed_change\", \"to_speed\""));
+  // The unknown-key message lists every key a leg may have, "start" too.
+  CHECK_THAT(problems({{{"type", "straight"}, {"duration", 5.0}, {"heading", 3.0}}}),
+             Catch::Contains("legs/0/heading: unknown key \"heading\"; known keys: duration start type"));
   // An open straight leg ends at the next leg's explicit start: no problem.
   CHECK(
       problems({{{"type", "straight"}}, {{"type", "turn"}, {"rate", 1.0}, {"angle", 10.0}, {"start", 60.0}}})

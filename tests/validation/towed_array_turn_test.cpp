@@ -4,17 +4,36 @@
 // ship's track.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <string>
 
+#include "core/params.hpp"
+#include "elements/prescribed/motion.hpp"
 #include "elements/prescribed/prescribed_node.hpp"
 #include "elements/prescribed/schedule.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/process.hpp"
 
 namespace {
 
 using cablenet::Json;
 using cablenet::ScheduleLeg;
 using cablenet::testing::Run;
+
+/// Every node's max_position_gap [m] of `cablenet run FILE --duration D` (summary.json).
+Json max_gaps(const cablenet::testing::TempDir& dir, const std::string& file, const std::string& name,
+              double duration) {
+  const std::string out = (dir.path / name).string();
+  const auto r = cablenet::testing::run_cablenet("run " + file + " --out " + out + " --quiet --duration " +
+                                                 std::to_string(duration));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(out + "/summary.json");
+  Json gaps;
+  for (const auto& [id, node] : Json::parse(in)["nodes"].items()) gaps[id] = node["max_position_gap [m]"];
+  return gaps;
+}
 
 }  // namespace
 
@@ -70,4 +89,41 @@ TEST_CASE("towed array turn: the tail cuts inside the turn and returns to the tr
   CHECK(worst < 0.05 * radius);
   // Behind the ship, not beside it: the tail trails the ship by about the array's length.
   CHECK((run.node("drogue").position() - run.node("ship").position()).head<2>().dot(along) < -900.0);
+}
+
+TEST_CASE("towed array turn from a velocity table: every position gap stays at the schedule's level",
+          "[validation]") {
+  // The shipped turn, its ship driven instead by the schedule's own velocity tabulated every
+  // second (knots inside every 2 s step). Issue: pointwise imposition let the track drift 0.05 m
+  // in a turn; M38 keeps the cable end on the path but for the bounded quadrature error of a
+  // step holding a knot (g), and the ship's cable ends are placed on that track
+  // (PrescribedNode::port_position), so no node's reconstruction differs from its own motion
+  // by more than the schedule run's (the solver's tolerance, 1e-7 m here; 1e-5 m at the
+  // drogue, 1 km of cable away). Before port_position followed the track: 2.6e-3 m.
+  Json topo = cablenet::testing::read_json_file("topologies/towed_array_turn.json");
+  const Json schedule = topo["nodes"][0]["motion"];
+  cablenet::Diagnostics diag;
+  cablenet::Params p(schedule, "/nodes/0/motion", diag);
+  cablenet::Environment env;
+  const auto law = cablenet::parse_motion(p, cablenet::BuildContext{&env, nullptr, ""});
+  REQUIRE(diag.ok());
+  const double duration = 800.0;  // the turn is 200-703 s
+  std::string table = "t,vx,vy,vz\n";
+  for (int k = 0; k <= static_cast<int>(duration) + 2; ++k) {
+    const Eigen::Vector3d v = law->velocity(k);
+    char row[160];
+    std::snprintf(row, sizeof row, "%d,%.17g,%.17g,%.17g\n", k, v.x(), v.y(), v.z());
+    table += row;
+  }
+  cablenet::testing::TempDir dir;
+  dir.file("velocity.csv", table);
+  const std::string with_schedule = dir.file("schedule.json", topo.dump());
+  topo["nodes"][0]["motion"] = {{"type", "time_series"}, {"file", "velocity.csv"}, {"quantity", "velocity"}};
+  const std::string with_table = dir.file("table.json", topo.dump());
+  const Json reference = max_gaps(dir, with_schedule, "schedule", duration);
+  const Json tabled = max_gaps(dir, with_table, "table", duration);
+  for (const auto& [id, gap] : tabled.items()) {
+    INFO(id << ": largest gap " << gap << " m from the table, " << reference[id] << " m from the schedule");
+    CHECK(gap.get<double>() <= 1.5 * reference[id].get<double>() + 1e-8);
+  }
 }
