@@ -1,5 +1,5 @@
 #pragma once
-// One residual kernel, exact Jacobian by forward-mode autodiff (DESIGN.md; Ceres'
+// One residual kernel, exact Jacobian by forward-mode autodiff (docs/architecture.md; Ceres'
 // AutoDiffCostFunction is the model). A kernel is a generic callable
 //     kernel(const S* x, S* r)
 // where x is the concatenation of the listed unknown blocks at the new level and r the

@@ -1,5 +1,5 @@
 #pragma once
-// The one plug-in interface (DESIGN.md): an element declares blocks, evaluates its
+// The one plug-in interface (docs/architecture.md, "The element interface"): an element declares blocks, evaluates its
 // equations into a sink, and reports its outputs. Topology nodes (ship, anchor,
 // junction, bodies) derive from NodeElement and are wired to cables through ports.
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #pragma once
 // The sparse direct solver: SuiteSparse KLU chooses the ordering (symbolic analysis once
-// per pattern, DESIGN.md) and the pivots (a full factorisation with partial pivoting); the
+// per pattern, docs/architecture.md "Solver") and the pivots (a full factorisation with partial pivoting); the
 // factorisations after it reuse those pivots, as klu_refactor would, but in StaticPivotLu's
 // plain compressed columns, where a refactorisation costs a fifth less than klu_refactor
 // and a solve half of klu_solve's on cable systems (docs/performance.md). Fresh pivots are chosen when the

@@ -1,6 +1,6 @@
 #pragma once
 // The fixed CSC pattern of the global Jacobian, built once from the declared
-// couplings, and the slot tables that let elements add into it (DESIGN.md).
+// couplings, and the slot tables that let elements add into it (docs/architecture.md, "Solver").
 #include <vector>
 
 #include "core/blocks.hpp"
