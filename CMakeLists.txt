@@ -115,16 +115,19 @@ target_compile_options(cablenet_conformance PRIVATE ${CABLENET_WARNINGS})
 # apps/main.cpp -- a user's, or the tests -- runs them with its own element registry.
 file(GLOB_RECURSE CABLENET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 list(FILTER CABLENET_APP_SOURCES EXCLUDE REGEX "/apps/main\\.cpp$")
+set(CABLENET_SCRIPTS_DIR ${CMAKE_INSTALL_DATADIR}/cablenet/scripts)
+file(RELATIVE_PATH CABLENET_SCRIPTS_FROM_BIN /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CABLENET_SCRIPTS_DIR})
 add_library(cablenet_cli STATIC ${CABLENET_APP_SOURCES})
 target_link_libraries(cablenet_cli PUBLIC cablenet_lib cablenet_conformance)
 target_compile_options(cablenet_cli PRIVATE ${CABLENET_WARNINGS})
 target_compile_definitions(cablenet_cli PRIVATE CABLENET_SOURCE_DIR="${CMAKE_SOURCE_DIR}"  # the bench's cases
                                                 CABLENET_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                                                 CABLENET_ARCH="${CABLENET_ARCH}"  # cablenet bench
-                                                # cablenet plot (overridden by $CABLENET_PLOT_SCRIPT)
-                                                CABLENET_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/plot_results.py"
-                                                # after cablenet study ($CABLENET_STUDY_PLOT_SCRIPT)
-                                                CABLENET_STUDY_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/plot_study.py")
+                                                # cablenet plot and study's figure scripts: the
+                                                # installed copies (from the program's folder), else
+                                                # the source tree's (apps/python_script.hpp)
+                                                CABLENET_INSTALLED_SCRIPTS="${CABLENET_SCRIPTS_FROM_BIN}"
+                                                CABLENET_SOURCE_SCRIPTS="${CMAKE_SOURCE_DIR}/scripts")
 add_executable(cablenet ${CMAKE_SOURCE_DIR}/apps/main.cpp)
 target_link_libraries(cablenet PRIVATE cablenet_cli)
 target_compile_options(cablenet PRIVATE ${CABLENET_WARNINGS})
@@ -189,6 +192,7 @@ add_test(NAME paper_figures COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/make_figu
 # cablenet::cablenet (docs/extending.md).
 set_target_properties(cablenet cablenet_conformance PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS cablenet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES scripts/plot_results.py scripts/plot_study.py DESTINATION ${CABLENET_SCRIPTS_DIR})
 install(TARGETS cablenet_lib cablenet_conformance EXPORT cablenetTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development)
 install(DIRECTORY conformance core elements io run solver study topologies DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cablenet

@@ -22,7 +22,7 @@ const char* kPlotHelp =
     "newton.png (Newton iterations per step), each with a JSON sidecar of the data drawn; a\n"
     "steady-only folder gets shapes.png alone (docs/outputs.md, \"Figures\"). Needs python3 with\n"
     "matplotlib (scripts/install-deps.sh); the script is $CABLENET_PLOT_SCRIPT when set, else the\n"
-    "source tree's scripts/plot_results.py.\n"
+    "installed PREFIX/share/cablenet/scripts/plot_results.py, else the source tree's.\n"
     "\n"
     "Exit codes: 0 drawn, 1 usage, 2 not a results folder, 4 the figures could not be drawn.\n";
 
@@ -43,7 +43,7 @@ int command_plot(const std::vector<std::string>& args) {
   const std::string python = find_python();
   if (python.empty())
     throw UsageError("no python3 found (/usr/bin/python3 or on PATH); run scripts/install-deps.sh");
-  const std::string script = script_path("CABLENET_PLOT_SCRIPT", CABLENET_PLOT_SCRIPT);
+  const std::string script = script_path("CABLENET_PLOT_SCRIPT", "plot_results.py");
   if (!fs::is_regular_file(script))
     throw UsageError("the plot script " + script +
                      " is missing; set CABLENET_PLOT_SCRIPT to scripts/plot_results.py");

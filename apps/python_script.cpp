@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <vector>
 
 extern char** environ;
@@ -39,9 +40,17 @@ int run_script(const std::string& python, const std::string& script, const std::
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string script_path(const char* env, const char* built_in) {
+std::string script_path(const char* env, const std::string& name) {
   const char* value = std::getenv(env);
-  return value && *value ? value : built_in;
+  if (value && *value) return value;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = program.parent_path() / CABLENET_INSTALLED_SCRIPTS / name;
+    if (fs::is_regular_file(installed, ec)) return installed.lexically_normal().string();
+  }
+  return (fs::path(CABLENET_SOURCE_SCRIPTS) / name).string();
 }
 
 }  // namespace cablenet

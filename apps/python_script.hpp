@@ -13,8 +13,10 @@ std::string find_python();
 /// could not be started or was killed.
 int run_script(const std::string& python, const std::string& script, const std::string& arg);
 
-/// `env` when that environment variable is set and not empty, else `built_in` (the source
-/// tree's script the build recorded: an installed program has no scripts/ beside it).
-std::string script_path(const char* env, const char* built_in);
+/// The figure script `name` (plot_results.py, plot_study.py): the environment variable `env`
+/// when it is set and not empty; else the copy `cmake --install` put beside the program
+/// (PREFIX/share/cablenet/scripts/, found from /proc/self/exe, so a moved prefix still finds
+/// it); else the source tree's, which the build recorded (a program run from its build tree).
+std::string script_path(const char* env, const std::string& name);
 
 }  // namespace cablenet

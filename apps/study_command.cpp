@@ -55,7 +55,7 @@ void print_progress(const StudyProgress& p, bool terminal) {
 /// Runs scripts/plot_study.py on the study's folder; false (after saying why) when it failed.
 bool draw_figures(const std::string& dir) {
   const std::string python = find_python();
-  const std::string script = script_path("CABLENET_STUDY_PLOT_SCRIPT", CABLENET_STUDY_PLOT_SCRIPT);
+  const std::string script = script_path("CABLENET_STUDY_PLOT_SCRIPT", "plot_study.py");
   const int code = python.empty() ? -1 : run_script(python, script, dir);
   if (code == 0) return true;
   std::fprintf(stderr, "cablenet study: the figures were not drawn (%s %s: %s); results.csv is complete\n",

@@ -37,6 +37,15 @@ grep -q '"test_good"' "$work/results/summary.json"
 # The conformance kit, from the installed program and from the author's own test program.
 "$cablenet" conformance "$work/tow.json" --type plugin_depressor
 "$work/build/good_conformance" "$work/build/good.so" "$work/tow.json" >/dev/null
+# cablenet plot runs the figure script installed beside the program (share/cablenet/scripts),
+# not the source tree's: a stand-in there that leaves a mark must be the one that runs.
+scripts="$prefix/share/cablenet/scripts"
+[ -f "$scripts/plot_results.py" ] && [ -f "$scripts/plot_study.py" ]
+mv "$scripts/plot_results.py" "$work/plot_results.py"
+printf 'import pathlib, sys\npathlib.Path(sys.argv[1], "installed-script-ran").touch()\n' > "$scripts/plot_results.py"
+"$cablenet" plot "$work/results"
+[ -f "$work/results/installed-script-ran" ] || { echo "install_check.sh: cablenet plot did not run the installed script" >&2; exit 1; }
+mv "$work/plot_results.py" "$scripts/plot_results.py"
 # The installed Python module, when the build has it (docs/python.md), on the same topology.
 site="$(echo "$prefix"/lib/python3*/dist-packages)"
 if [ -d "$site/cablenet" ]; then
