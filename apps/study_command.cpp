@@ -1,5 +1,5 @@
-// `cablenet study STUDY.json [--out DIR] [--jobs N] [--quiet]`: the options and the progress
-// line; the study itself is library code (study/, docs/studies.md).
+// `cablenet study STUDY.json [--plugin LIB.so ...] [--out DIR] [--jobs N] [--quiet]`: the options
+// and the progress line; the study itself is library code (study/, docs/studies.md).
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/options.hpp"
 #include "apps/python_script.hpp"
+#include "core/plugins.hpp"
 #include "study/study_runner.hpp"
 
 namespace cablenet {
@@ -16,8 +17,8 @@ namespace cablenet {
 namespace {
 
 const char* kStudyHelp =
-    "usage: cablenet study STUDY.json [--out DIR] [--jobs N] [--duration S] [--dt S] [--quiet] "
-    "[--no-figures]\n"
+    "usage: cablenet study STUDY.json [--plugin LIB.so ...] [--out DIR] [--jobs N] [--duration S] [--dt S]\n"
+    "                                 [--quiet] [--no-figures]\n"
     "\n"
     "Runs every case of a study (a base topology, parameters to vary, the quantities to read from\n"
     "each case's summary.json; docs/studies.md) and writes DIR/results.csv, one row per case, and\n"
@@ -26,6 +27,9 @@ const char* kStudyHelp =
     "Then draws DIR/figures/: each quantity against each parameter, and the study's own figures\n"
     "(scripts/plot_study.py under python3 with matplotlib, or $CABLENET_STUDY_PLOT_SCRIPT).\n"
     "\n"
+    "  --plugin LIB.so  load element types from a plug-in library before the study is read\n"
+    "              (repeatable), as 'cablenet run --plugin' does (docs/extending.md): code that runs\n"
+    "              with your rights; every case is built with them and records them in its summary.json\n"
     "  --out DIR   the study's folder (default: the study's output.directory, or results/<name>)\n"
     "  --jobs N    cases run at once, on threads (default: every core)\n"
     "  --duration S, --dt S  every case's, in place of the study's \"run\" (a parameter still wins)\n"
@@ -68,6 +72,7 @@ bool draw_figures(const std::string& dir) {
 
 int command_study(const std::vector<std::string>& args, const ElementRegistry& registry) {
   std::string file, out;
+  std::vector<std::string> plugins;
   std::vector<Override> settings;  // --duration, --dt: checked by the loader like the file's
   bool quiet = false, figures = true;
   long jobs = static_cast<long>(std::max(1u, std::thread::hardware_concurrency()));
@@ -79,6 +84,8 @@ int command_study(const std::vector<std::string>& args, const ElementRegistry& r
     } else if (a == "--out") {
       out = option_value(args, i);
       if (out.empty()) throw UsageError("--out expects a folder, got an empty string");
+    } else if (a == "--plugin") {
+      plugins.push_back(option_value(args, i));
     } else if (a == "--jobs") {
       jobs = parse_count(a, option_value(args, i));
     } else if (a == "--quiet" || a == "-q") {
@@ -99,6 +106,7 @@ int command_study(const std::vector<std::string>& args, const ElementRegistry& r
     }
   }
   if (file.empty()) throw UsageError("missing the study file");
+  const ElementRegistry types = with_plugins(registry, plugins, "--plugin");
   Study study = load_study(file);
   // After the study's own run settings, so they win; before the parameters, which still may.
   study.settings.insert(study.settings.end(), settings.begin(), settings.end());
@@ -106,9 +114,10 @@ int command_study(const std::vector<std::string>& args, const ElementRegistry& r
   options.directory = out.empty() ? study.directory : out;
   options.jobs = static_cast<unsigned>(std::min(jobs, 4096L));
   options.command = "cablenet study " + file;
+  for (const std::string& p : plugins) options.command += " --plugin " + p;
   const bool terminal = isatty(STDERR_FILENO) != 0;
   if (!quiet) options.on_case = [terminal](const StudyProgress& p) { print_progress(p, terminal); };
-  const StudyReport report = run_study(study, registry, options);
+  const StudyReport report = run_study(study, types, options);
   if (!quiet)
     std::fprintf(stderr, "%s: %zu cases, %zu failed, %zu done before, in %.2f s wall\nresults: %s/%s\n",
                  study.name.c_str(), report.cases, report.failed, report.cached, report.wall,

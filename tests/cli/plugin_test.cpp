@@ -1,7 +1,8 @@
 // Plug-ins (core/plugins.hpp, docs/extending.md): a shared library of element types loaded by
 // the stock program with --plugin or the topology's "plugins" key, recorded with its hash and
-// reloaded by --resume; every way a plug-in can be wrong ends in exit 2 with a message naming
-// it, never a crash. The libraries are tests/plugins/*.cpp.
+// reloaded by --resume, and by `cablenet study --plugin` into every case; every way a plug-in
+// can be wrong ends in exit 2 with a message naming it, never a crash. The libraries are
+// tests/plugins/*.cpp.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "tests/reliability/results_checks.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/results_folder.hpp"
+#include "tests/support/study_csv.hpp"
 
 namespace fs = std::filesystem;
 using cablenet::testing::run_cablenet;
@@ -75,6 +77,52 @@ TEST_CASE("a plug-in's element type runs through the stock program and is record
     CHECK(slurp(a / "nodes/depressor.csv") == csv);
     CHECK(run_cablenet("run --resume " + a.string() + " --plugin " + plugin("good")).exit_code == 1);
   }
+}
+
+TEST_CASE("cablenet study --plugin builds every case with the plug-in's types", "[cli]") {
+  TempDir dir;
+  auto study = [&](const std::string& depressor_type) {
+    const nlohmann::json j = {
+        {"base", dir.file(depressor_type + ".json", tow(depressor_type).dump(2))},
+        {"parameters", {{{"path", "/cables/tow/length"}, {"values", {100.0, 120.0}}}}},
+        {"quantities", {{{"name", "depth"}, {"pointer", "/nodes/depressor/depth [m]/mean"}}}}};
+    return dir.file(depressor_type + "_study.json", j.dump(2));
+  };
+  const std::string with_plugin = study("plugin_depressor"), builtin = study("ball_depressor");
+  const fs::path a = dir.path / "a", b = dir.path / "b";
+  const std::string options = " --jobs 2 --quiet --no-figures --out ";
+
+  // Without the plug-in every case fails on the unknown type (a case's value, not the study file, is wrong).
+  const fs::path without = dir.path / "without";
+  CHECK(run_cablenet("study " + with_plugin + options + without.string()).exit_code == 3);
+  const auto failed = cablenet::testing::csv_rows(without / "results.csv");
+  CHECK(cablenet::testing::column(failed, "status") == std::vector<std::string>{"failed", "failed"});
+  CHECK(cablenet::testing::column(failed, "error")[0].find("unknown node type \"plugin_depressor\"") !=
+        std::string::npos);
+  const auto missing = run_cablenet("study " + with_plugin + " --plugin " +
+                                    (dir.path / "absent.so").string() + options + a.string());
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.output.find("--plugin: plug-in " + (dir.path / "absent.so").string() + ": no such file") ==
+        0);
+  CHECK_FALSE(fs::exists(a));  // refused before the study's folder was made
+
+  const auto run =
+      run_cablenet("study " + with_plugin + " --plugin " + plugin("good") + options + a.string());
+  INFO(run.output);
+  REQUIRE(run.exit_code == 0);
+  REQUIRE(run_cablenet("study " + builtin + options + b.string()).exit_code == 0);
+  const auto rows = cablenet::testing::csv_rows(a / "results.csv");
+  CHECK(cablenet::testing::column(rows, "status") == std::vector<std::string>{"ok", "ok"});
+  // The plug-in's type is the ball depressor under another name: the same depths, to the bit.
+  CHECK(cablenet::testing::column(rows, "depth") ==
+        cablenet::testing::column(cablenet::testing::csv_rows(b / "results.csv"), "depth"));
+  for (const std::string& key : cablenet::testing::column(rows, "key")) {
+    const auto summary = nlohmann::json::parse(slurp(a / "cases" / key / "summary.json"));
+    CHECK(summary["input"]["plugins"].size() == 1);
+    CHECK(summary["input"]["plugins"][0]["file"] == fs::canonical(plugin("good")).string());
+    CHECK(summary["command"].get<std::string>().find("--plugin " + plugin("good")) != std::string::npos);
+  }
+  CHECK(run_cablenet("study --help").output.find("--plugin LIB.so") != std::string::npos);
 }
 
 TEST_CASE("the topology's plugins key loads libraries relative to the file, once each", "[cli]") {
