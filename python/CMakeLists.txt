@@ -40,6 +40,7 @@ set(CABLENET_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/cablenet)
 # NO_EXTRAS: no link-time optimisation of the module's own few files (the libraries are not
 # LTO objects, so it gains nothing and costs a serial LTRANS pass at every link).
 pybind11_add_module(_cablenet NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/module.cpp ${CMAKE_CURRENT_SOURCE_DIR}/histories.cpp
+                    ${CMAKE_CURRENT_SOURCE_DIR}/module_registry.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/python_errors.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/simulation_handle.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/topology_handle.cpp)
@@ -72,7 +73,8 @@ endif()
 install(TARGETS _cablenet LIBRARY DESTINATION ${CABLENET_PYTHON_INSTALL_DIR}/cablenet)
 install(FILES ${CABLENET_PYTHON_FILES} DESTINATION ${CABLENET_PYTHON_INSTALL_DIR}/cablenet)
 
-# pytest under the same interpreter, on the package in the build tree (tests/python).
+# pytest under the same interpreter, on the package in the build tree (tests/python), with the
+# test plug-ins of tests/plugins (built into test_plugins/ by the top CMakeLists.txt).
 add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
 set_tests_properties(python PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CABLENET_BINARY=$<TARGET_FILE:cablenet>")
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CABLENET_BINARY=$<TARGET_FILE:cablenet>;CABLENET_TEST_PLUGIN_DIR=${CMAKE_BINARY_DIR}/test_plugins")

@@ -44,6 +44,13 @@ OverrideTexts override_texts(const std::vector<Override>& overrides) {
   return out;
 }
 
+/// The libraries' canonical paths, as load_plugin recorded them.
+std::vector<std::string> plugin_paths(const std::vector<PluginRecord>& plugins) {
+  std::vector<std::string> out;
+  for (const PluginRecord& p : plugins) out.push_back(p.path);
+  return out;
+}
+
 py::array_t<double> to_array(const Table& t) {
   py::array_t<double> a({t.rows(), t.columns.size()});
   std::copy(t.values.begin(), t.values.end(), a.mutable_data());
@@ -124,14 +131,15 @@ std::string run_until(PySimulation& self, long last_step) {
 }
 
 std::string run_study_folder(const std::string& path, const std::string& out, unsigned jobs,
-                             const std::string& command) {
+                             const std::string& command, const std::vector<std::string>& plugins) {
+  const std::shared_ptr<const ElementRegistry> registry = module_registry(plugins);
   const Study study = naming_file(path, [&] { return load_study(path); });
   StudyOptions options;
   options.directory = out.empty() ? study.directory : out;
   options.jobs = jobs;
   options.command = command;
   py::gil_scoped_release release;
-  run_study(study, module_registry(), options);
+  run_study(study, *registry, options);
   return options.directory;
 }
 
@@ -144,17 +152,23 @@ PYBIND11_MODULE(_cablenet, m) {
   m.attr("commit") = build_commit();
 
   py::class_<TopologyHandle>(m, "Topology")
-      .def_static("from_file",
-                  [](const std::string& path, const OverrideTexts& set) {
-                    return naming_file(
-                        path, [&] { return TopologyHandle::from_file(path, overrides_from(set, path)); });
-                  })
+      .def_static(
+          "from_file",
+          [](const std::string& path, const OverrideTexts& set, const std::vector<std::string>& plugins) {
+            // Outside naming_file: a library that cannot be loaded is no fault of the topology's file.
+            TopologyHandle::Registry registry = module_registry(plugins);
+            return naming_file(path, [&] {
+              return TopologyHandle::from_file(path, std::move(registry), overrides_from(set, path));
+            });
+          })
       .def_static("from_text",
-                  [](std::string text, std::string label, std::string base_dir, const OverrideTexts& set) {
+                  [](std::string text, std::string label, std::string base_dir, const OverrideTexts& set,
+                     const std::vector<std::string>& plugins) {
+                    TopologyHandle::Registry registry = module_registry(plugins);
                     return naming_file(label, [&] {
                       std::vector<Override> o = overrides_from(set, label);
                       return TopologyHandle::from_text(std::move(text), label, std::move(base_dir),
-                                                       std::move(o));
+                                                       std::move(registry), std::move(o));
                     });
                   })
       .def("get", [](const TopologyHandle& t,
@@ -167,6 +181,7 @@ PYBIND11_MODULE(_cablenet, m) {
       .def_property_readonly("source", &TopologyHandle::source)
       .def_property_readonly("overrides",
                              [](const TopologyHandle& t) { return override_texts(t.overrides()); })
+      .def_property_readonly("plugins", [](const TopologyHandle& t) { return plugin_paths(t.plugins()); })
       .def_property_readonly("node_ids",
                              [](const TopologyHandle& t) { return node_ids(*t.topology().model); })
       .def_property_readonly("cable_ids",
@@ -233,5 +248,6 @@ PYBIND11_MODULE(_cablenet, m) {
             cable_shape(model.links[index_of(cable_ids(model), id, "cable")], h.simulation().view()));
       });
 
-  m.def("run_study", &run_study_folder, py::arg("path"), py::arg("out"), py::arg("jobs"), py::arg("command"));
+  m.def("run_study", &run_study_folder, py::arg("path"), py::arg("out"), py::arg("jobs"), py::arg("command"),
+        py::arg("plugins"));
 }

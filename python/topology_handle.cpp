@@ -1,21 +1,23 @@
 #include "python/topology_handle.hpp"
 
 #include "core/diagnostics.hpp"
-#include "python/module_registry.hpp"
 
 namespace cablenet::python {
 
-TopologyHandle TopologyHandle::from_file(const std::string& path, std::vector<Override> overrides) {
+TopologyHandle TopologyHandle::from_file(const std::string& path, Registry registry,
+                                         std::vector<Override> overrides) {
   TopologyHandle h;
   h.path_ = path;
+  h.registry_ = std::move(registry);
   h.overrides_ = std::move(overrides);
   h.loaded_ = std::make_shared<const Topology>(h.load());
   return h;
 }
 
 TopologyHandle TopologyHandle::from_text(std::string text, std::string label, std::string base_dir,
-                                         std::vector<Override> overrides) {
+                                         Registry registry, std::vector<Override> overrides) {
   TopologyHandle h;
+  h.registry_ = std::move(registry);
   h.text_ = std::move(text);
   h.label_ = std::move(label);
   h.base_dir_ = std::move(base_dir);
@@ -25,8 +27,8 @@ TopologyHandle TopologyHandle::from_text(std::string text, std::string label, st
 }
 
 Topology TopologyHandle::load_with(const std::vector<Override>& overrides, const Json& simulation) const {
-  if (is_file()) return load_topology(path_, module_registry(), simulation, overrides);
-  return load_topology_text(text_, label_, base_dir_, module_registry(), simulation, overrides);
+  if (is_file()) return load_topology(path_, *registry_, simulation, overrides);
+  return load_topology_text(text_, label_, base_dir_, *registry_, simulation, overrides);
 }
 
 Topology TopologyHandle::load(const Json& simulation) const { return load_with(overrides_, simulation); }

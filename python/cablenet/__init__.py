@@ -33,21 +33,41 @@ def _override_pairs(overrides):
     return [(path, json.dumps(value)) for path, value in items]
 
 
-def load(path, overrides=None):
+def _plugin_paths(plugins):
+    """A list of plug-in library paths (str or os.PathLike) as strings."""
+    if plugins is None:
+        return []
+    if isinstance(plugins, (str, bytes, os.PathLike)):
+        raise TypeError("plugins: expected a list of paths of plug-in libraries, got one path; "
+                        "write plugins=[%r]" % (plugins,))
+    return [os.fspath(p) for p in plugins]
+
+
+def _plugin_words(paths):
+    """The recorded command line's --plugin options."""
+    return ["--plugin " + p for p in paths]
+
+
+def load(path, overrides=None, plugins=None):
     """Reads and checks the topology file `path` (docs/topology-format.md).
 
     overrides: {path: value} (or a list of pairs) changed before it is checked, as
-    `--set PATH=VALUE` does. Raises InputError listing every problem."""
-    return Topology(_cablenet.Topology.from_file(os.fspath(path), _override_pairs(overrides)))
+    `--set PATH=VALUE` does. plugins: paths of plug-in libraries whose element types it may
+    use, loaded first as `--plugin LIB.so` loads them (docs/extending.md). Raises InputError
+    listing every problem, or naming the plug-in that cannot be loaded."""
+    return Topology(_cablenet.Topology.from_file(os.fspath(path), _override_pairs(overrides),
+                                                 _plugin_paths(plugins)))
 
 
-def from_dict(data, label="<dict>", base_dir=".", overrides=None):
+def from_dict(data, label="<dict>", base_dir=".", overrides=None, plugins=None):
     """A topology from a dict holding what a topology file holds.
 
     label names it in messages (InputError.file); base_dir resolves the data files it names
-    (a time series). Raises InputError listing every problem."""
+    (a time series); overrides and plugins as for load(). Raises InputError listing every
+    problem."""
     text = json.dumps(data)
-    return Topology(_cablenet.Topology.from_text(text, label, os.fspath(base_dir), _override_pairs(overrides)))
+    return Topology(_cablenet.Topology.from_text(text, label, os.fspath(base_dir), _override_pairs(overrides),
+                                                 _plugin_paths(plugins)))
 
 
 def _forwarded(name, doc, convert=lambda value: value):
@@ -65,6 +85,8 @@ class Topology:
     name = _forwarded("name", "The topology's name.")
     node_ids = _forwarded("node_ids", "The node ids, in the file's order.", list)
     cable_ids = _forwarded("cable_ids", "The cable ids, in the file's order.", list)
+    plugins = _forwarded("plugins", "The plug-in libraries given as plugins= (their canonical paths), "
+                                    "whose types every simulation of it is built with.", list)
 
     @property
     def overrides(self):
@@ -96,6 +118,7 @@ class Topology:
         steady_only: as `cablenet steady` (the run ends at the steady state)."""
         settings = {k: v for k, v in (("duration", duration), ("dt", dt), ("alpha", alpha)) if v is not None}
         words = ["cablenet (python)", "steady" if steady_only else "run", self.file]
+        words += _plugin_words(self._h.plugins)
         words += ["--set %s=%s" % (p, t) for p, t in self._h.overrides]
         words += ["--%s %r" % (k, v) for k, v in settings.items()]
         if out is not None:
@@ -208,12 +231,13 @@ def _cell(text):
     return value if isinstance(value, (int, float)) else text
 
 
-def run_study(path, out=None, jobs=1):
+def run_study(path, out=None, jobs=1, plugins=None):
     """Runs the study file `path` (docs/studies.md) on `jobs` threads; returns results.csv's
     rows as dicts (column name: value), in the cases' order. out: the study's folder (None:
-    the file's output.directory)."""
+    the file's output.directory); plugins: as for load(), for every case."""
     path = os.fspath(path)
+    paths = _plugin_paths(plugins)
     folder = _cablenet.run_study(path, "" if out is None else os.fspath(out), jobs,
-                                 "cablenet (python) study " + path)
+                                 " ".join(["cablenet (python) study", path] + _plugin_words(paths)), paths)
     with open(os.path.join(folder, "results.csv"), newline="") as f:
         return [{k: _cell(v) for k, v in row.items()} for row in csv.DictReader(f)]

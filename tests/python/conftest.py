@@ -46,3 +46,12 @@ def rss_bytes():
     """The process's resident memory, from /proc/self/statm (pages)."""
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def plugin_library(name):
+    """The path of the test plug-in tests/plugins/NAME.cpp (ctest sets CABLENET_TEST_PLUGIN_DIR)."""
+    folder = os.environ.get("CABLENET_TEST_PLUGIN_DIR", str(SOURCE / "build" / "test_plugins"))
+    path = os.path.join(folder, name + ".so")
+    if not os.path.exists(path):
+        pytest.skip("no test plug-in %s (ctest sets CABLENET_TEST_PLUGIN_DIR)" % path)
+    return path
