@@ -126,12 +126,14 @@ TEST_CASE("a value nested 200000 deep is refused with its pointer, not a stack o
 TEST_CASE("the fuzz seeds and every shipped topology are accepted through the fuzz entry point",
           "[reliability]") {
   // The committed seeds must stay valid, or the fuzzer starts from error paths only.
-  std::vector<std::string> files = {"topologies/two_part_tow.json", "examples/single_tow.json",
-                                    "examples/catenary.json", "examples/paper/following_sea.json"};
+  // Every shipped topology, found by glob (topologies/ and examples/, study files excepted).
+  std::vector<std::string> files = cablenet::testing::shipped_topology_files();
+  const std::size_t shipped = files.size();
   const fs::path seeds = cablenet::testing::source_path("tests/fuzz/seeds");
   for (const auto& e : fs::directory_iterator(seeds))
     if (e.path().extension() == ".json") files.push_back("tests/fuzz/seeds/" + e.path().filename().string());
-  REQUIRE(files.size() >= 8);
+  REQUIRE(shipped >= 10);
+  REQUIRE(files.size() > shipped);
   for (const std::string& f : files) {
     INFO(f);
     bool threw = false;
