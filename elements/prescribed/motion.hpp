@@ -89,7 +89,7 @@ struct WavePathParams {
   double ramp_time = 0.0;            ///< [s]; 0 = no ramp
 };
 
-/// model.md eq. 37:
+/// model.md M21 (the paper's eq. 37):
 ///   r(t) = [-V0 t + rho(t) eta0 rs cos(we t + phi_s)] i + eta_y cos(2 pi t/T_y) j
 ///          + rho(t) eta0 rh cos(we t + phi_h) k,
 /// where the ramp rho(t) = 0.5 (1 - cos(pi t/ramp_time)) for 0 <= t < ramp_time, 0 before,

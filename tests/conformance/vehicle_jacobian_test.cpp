@@ -1,5 +1,5 @@
-// Conformance of the 6-DOF vehicle (model.md 5, 4.4): autodiff Jacobian against central
-// differences, finite everywhere (zero cross-flow included, model.md 3.2), and no
+// Conformance of the 6-DOF vehicle (model.md 10): autodiff Jacobian against central
+// differences, finite everywhere (zero cross-flow included, model.md 2.3), and no
 // dependence outside the declared couplings; with one tow point or a bridle of two, in both
 // added-mass forms, and through a steady closure that passes between the bridle's points.
 #include <catch2/catch.hpp>
@@ -232,7 +232,7 @@ TEST_CASE("vehicle6dof Jacobian at rest, in the steady tow and at small tension"
     // At rest: zero velocities and rates, so the cross-flow is exactly zero everywhere.
     Eigen::VectorXd rest = Eigen::VectorXd::Zero(rig.n());
     rig.node(rest)[kTension] = 1.0;
-    // Steady tow (model.md 6): u = -V0, cable end along +i with T = X_uu V0^2.
+    // Steady tow (model.md 2.5, 10.5): u = -V0, cable end along +i with T = X_uu V0^2.
     const double v0 = 6.28;
     Eigen::VectorXd tow = Eigen::VectorXd::Zero(rig.n());
     rig.state(tow)[kU] = -v0;

@@ -36,7 +36,7 @@ class VehicleFactory {
   BuildContext context_;
 };
 
-/// The model.md 5.5 default vehicle: L = 2 m, D = 0.3 m in the default environment.
+/// The model.md 10.7 default vehicle: L = 2 m, D = 0.3 m in the default environment.
 inline VehicleParams default_vehicle() { return VehicleParams::defaults(2.0, 0.3, Environment{}); }
 
 /// [E] of the attitude a = (roll, pitch, yaw) as a matrix, built from inertial_to_body.

@@ -334,7 +334,7 @@ TEST_CASE("cable guess_from: the no-current tow reaches the critical angle (mode
       CHECK(yn[kTension] == Approx(c.pull.norm()).epsilon(1e-12));
       CHECK(yn[kPhi] == Approx(std::atan2(-c.pull.z(), -c.pull.x())).epsilon(1e-12));
       CHECK(std::abs(yn[kTheta]) < 1e-14);
-      // Rigid tow velocities: vt = -V0 c_ph, vn = V0 s_ph, vb = 0 (model.md eq. 32).
+      // Rigid tow velocities: vt = -V0 c_ph, vn = V0 s_ph, vb = 0 (model.md 2.5, the paper's eq. 32).
       CHECK(y0[kVt] == Approx(-kV0 * std::cos(y0[kPhi])).epsilon(1e-12));
       CHECK(y0[kVn] == Approx(kV0 * std::sin(y0[kPhi])).epsilon(1e-12));
       CHECK(std::abs(y0[kVb]) < 1e-12);

@@ -1,5 +1,6 @@
 // The repository stands on its own: every equation number the code and the documents cite
-// ("model.md M14") is defined in docs/model.md, and no committed text file names a path of
+// ("model.md M14") and every section ("model.md 5.1", "model.md section 10.7") is defined in
+// docs/model.md, and no committed text file names a path of
 // the machine it was written on or a specification outside the repository.
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -65,6 +66,58 @@ TEST_CASE("every equation number cited as model.md Mn is defined in docs/model.m
         ++cited;
         INFO(file.string() << ": model.md " << span);
         CHECK(defined.count(std::stoi((*m)[1])) == 1);
+      }
+    }
+  }
+  CHECK(cited > 50);
+}
+
+TEST_CASE("every section cited as model.md x.y is a section of docs/model.md", "[unit]") {
+  const std::string model = read_text(fs::path(CABLENET_SOURCE_DIR) / "docs" / "model.md");
+  // A section is a numbered heading ("## 5. Steady state", "### 10.7 Default ...") or an item
+  // "k. " of a numbered section's list that comes before its first subsection (section 12's
+  // departures from the paper, cited as 12.k).
+  std::set<std::string> defined;
+  const std::regex heading(R"(^#{2,4} (\d+(?:\.\d+)*)\.? )"), item(R"(^(\d+)\. )");
+  std::string section;  // the numbered "## N." heading the current line is under, if any
+  bool in_subsection = false;
+  std::istringstream lines(model);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, heading)) {
+      defined.insert(m[1]);
+      in_subsection = line.rfind("###", 0) == 0;
+      if (!in_subsection) section = m[1];
+    } else if (line.rfind("## ", 0) == 0) {
+      section.clear();
+    } else if (!section.empty() && !in_subsection && std::regex_search(line, m, item)) {
+      defined.insert(section + "." + m[1].str());
+    }
+  }
+  // Non-vacuous: the sections the code cites most, and section 12's items.
+  for (const char* s : {"1", "2.1", "5", "5.1", "10.7", "11", "12.3", "12.6"}) {
+    INFO("section " << s);
+    CHECK(defined.count(s) == 1);
+  }
+  // A citation: "model.md" (optionally ", section(s)") followed by a list of numbers
+  // ("model.md 5.1", "model.md section 10.7", "model.md sections 2.2, 4 and 6").
+  const std::regex citation(R"(model\.md,? (?:sections? )?(\d+(?:\.\d+)?(?:(?:, | and )\d+(?:\.\d+)?)*))"),
+      number(R"(\d+(?:\.\d+)?)");
+  // docs/model.md numbers its equations Mn: an "eq." number after "model.md" cites nothing in it.
+  const std::regex paper_equation(R"(model\.md,? eqs?\. ?\d)");
+  int cited = 0;
+  for (const fs::path& file : text_files()) {
+    const std::string text = read_text(file);
+    INFO(file.string());
+    CHECK_FALSE(std::regex_search(text, paper_equation));
+    for (auto c = std::sregex_iterator(text.begin(), text.end(), citation); c != std::sregex_iterator();
+         ++c) {
+      const std::string list = (*c)[1];
+      for (auto n = std::sregex_iterator(list.begin(), list.end(), number); n != std::sregex_iterator();
+           ++n) {
+        ++cited;
+        INFO("model.md " << list);
+        CHECK(defined.count(n->str()) == 1);
       }
     }
   }
