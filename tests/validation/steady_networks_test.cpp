@@ -2,8 +2,8 @@
 // reaches its steady state from the default settings (docs/model.md 5.1). Anchored spans in
 // still water against the independent elastic catenary (reference/catenary.hpp) at second
 // order in the segment length; every layout by the force balance of each of its bodies and
-// junctions, written here from the cable tensions, and by the closure of every cable on the
-// node at its far end.
+// junctions, written here from the cable tensions, and of each vehicle by its own steady
+// force rows, and by the closure of every cable on the node at its far end.
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -12,6 +12,8 @@
 #include <cstdlib>
 
 #include "elements/point_body/point_body.hpp"
+#include "elements/vehicle6dof/vehicle6dof.hpp"
+#include "solver/jacobian_check.hpp"
 #include "solver/steady_start.hpp"
 #include "tests/validation/network_layouts.hpp"
 #include "tests/validation/reference/catenary.hpp"
@@ -22,12 +24,34 @@ using cablenet::CableEnd;
 using cablenet::testing::Run;
 using cablenet::testing::layouts::Layout;
 
+/// Force balance of a vehicle: its steady force rows (model.md M24 with d/dt = 0: the tow
+/// points' pulls, weight, buoyancy and hydrodynamic forces at the steady state, in body
+/// axes), evaluated by the element itself at the solved state, relative to the largest force
+/// acting on it.
+double vehicle_imbalance(Run& run, const cablenet::Vehicle6Dof& vehicle) {
+  const cablenet::Model& model = *run.topology.model;
+  cablenet::DenseEvaluator ev(model.blocks, {&vehicle});
+  const Eigen::VectorXd x = run.sim->state();
+  const cablenet::TimeLevels steady{cablenet::Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0};
+  const Eigen::VectorXd r = ev.residual(steady, model.env, x, x);
+  const Eigen::Vector3d force = r.segment<3>(ev.dofs().equation_offsets()[vehicle.dynamics_block().id]);
+  double scale = 1000.0;
+  for (const auto& port : vehicle.ports())
+    scale =
+        std::max(scale, cablenet::to_eigen(cablenet::port_pull(port, run.sim->view().cur(port.node))).norm());
+  return force.norm() / scale;
+}
+
 /// Force balance of every point body (junction, depressor, float, clump) from the tensions
 /// and angles at its cable ends: sum of T t pulls + W k - drag = 0, relative to the largest
-/// force acting on it.
-double worst_imbalance(Run& run) {
+/// force acting on it; and of every vehicle, by its own steady rows.
+double worst_imbalance(Run& run, int& vehicles) {
   double worst = 0.0;
   for (const auto& n : run.topology.model->nodes) {
+    if (const auto* vehicle = dynamic_cast<const cablenet::Vehicle6Dof*>(n.get())) {
+      worst = std::max(worst, vehicle_imbalance(run, *vehicle));
+      ++vehicles;
+    }
     const auto* body = dynamic_cast<const cablenet::PointBody*>(n.get());
     if (!body) continue;
     const auto& ports = body->ports();
@@ -70,12 +94,13 @@ TEST_CASE("steady states of the network table from the default settings", "[vali
   constexpr double kMinOrder = 1.8, kMaxOrder = 2.2;
   const auto table = cablenet::testing::layouts::table();
   REQUIRE(table.size() >= 25);
+  int vehicles = 0;
   for (const Layout& l : table) {
     INFO("layout " << l.name);
     std::unique_ptr<Run> run;
     REQUIRE_NOTHROW(run = std::make_unique<Run>(l.topology, l.name + ".json"));
     CHECK(run->largest_end_gap() < kClosureTolerance);
-    CHECK(worst_imbalance(*run) < kBalanceTolerance);
+    CHECK(worst_imbalance(*run, vehicles) < kBalanceTolerance);
     if (!l.catenary) continue;
     const double coarse = catenary_end_error(l, *run);
     CHECK(coarse < kCatenaryTolerance);
@@ -85,6 +110,7 @@ TEST_CASE("steady states of the network table from the default settings", "[vali
     CHECK(order > kMinOrder);
     CHECK(order < kMaxOrder);
   }
+  CHECK(vehicles >= 1);  // the two-part tow's vehicle was balanced too
 }
 
 TEST_CASE("steady start of every layout: wall time (benchmark)", "[.bench]") {
