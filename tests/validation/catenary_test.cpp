@@ -96,6 +96,10 @@ TEST_CASE("steady elastic catenary between two anchors matches the closed form a
   // Absolute accuracy at 40 segments (7.5 m): the O(dS^2) error is a few cm and ~1e-4 in T;
   // these bounds catch a wrong weight (rho A g), stretch or closure long before the order does.
   constexpr double kPositionTolerance40 = 0.1;  // [m]
+  // The documented figure (docs/validation.md): the position error at 40 segments, 0.050 m,
+  // to half a unit of its last digit. It is the scheme's own O(dS^2) error, fixed for a fixed
+  // mesh and reference; the order rows bound how it falls.
+  constexpr double kDocumentedPositionError40 = 0.050, kDocumentedDigit = 5e-4;  // [m]
   constexpr double kTensionTolerance40 = 1e-3;  // relative
   constexpr double kAngleTolerance40 = 1e-3;    // [rad]
 
@@ -118,6 +122,7 @@ TEST_CASE("steady elastic catenary between two anchors matches the closed form a
     INFO(line);
     if (n == 40) {
       CHECK(e.position < kPositionTolerance40);
+      CHECK(std::abs(e.position - kDocumentedPositionError40) <= kDocumentedDigit);
       CHECK(e.tension < kTensionTolerance40);
       CHECK(e.tension_all < kTensionTolerance40);
       CHECK(e.angle < kAngleTolerance40);

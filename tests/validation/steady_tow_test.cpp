@@ -78,6 +78,11 @@ TEST_CASE("steady single tow matches the RK4 reference and converges at second o
   // Within 0.5% at the paper's 30 segments (brief). The discretisation error there is
   // 1.8e-3 in depth, 7e-4 in layback, 1.3e-4 in T0; a 2% change of Cn already breaks it.
   constexpr double kPaperTolerance = 5e-3;
+  // The documented errors at 30 segments (docs/validation.md: -0.18% / -0.07% / -0.013%), each
+  // to half a unit of its last digit: the scheme's own O(dS^2) error at a fixed mesh, which
+  // changes only if the scheme, the shipped coefficients or the reference do.
+  constexpr double kDocumentedDepth = -1.8e-3, kDocumentedLayback = -7e-4, kDocumentedTension = -1.3e-4;
+  constexpr double kDocumentedDigit = 5e-5, kDocumentedTensionDigit = 5e-6;
   // Second-order box scheme (model.md M2): each halving of dS divides the error by ~4.
   // Bounds leave room for the pre-asymptotic 15-segment mesh.
   constexpr double kMinOrder = 1.7, kMaxOrder = 2.3;
@@ -116,6 +121,9 @@ TEST_CASE("steady single tow matches the RK4 reference and converges at second o
       CHECK(std::fabs(e.depth) < kPaperTolerance);
       CHECK(std::fabs(e.layback) < kPaperTolerance);
       CHECK(std::fabs(e.tension) < kPaperTolerance);
+      CHECK(std::fabs(e.depth - kDocumentedDepth) <= kDocumentedDigit);
+      CHECK(std::fabs(e.layback - kDocumentedLayback) <= kDocumentedDigit);
+      CHECK(std::fabs(e.tension - kDocumentedTension) <= kDocumentedTensionDigit);
     }
     errors.push_back(e);
   }

@@ -48,6 +48,46 @@ constexpr int kQuantities = 7;
 const char* const kNames[kQuantities] = {
     "vehicle depth", "vehicle layback", "ball depth", "ball layback", "T_P0", "T_DN", "T_SN"};
 
+/// The independent reference for the paper's values (the shipped file's coefficients).
+ref::RefTwoPartTow reference() {
+  const ref::RefEnv env{kRho, kG};
+  const double area = M_PI * kD * kD / 4.0;
+  const ref::RefCable primary{300.0, 2.7, kD, kCt, kCn, kEA};
+  const ref::RefCable depressor_cable{6.0, 2.7, kD, kCt, kCn, kEA};
+  const ref::RefCable secondary{20.0, kRho * area, kD, kCt, kCn, kEA};
+  const double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
+  return ref::two_part_tow(primary, depressor_cable, secondary, env, kV0,
+                           ref::sphere_ball(0.85, 19620.0, 0.5), x_uu, 20000);
+}
+
+/// The steady state of a two-part tow topology: the seven quantities of kNames (depths and
+/// laybacks below and behind the ship's tow point at t = 0, tensions [N]), the sideways
+/// offsets of the vehicle's tow point and of the ball from the ship [m], and the solver's report.
+struct SteadyFigures {
+  std::array<double, kQuantities> q;
+  double vehicle_y, ball_y;
+  cablenet::SteadyReport report;
+};
+
+SteadyFigures steady_figures(const Json& topology) {
+  cablenet::Topology topo = cablenet::testing::build(topology);
+  cablenet::Simulation sim(*topo.model, topo.settings.solver);
+  const cablenet::SteadyReport report = sim.solve_steady();
+  auto tension = [&](const char* cable, CableEnd end) {
+    return sim.view().cur(topo.model->find_cable(cable)->port(end).node)[cablenet::kTension];
+  };
+  // The ship's tow point at t = 0 (the wave path's offset r(0) = (0.1, 8, 0.9) m).
+  const Eigen::Vector3d ship = topo.model->find_node("ship")->position();
+  const Eigen::Vector3d tow_point = topo.model->find_node("vehicle")->port_position(0);
+  const Eigen::Vector3d ball = topo.model->find_node("depressor")->position();
+  return {{tow_point.z() - ship.z(), tow_point.x() - ship.x(), ball.z() - ship.z(), ball.x() - ship.x(),
+           tension("primary", CableEnd::kStart), tension("depressor_cable", CableEnd::kEnd),
+           tension("secondary", CableEnd::kEnd)},
+          tow_point.y() - ship.y(),
+          ball.y() - ship.y(),
+          report};
+}
+
 }  // namespace
 
 TEST_CASE("steady two-part tow matches the RK4 reference and converges at second order", "[validation]") {
@@ -65,14 +105,7 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
   // order check.
   constexpr double kMeshIndependent = 1e-7;
 
-  const ref::RefEnv env{kRho, kG};
-  const double area = M_PI * kD * kD / 4.0;
-  const ref::RefCable primary{300.0, 2.7, kD, kCt, kCn, kEA};
-  const ref::RefCable depressor_cable{6.0, 2.7, kD, kCt, kCn, kEA};
-  const ref::RefCable secondary{20.0, kRho * area, kD, kCt, kCn, kEA};
-  const double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
-  const ref::RefTwoPartTow r = ref::two_part_tow(primary, depressor_cable, secondary, env, kV0,
-                                                 ref::sphere_ball(0.85, 19620.0, 0.5), x_uu, 20000);
+  const ref::RefTwoPartTow r = reference();
   const double expected[kQuantities] = {
       r.vehicle_depth, r.vehicle_layback, r.ball_depth, r.ball_layback, r.T_P0, r.T_DN, r.T_SN};
   {
@@ -86,23 +119,9 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
 
   std::vector<std::array<double, kQuantities>> errors;
   for (int refine : {1, 2, 4}) {
-    cablenet::Topology topo = cablenet::testing::build(two_part_json(refine));
-    cablenet::Simulation sim(*topo.model, topo.settings.solver);
-    const cablenet::SteadyReport report = sim.solve_steady();
-    auto tension = [&](const char* cable, CableEnd end) {
-      return sim.view().cur(topo.model->find_cable(cable)->port(end).node)[cablenet::kTension];
-    };
-    // The ship's tow point at t = 0 (the wave path's offset r(0) = (0.1, 8, 0.9) m).
-    const Eigen::Vector3d ship = topo.model->find_node("ship")->position();
-    const Eigen::Vector3d tow_point = topo.model->find_node("vehicle")->port_position(0);
-    const Eigen::Vector3d ball = topo.model->find_node("depressor")->position();
-    const double got[kQuantities] = {tow_point.z() - ship.z(),
-                                     tow_point.x() - ship.x(),
-                                     ball.z() - ship.z(),
-                                     ball.x() - ship.x(),
-                                     tension("primary", CableEnd::kStart),
-                                     tension("depressor_cable", CableEnd::kEnd),
-                                     tension("secondary", CableEnd::kEnd)};
+    const SteadyFigures f = steady_figures(two_part_json(refine));
+    const cablenet::SteadyReport& report = f.report;
+    const auto& got = f.q;
     std::array<double, kQuantities> e{};
     char head[120];
     std::snprintf(head, sizeof head, "  segments x%d: residual %.3e (%d pseudo steps, %d Newton iterations)",
@@ -118,8 +137,8 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
     INFO(line);
     CHECK(report.residual < kResidualTolerance);
     // In-line tow: the vehicle tows straight and level, nothing leaves the x-z plane.
-    CHECK(std::fabs(tow_point.y() - ship.y()) < 1e-6);
-    CHECK(std::fabs(ball.y() - ship.y()) < 1e-6);
+    CHECK(std::fabs(f.vehicle_y) < 1e-6);
+    CHECK(std::fabs(f.ball_y) < 1e-6);
     CHECK(std::fabs(e[5]) < kMeshIndependent);
     CHECK(std::fabs(e[6]) < kMeshIndependent);
     for (int q = 0; q < kQuantities && refine != 2; ++q) {
@@ -171,4 +190,29 @@ TEST_CASE("steady two-part tow reference: the figures of docs/validation.md", "[
   std::snprintf(line, sizeof line, "primary length for a vehicle tow point at 86.3 m: %.4f m", length);
   note(line);
   CHECK(length == Approx(298.1).margin(0.05));
+}
+
+TEST_CASE("steady two-part tow: a primary normal drag of 3.0 instead of 2.0 fails the reference comparison",
+          "[validation]") {
+  // docs/validation.md: a change of a physical coefficient of the shipped file moves its
+  // documented figures far beyond their tolerances. The vehicle's tow point rises from
+  // 86.49 m to 68.61 m below the ship, each stated to the 0.2% discretisation error of the
+  // shipped mesh (the tolerance of the comparison above: 0.17 m and 0.14 m).
+  constexpr double kPaperTolerance = 2e-3;
+  constexpr double kShippedDepth = 86.49, kRaisedDragDepth = 68.61;  // [m]
+  const ref::RefTwoPartTow r = reference();
+  const double shipped_depth = steady_figures(two_part_json(1)).q[0];
+  Json j = two_part_json(1);
+  // The primary alone: the depressor cable keeps its steel_20mm.
+  j["cable_types"]["primary_cn3"] = j["cable_types"]["steel_20mm"];
+  j["cable_types"]["primary_cn3"]["normal_drag"] = 3.0;
+  for (auto& c : j["cables"])
+    if (c["id"] == "primary") c["cable_type"] = "primary_cn3";
+  const SteadyFigures f = steady_figures(j);
+  INFO("vehicle tow point depth below the ship: shipped " << shipped_depth << " m, normal drag 3.0 " << f.q[0]
+                                                          << " m, reference " << r.vehicle_depth << " m");
+  CHECK(std::fabs(shipped_depth - kShippedDepth) <= kPaperTolerance * kShippedDepth);
+  CHECK(std::fabs(f.q[0] - kRaisedDragDepth) <= kPaperTolerance * kRaisedDragDepth);
+  // 21% off the reference: a hundred times the comparison's tolerance.
+  CHECK(std::fabs(f.q[0] / r.vehicle_depth - 1.0) > 100 * kPaperTolerance);
 }

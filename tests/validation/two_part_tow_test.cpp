@@ -8,8 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <tuple>
 
 #include "elements/vehicle6dof/vehicle6dof.hpp"
@@ -166,6 +168,8 @@ const History& following_sea() { return run_of("following", 0.3, 1); }
 
 constexpr double kHeadSeaOmega = 1.749;  // encounter frequencies, model.md M22 [rad/s]
 constexpr double kFollowingSeaOmega = 0.345;
+/// Twice the ship's sway frequency (sway period 150 s): the pitch's slow part [rad/s].
+constexpr double kSlowPitchOmega = 2 * 2 * kPi / 150.0;
 
 /// Samples of v at t >= t0.
 std::vector<double> from(const History& h, const std::vector<double>& v, double t0) {
@@ -186,7 +190,11 @@ struct Figures {
   double heave_vehicle, heave_depressor, heave_ratio;  ///< half peak-to-peak, trend removed [m]
   double wave_vehicle, wave_depressor, wave_ratio;     ///< at the encounter frequency [m]
   double max_pitch, pitch_wave;                        ///< [deg]
-  double pitch_per_tow_point_heave;                    ///< wave-frequency parts [rad/m]
+  /// The pitch's parts over 300-600 s [deg]: its mean, its 2nd and 3rd harmonics of the
+  /// encounter frequency, and its slow part at twice the sway frequency (the tow point's depth
+  /// changes alike at +-y); and the start-up maximum over 0-300 s and its time [s].
+  double pitch_mean, pitch_2nd, pitch_3rd, pitch_slow, startup_max_pitch, startup_max_pitch_time;
+  double pitch_per_tow_point_heave;  ///< wave-frequency parts [rad/m]
   double p0_mean, p0_amplitude, dn_mean, dn_amplitude, sn_mean, sn_amplitude;  ///< [kN]
   double newton_mean;                                                          ///< iterations per step
 };
@@ -202,6 +210,15 @@ Figures figures_of(const History& h, double omega) {
   f.wave_ratio = f.wave_vehicle / f.wave_depressor;
   f.max_pitch = max_abs(from(h, h.pitch, 300));
   f.pitch_wave = fitted_amplitude(h.t, h.pitch, omega, 300, 600);
+  f.pitch_mean = mean(from(h, h.pitch, 300));
+  f.pitch_2nd = fitted_amplitude(h.t, h.pitch, 2 * omega, 300, 600);
+  f.pitch_3rd = fitted_amplitude(h.t, h.pitch, 3 * omega, 300, 600);
+  f.pitch_slow = fitted_amplitude(h.t, h.pitch, kSlowPitchOmega, 300, 600);
+  for (std::size_t i = 0; i < h.t.size() && h.t[i] < 300; ++i)
+    if (std::abs(h.pitch[i]) > f.startup_max_pitch) {
+      f.startup_max_pitch = std::abs(h.pitch[i]);
+      f.startup_max_pitch_time = h.t[i];
+    }
   f.pitch_per_tow_point_heave =
       f.pitch_wave * kPi / 180.0 / fitted_amplitude(h.t, h.tow_point_z, omega, 300, 600);
   auto kn = [](std::vector<double> v) {
@@ -239,6 +256,12 @@ const Claim kHeadSeaClaims[] = {
     {"heave ratio at the wave frequency", &Figures::wave_ratio, 0.126, 0.002},
     {"max |pitch| over 300-600 s [deg]", &Figures::max_pitch, 1.06, 0.15},
     {"pitch at the wave frequency [deg]", &Figures::pitch_wave, 1.01, 0.02},
+    {"pitch mean [deg]", &Figures::pitch_mean, -0.13, 0.04},
+    {"pitch 2nd harmonic [deg]", &Figures::pitch_2nd, 0.14, 0.03},
+    {"pitch 3rd harmonic [deg]", &Figures::pitch_3rd, 0.02, 0.03},
+    {"pitch slow part [deg]", &Figures::pitch_slow, 0.025, 0.006},
+    {"start-up max |pitch| [deg]", &Figures::startup_max_pitch, 1.68, 0.07},
+    {"time of the start-up max |pitch| [s]", &Figures::startup_max_pitch_time, 2.4, 0.15},
     {"pitch / tow point heave at the wave frequency [rad/m]", &Figures::pitch_per_tow_point_heave, 0.463,
      0.01},
     {"T_P0 mean [kN]", &Figures::p0_mean, 30.32, 0.01},
@@ -262,9 +285,81 @@ constexpr double kFollowingOverHeadWave = 3.06, kFollowingOverHeadWaveTolerance 
 /// from dt 0.1 s (0.004 deg) plus the change of the shipped figure from 30 to 120 segments
 /// (0.024 deg), rounded up.
 constexpr double kConvergedMaxPitch = 1.205, kConvergedMaxPitchTolerance = 0.03;
+/// The tension means are documented to 0.01 kN; their study changes by less than this [kN].
+constexpr double kTensionMeanStudyChange = 0.006;
 
 /// The refinements of the convergence study: (dt, segment factor).
 const std::pair<double, int> kRefinements[] = {{0.1, 1}, {0.05, 1}, {0.3, 2}, {0.3, 4}};
+
+/// docs/validation.md, the table of the convergence study: one row per figure, its value in
+/// the shipped run and in each refinement of kRefinements, asserted to half a unit of the last
+/// digit the table prints (`digit`).
+struct StudyRow {
+  const char* name;
+  double (*value)(const Figures& head, const Figures& following);
+  double shipped, refined[std::size(kRefinements)];
+  double digit;
+};
+// One row per line, as in the document's table.
+// clang-format off
+const StudyRow kStudyTable[] = {
+    {"vehicle heave amplitude [m]", [](const Figures& h, const Figures&) { return h.heave_vehicle; },
+     0.07956, {0.07771, 0.07773, 0.07988, 0.07997}, 5e-6},
+    {"heave ratio", [](const Figures& h, const Figures&) { return h.heave_ratio; },
+     0.2737, {0.2666, 0.2666, 0.2713, 0.2708}, 5e-5},
+    {"vehicle heave at the wave frequency [m]", [](const Figures& h, const Figures&) { return h.wave_vehicle; },
+     0.03110, {0.03143, 0.03145, 0.03147, 0.03156}, 5e-6},
+    {"depressor heave at the wave frequency [m]", [](const Figures& h, const Figures&) { return h.wave_depressor; },
+     0.2476, {0.2476, 0.2477, 0.2517, 0.2527}, 5e-5},
+    {"max |pitch| [deg]", [](const Figures& h, const Figures&) { return h.max_pitch; },
+     1.059, {1.201, 1.205, 1.079, 1.083}, 5e-4},
+    {"pitch at the wave frequency [deg]", [](const Figures& h, const Figures&) { return h.pitch_wave; },
+     1.010, {0.999, 0.998, 1.023, 1.026}, 5e-4},
+    {"pitch / tow point heave [rad/m]", [](const Figures& h, const Figures&) { return h.pitch_per_tow_point_heave; },
+     0.4631, {0.4575, 0.4572, 0.4634, 0.4635}, 5e-5},
+    {"pitch mean [deg]", [](const Figures& h, const Figures&) { return h.pitch_mean; },
+     -0.1286, {-0.0987, -0.0978, -0.1346, -0.1361}, 5e-5},
+    {"pitch 2nd harmonic [deg]", [](const Figures& h, const Figures&) { return h.pitch_2nd; },
+     0.1433, {0.1273, 0.1198, 0.1587, 0.1626}, 5e-5},
+    {"pitch 3rd harmonic [deg]", [](const Figures& h, const Figures&) { return h.pitch_3rd; },
+     0.0211, {0.0472, 0.0506, 0.0196, 0.0192}, 5e-5},
+    {"pitch slow part [deg]", [](const Figures& h, const Figures&) { return h.pitch_slow; },
+     0.0247, {0.0300, 0.0298, 0.0245, 0.0244}, 5e-5},
+    {"start-up max |pitch| [deg]", [](const Figures& h, const Figures&) { return h.startup_max_pitch; },
+     1.677, {1.733, 1.738, 1.687, 1.690}, 5e-4},
+    {"time of the start-up max |pitch| [s]",
+     [](const Figures& h, const Figures&) { return h.startup_max_pitch_time; },
+     2.4, {2.3, 2.3, 2.4, 2.4}, 5e-2},
+    {"T_P0 mean [kN]", [](const Figures& h, const Figures&) { return h.p0_mean; },
+     30.318, {30.318, 30.317, 30.322, 30.323}, 5e-4},
+    {"T_P0 amplitude [kN]", [](const Figures& h, const Figures&) { return h.p0_amplitude; },
+     3.570, {3.428, 3.416, 3.606, 3.615}, 5e-4},
+    {"T_DN amplitude [kN]", [](const Figures& h, const Figures&) { return h.dn_amplitude; },
+     2.229, {2.138, 2.130, 2.260, 2.268}, 5e-4},
+    {"Newton iterations per step, head sea", [](const Figures& h, const Figures&) { return h.newton_mean; },
+     4.9695, {5.3860, 5.4157, 4.9345, 4.9420}, 5e-5},
+    {"Newton iterations per step, following sea", [](const Figures&, const Figures& f) { return f.newton_mean; },
+     4.3360, {4.8283, 3.9344, 4.1270, 4.0750}, 5e-5},
+    {"following / head vehicle heave",
+     [](const Figures& h, const Figures& f) { return f.heave_vehicle / h.heave_vehicle; },
+     1.761, {1.805, 1.805, 1.752, 1.749}, 5e-4},
+    {"same, wave-frequency parts", [](const Figures& h, const Figures& f) { return f.wave_vehicle / h.wave_vehicle; },
+     3.061, {3.032, 3.031, 3.024, 3.015}, 5e-4},
+};
+// clang-format on
+
+/// Checks one column of kStudyTable (column -1: the shipped run) and prints it when verbose.
+void check_study_column(int column, const Figures& head, const Figures& following) {
+  for (const StudyRow& row : kStudyTable) {
+    const double got = row.value(head, following);
+    const double expected = column < 0 ? row.shipped : row.refined[column];
+    if (std::getenv("CABLENET_VALIDATION_VERBOSE"))
+      std::printf("study column %d | %s %.9g\n", column, row.name, got);
+    INFO("convergence study table, column " << column << ", " << row.name << ": " << got << " against "
+                                            << expected << " +- " << row.digit);
+    CHECK(std::abs(got - expected) <= row.digit);
+  }
+}
 
 void print_figures(const char* sea, double dt, int refine, const Figures& f, const Claim* claims,
                    std::size_t n) {
@@ -324,7 +419,7 @@ TEST_CASE("two-part tow, head sea: the pitch is the rigid-body response to the t
   CHECK(pitch_wave / z_tow == Approx(gain).epsilon(0.05));
   // The wave-frequency part is most of the pitch; the 150 s sway adds little to it.
   CHECK(pitch_wave * 180 / kPi > 0.9 * amplitude(t, pitch, 300, 600));
-  CHECK(fitted_amplitude(t, pitch, 2 * 2 * kPi / 150.0, 300, 600) < 0.1 * pitch_wave * 180 / kPi);
+  CHECK(fitted_amplitude(t, pitch, kSlowPitchOmega, 300, 600) < 0.1 * pitch_wave * 180 / kPi);
 }
 
 TEST_CASE("two-part tow, head sea: the summary reports both heave amplitudes", "[validation]") {
@@ -408,10 +503,13 @@ TEST_CASE("two-part tow: the convergence study bounds every documented tolerance
   // these changes, rounded up: docs/validation.md). Iteration counts are studied in segments only.
   const Figures head = figures_of(head_sea(), kHeadSeaOmega);
   const Figures follow = figures_of(following_sea(), kFollowingSeaOmega);
-  for (const auto& [dt, refine] : kRefinements) {
+  check_study_column(-1, head, follow);
+  for (int column = 0; column < static_cast<int>(std::size(kRefinements)); ++column) {
+    const auto [dt, refine] = kRefinements[column];
     const History& hh = run_of("head", dt, refine);
     const History& hf = run_of("following", dt, refine);
     const Figures fh = figures_of(hh, kHeadSeaOmega), ff = figures_of(hf, kFollowingSeaOmega);
+    check_study_column(column, fh, ff);
     print_figures("head", dt, refine, fh, kHeadSeaClaims, std::size(kHeadSeaClaims));
     print_figures("following", dt, refine, ff, kFollowingSeaClaims, std::size(kFollowingSeaClaims));
     CHECK(hh.stats.retries == 0);
@@ -427,6 +525,11 @@ TEST_CASE("two-part tow: the convergence study bounds every documented tolerance
     };
     study(kHeadSeaClaims, std::size(kHeadSeaClaims), head, fh);
     study(kFollowingSeaClaims, std::size(kFollowingSeaClaims), follow, ff);
+    for (double Figures::*mean_kn : {&Figures::p0_mean, &Figures::dn_mean}) {
+      INFO("tension mean at dt " << dt << " s, segments x" << refine << ": " << fh.*mean_kn
+                                 << " kN, shipped run " << head.*mean_kn << " kN");
+      CHECK(std::abs(fh.*mean_kn - head.*mean_kn) < kTensionMeanStudyChange);
+    }
     const double total = ff.heave_vehicle / fh.heave_vehicle, wave = ff.wave_vehicle / fh.wave_vehicle;
     INFO("following / head sea at dt " << dt << " s, segments x" << refine << ": total " << total << ", wave "
                                        << wave);
@@ -476,23 +579,67 @@ TEST_CASE("two-part tow: the vehicle's two added-mass forms side by side (docs/v
   };
   const Row rows[] = {{"potential", 0.080, 0.031, 0.290, 0.274, 1.06},
                       {"inertial", 0.046, 0.0009, 0.290, 0.159, 1.16}};
+  std::vector<double> depressor_heaves;
   for (const Row& row : rows) {
-    DYNAMIC_SECTION(row.form) {
-      Json j = shipped();
-      for (auto& n : j["nodes"])
-        if (n["id"] == "vehicle") n["added_mass_form"] = row.form;
-      const History h = run_history(j, 600.0, 0.3, /*summary=*/true);
-      const Json& nodes = h.summary["nodes"];
-      const double vehicle = nodes["vehicle"]["heave_amplitude [m]"].get<double>();
-      const double wave = nodes["vehicle"]["heave_amplitude_wave_frequency [m]"].get<double>();
-      const double depressor = nodes["depressor"]["heave_amplitude [m]"].get<double>();
-      INFO("vehicle heave " << vehicle << " m, at the wave frequency " << wave << " m, depressor "
-                            << depressor << " m, max |pitch| " << max_abs(from(h, h.pitch, 300)) << " deg");
-      CHECK(std::abs(vehicle - row.vehicle_heave) <= 5e-4);
-      CHECK(std::abs(wave - row.vehicle_heave_wave) <= (row.vehicle_heave_wave < 0.01 ? 5e-5 : 5e-4));
-      CHECK(std::abs(depressor - row.depressor_heave) <= 5e-4);
-      CHECK(std::abs(vehicle / depressor - row.ratio) <= 5e-4);
-      CHECK(std::abs(max_abs(from(h, h.pitch, 300)) - row.max_pitch) <= 5e-3);
-    }
+    INFO(row.form << " form");
+    Json j = shipped();
+    for (auto& n : j["nodes"])
+      if (n["id"] == "vehicle") n["added_mass_form"] = row.form;
+    const History h = run_history(j, 600.0, 0.3, /*summary=*/true);
+    const Json& nodes = h.summary["nodes"];
+    const double vehicle = nodes["vehicle"]["heave_amplitude [m]"].get<double>();
+    const double wave = nodes["vehicle"]["heave_amplitude_wave_frequency [m]"].get<double>();
+    const double depressor = nodes["depressor"]["heave_amplitude [m]"].get<double>();
+    INFO("vehicle heave " << vehicle << " m, at the wave frequency " << wave << " m, depressor " << depressor
+                          << " m, max |pitch| " << max_abs(from(h, h.pitch, 300)) << " deg");
+    CHECK(std::abs(vehicle - row.vehicle_heave) <= 5e-4);
+    CHECK(std::abs(wave - row.vehicle_heave_wave) <= (row.vehicle_heave_wave < 0.01 ? 5e-5 : 5e-4));
+    CHECK(std::abs(depressor - row.depressor_heave) <= 5e-4);
+    CHECK(std::abs(vehicle / depressor - row.ratio) <= 5e-4);
+    CHECK(std::abs(max_abs(from(h, h.pitch, 300)) - row.max_pitch) <= 5e-3);
+    depressor_heaves.push_back(depressor);
+  }
+  // The depressor hardly feels the vehicle's form: the documented bound on the change of its
+  // heave between the two forms, relative.
+  INFO("depressor heave, potential " << depressor_heaves[0] << " m, inertial " << depressor_heaves[1]
+                                     << " m");
+  CHECK(std::abs(depressor_heaves[1] / depressor_heaves[0] - 1.0) < 1e-4);
+}
+
+TEST_CASE("two-part tow: single changes of the defaults the paper does not give move the max pitch",
+          "[validation]") {
+  // docs/validation.md, "Pitch": the shipped run with one default changed at a time, the max
+  // |pitch| over 300-600 s asserted to half a unit of the last digit the table gives (a
+  // regression guard at the table's precision; each figure's discretisation error is that of
+  // the shipped run's max |pitch|, 0.15 deg).
+  struct Variant {
+    const char* change;
+    std::function<void(Json&)> apply;
+    double max_pitch;
+  };
+  auto node = [](Json& j, const char* id) -> Json& {
+    for (auto& n : j["nodes"])
+      if (n["id"] == id) return n;
+    throw std::runtime_error(std::string("no node ") + id);
+  };
+  auto every_cable_ea = [](double ea) {
+    return [ea](Json& j) {
+      for (auto& [name, type] : j["cable_types"].items()) type["axial_stiffness"] = ea;
+    };
+  };
+  const Variant variants[] = {
+      {"EA 1.5e7 N", every_cable_ea(1.5e7), 1.13},
+      {"EA 6.3e7 N", every_cable_ea(6.3e7), 0.98},
+      {"depressor C_DD 0.2", [&](Json& j) { node(j, "depressor")["drag_coefficient"] = 0.2; }, 1.16},
+      {"vehicle CDv 0.8", [&](Json& j) { node(j, "vehicle")["crossflow_drag_coefficient"] = 0.8; }, 1.08},
+  };
+  for (const Variant& v : variants) {
+    Json j = shipped();
+    v.apply(j);
+    const History h = run_history(j, 600.0, 0.3);
+    const double pitch = max_abs(from(h, h.pitch, 300));
+    INFO(v.change << ": max |pitch| " << pitch << " deg");
+    CHECK(std::abs(pitch - v.max_pitch) <= 5e-3);
+    CHECK(h.stats.retries == 0);
   }
 }
