@@ -48,17 +48,20 @@ constexpr int kQuantities = 7;
 const char* const kNames[kQuantities] = {
     "vehicle depth", "vehicle layback", "ball depth", "ball layback", "T_P0", "T_DN", "T_SN"};
 
-/// The independent reference for the paper's values (the shipped file's coefficients).
-ref::RefTwoPartTow reference() {
-  const ref::RefEnv env{kRho, kG};
-  const double area = M_PI * kD * kD / 4.0;
-  const ref::RefCable primary{300.0, 2.7, kD, kCt, kCn, kEA};
-  const ref::RefCable depressor_cable{6.0, 2.7, kD, kCt, kCn, kEA};
-  const ref::RefCable secondary{20.0, kRho * area, kD, kCt, kCn, kEA};
-  const double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
-  return ref::two_part_tow(primary, depressor_cable, secondary, env, kV0,
-                           ref::sphere_ball(0.85, 19620.0, 0.5), x_uu, 20000);
-}
+/// The paper's two-part tow as the independent reference takes it (the shipped file's
+/// coefficients).
+struct PaperCase {
+  ref::RefEnv env{kRho, kG};
+  ref::RefCable primary{300.0, 2.7, kD, kCt, kCn, kEA};
+  ref::RefCable depressor_cable{6.0, 2.7, kD, kCt, kCn, kEA};
+  ref::RefCable secondary{20.0, kRho* M_PI* kD* kD / 4.0, kD, kCt, kCn, kEA};
+  ref::RefBall ball = ref::sphere_ball(0.85, 19620.0, 0.5);
+  double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
+  /// The RK4 reference with `steps` steps per cable.
+  ref::RefTwoPartTow reference(int steps = 20000) const {
+    return ref::two_part_tow(primary, depressor_cable, secondary, env, kV0, ball, x_uu, steps);
+  }
+};
 
 /// The steady state of a two-part tow topology: the seven quantities of kNames (depths and
 /// laybacks below and behind the ship's tow point at t = 0, tensions [N]), the sideways
@@ -105,7 +108,7 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
   // order check.
   constexpr double kMeshIndependent = 1e-7;
 
-  const ref::RefTwoPartTow r = reference();
+  const ref::RefTwoPartTow r = PaperCase().reference();
   const double expected[kQuantities] = {
       r.vehicle_depth, r.vehicle_layback, r.ball_depth, r.ball_layback, r.T_P0, r.T_DN, r.T_SN};
   {
@@ -164,17 +167,8 @@ TEST_CASE("steady two-part tow matches the RK4 reference and converges at second
 TEST_CASE("steady two-part tow reference: the figures of docs/validation.md", "[validation]") {
   // The RK4 reference with 20000 steps per cable is converged far below the printed digits:
   // 5000 steps agree with it to 1e-9.
-  const ref::RefEnv env{kRho, kG};
-  const double area = M_PI * kD * kD / 4.0;
-  const ref::RefCable primary{300.0, 2.7, kD, kCt, kCn, kEA};
-  const ref::RefCable depressor_cable{6.0, 2.7, kD, kCt, kCn, kEA};
-  const ref::RefCable secondary{20.0, kRho * area, kD, kCt, kCn, kEA};
-  const double x_uu = 0.5 * kRho * kVehicleCdx * M_PI * kVehicleDiameter * kVehicleDiameter / 4.0;
-  const ref::RefBall ball = ref::sphere_ball(0.85, 19620.0, 0.5);
-  const ref::RefTwoPartTow r =
-      ref::two_part_tow(primary, depressor_cable, secondary, env, kV0, ball, x_uu, 20000);
-  const ref::RefTwoPartTow c =
-      ref::two_part_tow(primary, depressor_cable, secondary, env, kV0, ball, x_uu, 5000);
+  const PaperCase p;
+  const ref::RefTwoPartTow r = p.reference(), c = p.reference(5000);
   CHECK(std::fabs(c.vehicle_depth / r.vehicle_depth - 1.0) < 1e-9);
   CHECK(std::fabs(c.T_P0 / r.T_P0 - 1.0) < 1e-9);
   CHECK(r.T_P0 == Approx(30289.0).margin(0.5));
@@ -184,8 +178,8 @@ TEST_CASE("steady two-part tow reference: the figures of docs/validation.md", "[
   CHECK(r.vehicle_layback == Approx(303.2).margin(0.05));
   // Paper Fig. 12: the primary length that puts the vehicle's tow point at 86.3 m (bisection
   // to 1e-10 on 4000 RK4 steps per cable, converged like the above).
-  const double length = ref::primary_length_for_vehicle_depth(primary, depressor_cable, secondary, env, kV0,
-                                                              ball, x_uu, 86.3, 200.0, 400.0);
+  const double length = ref::primary_length_for_vehicle_depth(p.primary, p.depressor_cable, p.secondary,
+                                                              p.env, kV0, p.ball, p.x_uu, 86.3, 200.0, 400.0);
   char line[120];
   std::snprintf(line, sizeof line, "primary length for a vehicle tow point at 86.3 m: %.4f m", length);
   note(line);
@@ -200,7 +194,7 @@ TEST_CASE("steady two-part tow: a primary normal drag of 3.0 instead of 2.0 fail
   // shipped mesh (the tolerance of the comparison above: 0.17 m and 0.14 m).
   constexpr double kPaperTolerance = 2e-3;
   constexpr double kShippedDepth = 86.49, kRaisedDragDepth = 68.61;  // [m]
-  const ref::RefTwoPartTow r = reference();
+  const ref::RefTwoPartTow r = PaperCase().reference();
   const double shipped_depth = steady_figures(two_part_json(1)).q[0];
   Json j = two_part_json(1);
   // The primary alone: the depressor cable keeps its steel_20mm.
