@@ -123,6 +123,21 @@ TEST_CASE("cablenet study --plugin builds every case with the plug-in's types", 
     CHECK(summary["command"].get<std::string>().find("--plugin " + plugin("good")) != std::string::npos);
   }
   CHECK(run_cablenet("study --help").output.find("--plugin LIB.so") != std::string::npos);
+
+  // A case's key holds the library's content: a re-run reads the cases back, but once the
+  // library is rebuilt (here: a byte appended, still loadable) every case runs again.
+  const fs::path copy = dir.path / "copy.so", c = dir.path / "c";
+  fs::copy_file(plugin("good"), copy);
+  const std::string with_copy = "study " + with_plugin + " --plugin " + copy.string() + options + c.string();
+  REQUIRE(run_cablenet(with_copy).exit_code == 0);
+  REQUIRE(run_cablenet(with_copy).exit_code == 0);
+  CHECK(cablenet::testing::column(cablenet::testing::csv_rows(c / "results.csv"), "worker") ==
+        std::vector<std::string>{"cached", "cached"});
+  std::ofstream(copy, std::ios::app) << '\0';
+  REQUIRE(run_cablenet(with_copy).exit_code == 0);
+  for (const std::string& w :
+       cablenet::testing::column(cablenet::testing::csv_rows(c / "results.csv"), "worker"))
+    CHECK(w != "cached");
 }
 
 TEST_CASE("the topology's plugins key loads libraries relative to the file, once each", "[cli]") {
