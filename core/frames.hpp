@@ -1,5 +1,5 @@
 #pragma once
-// Reference frames of model.md section 1: the cable frame (t, n, b) from the angles
+// Reference frames of model.md "Frames": the cable frame (t, n, b) from the angles
 // (theta, phi) [model.md M11] and the vehicle rotation [E] [model.md M12].
 #include <cmath>
 

@@ -256,7 +256,7 @@ TEST_CASE("reference: two-part tow of the paper's case", "[unit]") {
   // Ball below the junction by about the depressor cable's vertical extent (< 6 m).
   CHECK(r.ball_depth > r.junction_depth);
   CHECK(r.ball_depth - r.junction_depth < 6.0 * (1.0 + 2e-3));
-  // model.md section 12.7: with the defaults, 300 m of primary puts the vehicle near the paper's
+  // model.md section 11: with the defaults, 300 m of primary puts the vehicle near the paper's
   // 86.3 m (the length for 86.3 m is within about 1 % of 300 m).
   CHECK(r.vehicle_depth == Approx(86.3).epsilon(0.02));
   const double L_86 = ref::primary_length_for_vehicle_depth(P, D, S, env, V0, ball, Xuu, 86.3, 200.0, 400.0);

@@ -71,7 +71,7 @@ TEST_CASE("vehicle6dof added-mass forms: identical equations without rotation (a
           TimeLevels{Mode::kSteady, 0, 0, 0.1, 1, 0}})
       CHECK(pot.ev->residual(t, env, x, xo) == ine.ev->residual(t, env, x, xo));
   }
-  // The steady tow of model.md 6 is an exact equilibrium of both.
+  // The steady tow of model.md 2.5 is an exact equilibrium of both.
   const double v0 = 6.28;
   Eigen::VectorXd tow = Eigen::VectorXd::Zero(pot.n());
   const VehicleParams def = testing::default_vehicle();

@@ -37,7 +37,7 @@ LineCheck check_line(Run& run, const cablenet::CableLink& link, const cablenet::
   const double L = link.cable->length();
   out.tension_error = std::max(std::abs(run.tension(link.cable->id(), CableEnd::kStart) / c.tension(0.0) - 1.0),
                                std::abs(run.tension(link.cable->id(), CableEnd::kEnd) / c.tension(L) - 1.0));
-  // The cable pulls on what is at its start with +T t, at its end with -T t (model.md 4).
+  // The cable pulls on what is at its start with +T t, at its end with -T t (model.md M20).
   const auto tv = c.tension_vector(buoy_at_end ? L : 0.0);
   out.pull_on_float = (buoy_at_end ? -1.0 : 1.0) * Eigen::Vector3d(tv[0], tv[1], tv[2]);
   return out;

@@ -1,6 +1,6 @@
 // Independent reference: critical angle of a towed cable and the closed-form tension ratio.
 //
-// Written from the physics of model.md section 6 only; shares no code with the framework
+// Written from the physics of model.md section 2.5 (M18) only; shares no code with the framework
 // (plain C++ and <cmath>). Frames: model.md M11 (z down); phi = inclination of the tangent
 // below the horizontal, radians.
 #pragma once
