@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/number_rule.hpp"
+
 namespace cablenet {
 
 const Json Params::kEmpty = Json::object();
@@ -17,26 +19,6 @@ constexpr double kMaxMagnitude = 1e20;
 /// the loader for the fuzz regressions: grading ratio 5e-324 made every segment length NaN, and
 /// the cable's constructor threw std::invalid_argument out of `cablenet validate` (exit 1).
 constexpr double kMinMagnitude = 1e-20;
-
-/// Why v is not an acceptable number ("" when it is).
-std::string number_problem(const Json& v) {
-  if (!v.is_number()) return "expected a number, got " + std::string(v.type_name());
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) return "expected a finite number";
-  if (std::abs(d) > kMaxMagnitude) {
-    std::ostringstream m;
-    m << "expected a number of magnitude at most 1e20 (larger values overflow in the equations), got " << d;
-    return m.str();
-  }
-  if (d != 0.0 && std::abs(d) < kMinMagnitude) {
-    std::ostringstream m;
-    m << "expected 0 or a number of magnitude at least 1e-20 (smaller values overflow when the "
-         "equations divide by them), got "
-      << d;
-    return m.str();
-  }
-  return "";
-}
 
 /// True when v nests at most `depth` arrays/objects deep (recursion bounded by `depth`).
 bool shallow(const Json& v, int depth) {
@@ -60,6 +42,25 @@ std::string brief_json(const Json& v) {
   return s.substr(0, n) + "...";
 }
 }  // namespace
+
+std::string number_problem(const Json& v) {
+  if (!v.is_number()) return "expected a number, got " + std::string(v.type_name());
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) return "expected a finite number";
+  if (std::abs(d) > kMaxMagnitude) {
+    std::ostringstream m;
+    m << "expected a number of magnitude at most 1e20 (larger values overflow in the equations), got " << d;
+    return m.str();
+  }
+  if (d != 0.0 && std::abs(d) < kMinMagnitude) {
+    std::ostringstream m;
+    m << "expected 0 or a number of magnitude at least 1e-20 (smaller values overflow when the "
+         "equations divide by them), got "
+      << d;
+    return m.str();
+  }
+  return "";
+}
 
 std::string pointer_escape(const std::string& key) {
   std::string out;

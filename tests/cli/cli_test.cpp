@@ -118,14 +118,27 @@ TEST_CASE("command-line values meet the file's rules before anything is computed
     CHECK(r.exit_code == 2);
     CHECK(r.output.find(fragment) != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(out));  // refused before the folder was made
+    // The steps are the duration's and dt's doing, never the cables' (a duration of 1e308 s
+    // gave "/cables/0/segments: estimated memory inf GB ... use fewer segments" first).
+    CHECK(r.output.find("/cables/0/segments") == std::string::npos);
+    CHECK(r.output.find("use fewer segments") == std::string::npos);
+    return r.output;
   };
-  // 1e308 s is out of the file's range; 1e15 s or 1e-20 s steps: the memory estimate counts
-  // the steps' statistics (only the file's values met these checks before; the command line
-  // gave std::bad_alloc, exit 1).
-  refused("--duration 1e308",
-          topology + ": /simulation/duration: expected a number of magnitude at most 1e20");
-  refused("--duration 1e15", topology + ": /simulation/duration: estimated memory");
-  refused("--dt 1e-20", topology + ": /simulation/duration: estimated memory");
+  // 1e308 s and 1e25 s are out of the file's range: that one error, no memory estimate beside
+  // it. 1e15 s or 1e-20 s steps: the memory estimate counts the steps' statistics and says what
+  // to change (only the file's values met these checks before; the command line gave
+  // std::bad_alloc, exit 1).
+  for (const char* huge : {"1e308", "1e25"}) {
+    const std::string output =
+        refused(std::string("--duration ") + huge,
+                topology + ": /simulation/duration: expected a number of magnitude at most 1e20");
+    CHECK(output.find("estimated memory") == std::string::npos);
+  }
+  const std::string advice = "use a shorter /simulation/duration or a larger /simulation/dt";
+  CHECK(refused("--duration 1e15", topology + ": /simulation/duration: estimated memory").find(advice) !=
+        std::string::npos);
+  CHECK(refused("--dt 1e-20", topology + ": /simulation/duration: estimated memory").find(advice) !=
+        std::string::npos);
   refused("--duration 3 --dt 5", topology + ": /simulation/dt: expected dt <= duration");
   const auto empty_out = run_cablenet("run " + topology + " --out \"\"");
   CHECK(empty_out.exit_code == 1);

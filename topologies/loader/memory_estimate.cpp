@@ -11,6 +11,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/number_rule.hpp"
+
 namespace cablenet {
 
 namespace {
@@ -66,13 +68,20 @@ constexpr double kBytesPerStepValue = 4.0 * 8.0;
 /// One open results file: the ofstream and its buffer [bytes].
 constexpr double kBytesPerOpenFile = 16384.0;
 
-/// A number from the JSON if it is one, else `fallback` (the loader reports it).
+/// A number from the JSON if it is one the loader accepts (core/number_rule.hpp), else
+/// `fallback`: a value the loader refuses (1e308, "600") is reported by its own check, and
+/// counting it here would only add a second, misleading error ("estimated memory inf GB").
 double number_or(const Json* j, const char* key, double fallback) {
   if (!j || !j->is_object()) return fallback;
   const auto it = j->find(key);
-  if (it == j->end() || !it->is_number()) return fallback;
-  const double v = it->get<double>();
-  return std::isfinite(v) ? v : fallback;
+  if (it == j->end() || !number_problem(*it).empty()) return fallback;
+  return it->get<double>();
+}
+
+/// A positive number_or(), else `fallback` (a duration or dt the loader refuses).
+double positive_or(const Json* j, const char* key, double fallback) {
+  const double v = number_or(j, key, fallback);
+  return v > 0.0 ? v : fallback;
 }
 
 /// Segment count of one cable read leniently, and the key it came from.
@@ -149,9 +158,10 @@ MemoryEstimate estimate_memory(const Json* nodes, const Json* cables, const Json
                closures * kClosureNonzerosPerCableNode * e.cable_nodes;
   e.lu_entries = kFillRatio * e.nonzeros;
 
-  double duration = number_or(simulation, "duration", 600.0), dt = number_or(simulation, "dt", 0.3);
-  if (!(duration > 0.0)) duration = 600.0;
-  if (!(dt > 0.0)) dt = 0.3;
+  // A duration or dt the loader refuses (1e308, -1) is reported by its own check; the steps are
+  // then counted with the defaults, so the estimate neither repeats that error nor blames the
+  // cables for a step count that is not the model's.
+  const double duration = positive_or(simulation, "duration", 600.0), dt = positive_or(simulation, "dt", 0.3);
   e.steps = std::ceil(duration / dt) + 1.0;
 
   e.base_bytes = kBaseBytes;
@@ -293,14 +303,23 @@ bool check_memory(Params& root) {
   what << count(e.segments) << " segments in all make " << count(e.unknowns) << " unknowns, "
        << count(e.nonzeros) << " Jacobian nonzeros and about " << count(e.lu_entries)
        << " entries in the sparse LU factors";
-  if (e.pointer.rfind("/simulation", 0) == 0)
-    what << ", and " << count(e.steps) << " time steps of statistics";
+  const bool steps_dominate = e.pointer.rfind("/simulation", 0) == 0;
+  if (steps_dominate) what << ", and " << count(e.steps) << " time steps of statistics";
+  if (!std::isfinite(e.bytes)) {
+    // Not reached with the counts the loader accepts (each at most 1e20, and number_or() drops
+    // the others); kept so that an overflow is never printed as "estimated memory inf GB".
+    if (root.diagnostics().ok())
+      root.diagnostics().add(e.pointer, "expected counts whose memory can be estimated: " + what.str());
+    return false;
+  }
   if (e.bytes > avail.bytes) {
-    root.diagnostics().add(e.pointer, "estimated memory " + format_gigabytes(e.bytes) + " exceeds the " +
-                                          format_gigabytes(avail.bytes) + " available (" + avail.source +
-                                          "): " + what.str() +
-                                          "; use fewer segments (CABLENET_MEMORY_AVAILABLE [bytes] overrides "
-                                          "the available memory)");
+    const std::string advice = steps_dominate
+                                   ? "use a shorter /simulation/duration or a larger /simulation/dt"
+                                   : "use fewer segments";
+    root.diagnostics().add(
+        e.pointer, "estimated memory " + format_gigabytes(e.bytes) + " exceeds the " +
+                       format_gigabytes(avail.bytes) + " available (" + avail.source + "): " + what.str() +
+                       "; " + advice + " (CABLENET_MEMORY_AVAILABLE [bytes] overrides the available memory)");
     return false;
   }
   // KLU and the sparsity pattern index with 32-bit ints (klu_*, not klu_l_*).
