@@ -45,10 +45,11 @@ namespace {
 
 /// CABLENET_FAULT_WRITE, parsed once (io/output_file.hpp).
 struct Fault {
+  enum class Call { kWrite, kClose, kRename, kRemove };
   std::string suffix;
   int error = 0;
-  bool on_rename = false;
-  std::uint64_t bytes = 0;
+  Call call = Call::kWrite;
+  std::uint64_t bytes = 0;  ///< kWrite: what may be written before it fails
 };
 
 std::optional<Fault> parse_fault() {
@@ -60,15 +61,23 @@ std::optional<Fault> parse_fault() {
   Fault f;
   f.suffix = s.substr(0, a);
   const std::string name = s.substr(a + 1, b - a - 1), limit = s.substr(b + 1);
-  f.error = name == "ENOSPC" ? ENOSPC : name == "EFBIG" ? EFBIG : name == "EACCES" ? EACCES : EIO;
-  f.on_rename = limit == "rename";
-  if (!f.on_rename) f.bytes = std::strtoull(limit.c_str(), nullptr, 10);
+  f.error = name == "ENOSPC"   ? ENOSPC
+            : name == "EFBIG"  ? EFBIG
+            : name == "EACCES" ? EACCES
+            : name == "EPERM"  ? EPERM
+                               : EIO;
+  f.call = limit == "close"    ? Fault::Call::kClose
+           : limit == "rename" ? Fault::Call::kRename
+           : limit == "remove" ? Fault::Call::kRemove
+                               : Fault::Call::kWrite;
+  if (f.call == Fault::Call::kWrite) f.bytes = std::strtoull(limit.c_str(), nullptr, 10);
   return f;
 }
 
-const Fault* fault_for(const std::string& path) {
+/// The injected fault of `call` on `path`, if CABLENET_FAULT_WRITE names one.
+const Fault* fault_for(const std::string& path, Fault::Call call) {
   static const std::optional<Fault> fault = parse_fault();
-  if (!fault || path.size() < fault->suffix.size() ||
+  if (!fault || fault->call != call || path.size() < fault->suffix.size() ||
       path.compare(path.size() - fault->suffix.size(), fault->suffix.size(), fault->suffix) != 0)
     return nullptr;
   return &*fault;
@@ -113,7 +122,7 @@ void OutputFile::write(std::string_view bytes) {
   if (fd_ < 0) throw OutputError("cannot write " + path_ + ": the file is not open");
   std::size_t allowed = bytes.size();
   int injected = 0;
-  if (const Fault* f = fault_for(path_); f && !f->on_rename && size_ + bytes.size() > f->bytes) {
+  if (const Fault* f = fault_for(path_, Fault::Call::kWrite); f && size_ + bytes.size() > f->bytes) {
     allowed = f->bytes > size_ ? static_cast<std::size_t>(f->bytes - size_) : 0;
     injected = f->error;
   }
@@ -133,12 +142,24 @@ void OutputFile::close() {
   if (fd_ < 0) return;
   const int fd = fd_;
   fd_ = -1;
-  if (::close(fd) != 0 && errno != EINTR) throw output_failure("close", path_, errno);
+  // close(2) is where a file system that writes back late (NFS, a quota checked on write-back)
+  // reports a write that failed; the file is closed either way.
+  const int closed = ::close(fd), e = errno;
+  if (const Fault* f = fault_for(path_, Fault::Call::kClose)) throw output_failure("close", path_, f->error);
+  if (closed != 0 && e != EINTR) throw output_failure("close", path_, e);
 }
 
 void rename_output(const std::string& from, const std::string& to) {
-  if (const Fault* f = fault_for(to); f && f->on_rename) throw output_failure("replace", to, f->error);
+  if (const Fault* f = fault_for(to, Fault::Call::kRename)) throw output_failure("replace", to, f->error);
   if (::rename(from.c_str(), to.c_str()) != 0) throw output_failure("replace", to, errno);
+}
+
+bool remove_output(const std::string& path, const std::string& what) {
+  if (const Fault* f = fault_for(path, Fault::Call::kRemove); f && ::access(path.c_str(), F_OK) == 0)
+    throw output_failure("remove " + what, path, f->error);
+  if (::unlink(path.c_str()) == 0) return true;
+  if (errno == ENOENT) return false;
+  throw output_failure("remove " + what, path, errno);
 }
 
 void resize_output(const std::string& path, std::uint64_t bytes) {

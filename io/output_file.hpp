@@ -7,7 +7,8 @@
 // Fault injection for the tests, behind this interface: CABLENET_FAULT_WRITE="SUFFIX:ERRNO:BYTES"
 // makes writes to files whose path ends with SUFFIX fail with ERRNO (ENOSPC, EFBIG, EIO, EACCES)
 // once the file would pass BYTES bytes (the bytes up to the limit are written, as a full disk
-// does); BYTES "rename" makes renaming such a file fail instead.
+// does); BYTES "close", "rename" or "remove" makes closing, renaming onto or removing such a file
+// fail instead (ERRNO also EPERM, what an immutable file, chattr +i, gives).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -51,6 +52,9 @@ class OutputFile {
 
 /// rename(2), checked (and subject to CABLENET_FAULT_WRITE's "rename").
 void rename_output(const std::string& from, const std::string& to);
+/// unlink(2) of a results file, checked (and subject to CABLENET_FAULT_WRITE's "remove"): true
+/// when it was removed, false when there was none; OutputError "cannot remove WHAT PATH: CAUSE".
+bool remove_output(const std::string& path, const std::string& what);
 /// Cuts (or extends) a results file to `bytes`, checked.
 void resize_output(const std::string& path, std::uint64_t bytes);
 

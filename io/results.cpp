@@ -193,9 +193,9 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   nodes_.resize(m.nodes.size());
   cables_.resize(m.cables.size());
   reserve_tracks();
+  create_results_folder(dir_);  // made already by the folder lock (apps/commands.cpp)
+  clear_earlier_run();          // the first change to the folder: touched_ from then on
   touched_ = true;
-  create_results_folder(dir_);
-  clear_earlier_run();
   create_results_folder(fs::path(dir_) / "nodes");
   create_results_folder(fs::path(dir_) / "cables");
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
@@ -483,10 +483,12 @@ Json ResultsWriter::summary_head(const std::string& command_line) const {
   return summary;
 }
 
-void ResultsWriter::clear_earlier_run() const {
+void ResultsWriter::clear_earlier_run() {
   // An earlier run's summary beside this run's files would describe results that are not
   // there (and say "completed": true over a run that may fail); its checkpoint no longer
-  // matches the files. They go before any file is written, or the run does not start.
+  // matches the files. They go before any file is written, or the run does not start. The
+  // summary goes first: when it cannot be removed (an immutable file, a read-only folder),
+  // nothing has been changed yet and the earlier run stays whole (abandon() says so).
   std::vector<fs::path> stale;
   for (const char* name : {"summary.json", "summary.json.tmp", "checkpoint.bin", "checkpoint.bin.tmp"})
     stale.push_back(fs::path(dir_) / name);
@@ -503,18 +505,22 @@ void ResultsWriter::clear_earlier_run() const {
           !own.count(std::string(sub) + "/" + it->path().filename().string()))
         stale.push_back(it->path());
   }
-  for (const fs::path& p : stale) {
-    std::error_code ec;
-    fs::remove(p, ec);
-    if (ec) throw output_failure("remove the earlier run's", p.string(), ec.value());
-  }
+  for (const fs::path& p : stale)
+    if (remove_output(p.string(), "the earlier run's")) touched_ = true;
+  touched_ = true;
   vtk_.clear_earlier_run();
 }
 
 std::string ResultsWriter::abandon(const std::string& stop_reason,
                                    const std::vector<ResultsCheckpoint::File>* on_disk, double on_disk_time,
                                    const std::string& command_line) noexcept {
-  if (!touched_) return " Nothing in " + dir_ + " was written or removed.";
+  if (!touched_) {
+    std::error_code ignored;
+    return " Nothing in " + dir_ + " was written or removed." +
+           (fs::exists(fs::path(dir_) / "summary.json", ignored)
+                ? " The earlier run's results there stay as they were."
+                : "");
+  }
   // Nothing more reaches the files: the buffered rows are dropped and every file closed.
   for (auto& n : nodes_) n.pending.clear();
   for (auto& c : cables_) c.pending.clear();

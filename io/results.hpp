@@ -116,8 +116,9 @@ class ResultsWriter {
   /// Closes every file, each close checked.
   void close_files();
   /// Removes what an earlier run left that this one would not overwrite (summary.json,
-  /// checkpoint.bin): OutputError when it cannot, before any file is written.
-  void clear_earlier_run() const;
+  /// checkpoint.bin): OutputError when it cannot, before any file is written; sets touched_
+  /// once it has removed something.
+  void clear_earlier_run();
   /// The Json head every summary starts with: version, input, command.
   Json summary_head(const std::string& command_line) const;
   /// Opens checkpoint-tracks.bin, empty or for appending (io/results_resume.cpp).

@@ -127,6 +127,74 @@ TEST_CASE("a refused rename of summary.json never leaves an earlier run's summar
   CHECK(result_files(out) == reference);
 }
 
+TEST_CASE("an earlier summary.json that cannot be removed refuses the run and leaves the earlier run whole",
+          "[reliability]") {
+  // What an immutable summary (chattr +i: EPERM) or a read-only folder does at run start, injected
+  // behind remove_output (io/output_file.hpp): the run said "The results in DIR are incomplete (no
+  // checkpoint to go back to); summary.json could not be written either" although it had changed
+  // nothing.
+  TempDir dir;
+  const std::string topo = checkpointed_tow(dir);
+  const fs::path out = dir.path / "res";
+  REQUIRE(run_cablenet("run " + topo + " --out " + out.string() + " --duration 3 --quiet").exit_code == 0);
+  const auto earlier = result_files(out);
+  const std::string earlier_summary = slurp(out / "summary.json"),
+                    earlier_checkpoint = slurp(out / "checkpoint.bin");
+  const auto r =
+      cablenet::testing::measured_cablenet({"run", topo, "--out", out.string(), "--duration", "6", "--quiet"},
+                                           {"CABLENET_FAULT_WRITE=summary.json:EPERM:remove"});
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK(r.output.find("cablenet: output failed: cannot remove the earlier run's " +
+                      (out / "summary.json").string() + ": permission denied") != std::string::npos);
+  CHECK(r.output.find("Nothing in " + out.string() +
+                      " was written or removed. The earlier run's results there stay as they were.") !=
+        std::string::npos);
+  CHECK(r.output.find("incomplete") == std::string::npos);
+  CHECK(r.output.find("could not be written") == std::string::npos);
+  // Byte for byte as the earlier run left them.
+  CHECK(result_files(out) == earlier);
+  CHECK(slurp(out / "summary.json") == earlier_summary);
+  CHECK(slurp(out / "checkpoint.bin") == earlier_checkpoint);
+}
+
+TEST_CASE("a failed close stops the run with exit 4, cut back to the last checkpoint, resumable",
+          "[reliability]") {
+  // close(2) is where a late write-back (NFS, a quota) reports a failed write: "completed": true
+  // is never written over it. Injected behind OutputFile::close at the run's end.
+  TempDir dir;
+  const std::string topo = checkpointed_tow(dir);
+  const fs::path whole = dir.path / "whole", out = dir.path / "res";
+  REQUIRE(run_cablenet("run " + topo + " --out " + whole.string() + " --duration 30 --quiet").exit_code == 0);
+  const auto reference = result_files(whole);
+  const auto r = cablenet::testing::measured_cablenet(
+      {"run", topo, "--out", out.string(), "--duration", "30", "--quiet"},
+      {"CABLENET_FAULT_WRITE=nodes/vehicle.csv:EIO:close"});
+  INFO(r.output);
+  CHECK(r.exit_code == 4);
+  CHECK(r.output.find("cablenet: output failed: cannot close " + (out / "nodes" / "vehicle.csv").string() +
+                      ": input/output error") != std::string::npos);
+  CHECK(r.output.find("--resume") != std::string::npos);
+  CHECK_FALSE(has_tmp_file(out));
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  CHECK(s["completed"] == false);
+  CHECK(s["results_incomplete"] == false);
+  CHECK(s["stop_reason"].get<std::string>().find("cannot close") != std::string::npos);
+  CHECK(s["checkpoint"]["time [s]"].get<double>() == s["time_reached"].get<double>());
+  // Every file a whole-row prefix of the uninterrupted run's; resuming gives its bytes.
+  CHECK(check_results_folder(out).empty());
+  for (const auto& [name, bytes] : result_files(out)) {
+    INFO(name);
+    REQUIRE(reference.count(name) == 1);
+    CHECK(reference.at(name).compare(0, bytes.size(), bytes) == 0);
+  }
+  const auto resumed = run_cablenet("run --resume " + out.string() + " --quiet");
+  INFO(resumed.output);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(result_files(out) == reference);
+  CHECK(nlohmann::json::parse(slurp(out / "summary.json"))["completed"] == true);
+}
+
 TEST_CASE("a file-size limit (ulimit -f, SIGXFSZ ignored) stops the shipped run with exit 4",
           "[reliability]") {
   TempDir dir;
