@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the topology loader (tests/fuzz/loader_fuzz.cpp) and `run --resume` on damaged
-# checkpoints (tests/fuzz/resume_fuzz.cpp) with libFuzzer for a bounded time in all: two thirds
-# of SECONDS for the loader, the rest for the resume.
+# checkpoints and results files (tests/fuzz/resume_fuzz.cpp) with libFuzzer for a bounded time
+# in all: two thirds of SECONDS for the loader, the rest for the resume.
 #
 #   scripts/fuzz.sh [SECONDS] [SEED]      defaults: 60 s, seed 1
 #
@@ -61,7 +61,7 @@ UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
   2>"$build/fuzz.log" || status=$?
 tail -n 30 "$build/fuzz.log"
 
-# The resume target: each input is an edit script for a fixed run's checkpoint
+# The resume target: each input is an edit script for one file of a fixed run's folder
 # (tests/fuzz/resume_entry.hpp); one input resumes a 1.5 s run, so a few per second under ASan.
 echo "fuzz.sh: resume ${resume_seconds} s, seed ${seed}, corpus $resume_corpus ($(ls "$resume_corpus" | wc -l) inputs)"
 if [ "$status" -eq 0 ]; then

@@ -1,19 +1,24 @@
 #pragma once
-// What the --resume fuzz target (tests/fuzz/resume_fuzz.cpp) and its regression test
-// (tests/reliability/fuzz_regressions_test.cpp) share: a fixed small run, and how a fuzz input
-// turns that run's checkpoint.bin into a mutated one.
+// What the --resume fuzz target (tests/fuzz/resume_fuzz.cpp) and its seeds' replay
+// (tests/reliability/resume_fuzz_seeds_test.cpp) share: a fixed small run, and how a fuzz input
+// turns one file of that run's folder into a damaged one.
 //
-// A fuzz input is an edit script, not a checkpoint: the checkpoint names the absolute path of
-// its topology file, which differs on every machine (and may not be committed), so the target
-// writes the run once and the input says how to damage its checkpoint:
-//   byte 0        flags: bit 0 re-seals the file after the edits (the header's payload length
-//                 and the FNV-1a 64 checksum recomputed), so the damage reaches the decoder and
-//                 the resume's consistency checks instead of stopping at the checksum; bit 1
-//                 cuts the file to the length in bytes 1-4 (little-endian uint32, modulo its
-//                 length + 1) before the edits
+// A fuzz input is an edit script, not a file: the checkpoint names the absolute path of its
+// topology file, which differs on every machine (and may not be committed), so the target
+// writes the run once and the input says which file to damage and how:
+//   byte 0        flags: bits 2-3 choose the file (kResumeTargets: 0 checkpoint.bin,
+//                 1 checkpoint-tracks.bin, 2 summary.json, 3 nodes/depressor.csv); bit 0
+//                 re-seals a checkpoint.bin after the edits (the header's payload length and the
+//                 FNV-1a 64 checksum recomputed), so the damage reaches the decoder and the
+//                 resume's consistency checks instead of stopping at the checksum (the other
+//                 files have no seal of their own: the checkpoint's hashes of them catch edits);
+//                 bit 1 cuts the file to the length in bytes 1-4 (little-endian uint32, modulo
+//                 its length + 1) before the edits
 //   then          5-byte edits: a little-endian uint32 offset (modulo the length) and a byte
 //                 XORed into the byte there
-// The empty script and "\x00" leave the checkpoint whole: the run resumes.
+// The empty script and "\x00" leave the folder whole: the run resumes. Scripts written before
+// the file choice (bits 2-3 zero) damage checkpoint.bin, as they did.
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -46,10 +51,22 @@ inline std::uint32_t read_u32(const std::string& s, std::size_t at) {
   return v;
 }
 
-/// The pristine checkpoint with the edit script `edits` applied (format above).
-inline std::string mutated_checkpoint(std::string bytes, const std::string& edits) {
+/// The files of the run's folder an edit script may damage, by bits 2-3 of its flag byte.
+inline constexpr std::array<const char*, 4> kResumeTargets = {"checkpoint.bin", "checkpoint-tracks.bin",
+                                                              "summary.json", "nodes/depressor.csv"};
+
+/// The file of the results folder that `edits` damages (format above).
+inline const char* resume_target(const std::string& edits) {
+  const unsigned flags = edits.empty() ? 0u : static_cast<unsigned char>(edits[0]);
+  return kResumeTargets[(flags >> 2) & 3u];
+}
+
+/// The pristine bytes of resume_target(edits) with the edit script `edits` applied (format
+/// above).
+inline std::string mutated_file(std::string bytes, const std::string& edits) {
   if (edits.empty()) return bytes;
   const unsigned flags = static_cast<unsigned char>(edits[0]);
+  const bool checkpoint = ((flags >> 2) & 3u) == 0;
   std::size_t at = 1;
   if ((flags & 2u) && edits.size() >= 5) {
     bytes.resize(read_u32(edits, 1) % (bytes.size() + 1));
@@ -59,7 +76,7 @@ inline std::string mutated_checkpoint(std::string bytes, const std::string& edit
     bytes[read_u32(edits, at) % bytes.size()] ^= edits[at + 4];
   // Header: 8 bytes magic, 4 version, 8 payload length; then the payload and 16 hex digits.
   constexpr std::size_t kHeader = 20, kChecksum = 16;
-  if ((flags & 1u) && bytes.size() >= kHeader + kChecksum) {
+  if (checkpoint && (flags & 1u) && bytes.size() >= kHeader + kChecksum) {
     const std::uint64_t length = bytes.size() - kHeader - kChecksum;
     for (int i = 0; i < 8; ++i) bytes[12 + i] = static_cast<char>((length >> (8 * i)) & 0xffu);
     bytes.replace(kHeader + length, kChecksum, fnv1a64_hex(std::string_view(bytes).substr(kHeader, length)));

@@ -1,7 +1,8 @@
 // libFuzzer target for `cablenet run --resume DIR` (docs/reliability.md, "Fuzzing"): writes a
 // small run's folder once (tests/fuzz/resume_entry.hpp), then for each input puts the folder
-// back as the run left it, damages its checkpoint.bin as the input's edit script says, and
-// resumes it in-process through the command itself (apps/commands.cpp). Every input must end in
+// back as the run left it, damages the file the input's edit script names (checkpoint.bin,
+// checkpoint-tracks.bin, summary.json or a CSV) as the script says, and resumes it in-process
+// through the command itself (apps/commands.cpp). Every input must end in
 // a clean refusal (InputError: exit 2; an OutputError or SolverError are clean too) or a resumed
 // run; any other exception aborts (libFuzzer saves the input), and ASan/UBSan report memory
 // errors, undefined behaviour and leaks. Run it with scripts/fuzz.sh.
@@ -63,7 +64,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     fail("the fixed run failed");
   for (const auto& e : fs::recursive_directory_iterator(g_dir / "res"))
     if (e.is_regular_file()) g_files[fs::relative(e.path(), g_dir).string()] = read_bytes(e.path());
-  if (!g_files.count("res/checkpoint.bin")) fail("the fixed run wrote no checkpoint");
+  for (const char* target : cablenet::fuzz::kResumeTargets)
+    if (!g_files.count(std::string("res/") + target))
+      fail("the fixed run wrote not every file the inputs damage");
   return 0;
 }
 
@@ -71,8 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 256) return -1;  // 50 edits are plenty; longer scripts only slow the search
   restore_folder();
   const std::string edits(reinterpret_cast<const char*>(data), size);
-  write_bytes(g_dir / "res" / "checkpoint.bin",
-              cablenet::fuzz::mutated_checkpoint(g_files.at("res/checkpoint.bin"), edits));
+  const std::string target = std::string("res/") + cablenet::fuzz::resume_target(edits);
+  write_bytes(g_dir / target, cablenet::fuzz::mutated_file(g_files.at(target), edits));
   try {
     cablenet::command_run({"--resume", (g_dir / "res").string(), "--quiet"}, false,
                           cablenet::builtin_registry());

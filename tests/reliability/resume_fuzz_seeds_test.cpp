@@ -1,6 +1,7 @@
 // Replays tests/fuzz/resume_seeds/ (the --resume fuzz target's committed seeds, and where its
 // findings go) through the cablenet binary: the fixed small run of tests/fuzz/resume_entry.hpp,
-// its checkpoint damaged by each edit script, then `run --resume`. Every one must end in a
+// the file each edit script names (checkpoint.bin, checkpoint-tracks.bin, summary.json or
+// nodes/depressor.csv) damaged by it, then `run --resume`. Every one must end in a
 // resumed run (exit 0) or a clean refusal naming the checkpoint (exit 2), never a crash or
 // another exit code (docs/reliability.md, "Fuzzing").
 #include <catch2/catch.hpp>
@@ -28,7 +29,9 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
   INFO(run.output);
   REQUIRE(run.exit_code == 0);
   const auto files = result_files(out);
-  const std::string checkpoint = slurp(out / "checkpoint.bin");
+  // result_files leaves these two out; the scripts damage them too.
+  auto pristine = files;
+  for (const char* name : {"summary.json", "checkpoint.bin"}) pristine[name] = slurp(out / name);
 
   // What some seeds must give: exit code and a fragment of the message.
   const std::map<std::string, std::pair<int, std::string>> expected = {
@@ -40,15 +43,28 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
                ", this cablenet reads version " + std::to_string(cablenet::kCheckpointVersion)}},
       {"truncated.bin", {2, "truncated or damaged"}},
       // libFuzzer's first finding: a re-sealed damaged string threw from the summary's JSON writer
-      {"resealed_invalid_utf8_text.bin", {2, "a text in it is not valid UTF-8 (damaged)"}}};
+      {"resealed_invalid_utf8_text.bin", {2, "a text in it is not valid UTF-8 (damaged)"}},
+      // The other files: each is tied to the checkpoint by its hash and length there.
+      {"tracks_byte.bin", {2, "checkpoint-tracks.bin: does not hold the 5 samples the checkpoint recorded"}},
+      {"tracks_cut.bin",
+       {2, "checkpoint-tracks.bin: 200 bytes, shorter than the 440 it had at the checkpoint"}},
+      {"csv_byte.bin", {2, "nodes/depressor.csv: its first 418 bytes are not those the checkpoint recorded"}},
+      {"csv_cut.bin", {2, "nodes/depressor.csv: 10 bytes, shorter than the 418 it had at the checkpoint"}},
+      // A byte after the checkpoint's offset: cut back with the rows after it, then redone.
+      {"csv_after_checkpoint.bin", {0, ""}},
+      // A damaged summary.json is not the run's record any more: the resume writes its own
+      // (the checkpoint's hashes still tie every file to the run).
+      {"summary_first_byte.bin", {0, ""}},
+      {"summary_cut.bin", {0, ""}}};
   int seeds = 0;
   for (const auto& e : fs::directory_iterator(cablenet::testing::source_path("tests/fuzz/resume_seeds"))) {
     ++seeds;
     const std::string name = e.path().filename().string();
-    for (const auto& [file, bytes] : files)
+    for (const auto& [file, bytes] : pristine)
       std::ofstream(out / file, std::ios::binary | std::ios::trunc) << bytes;
-    std::ofstream(out / "checkpoint.bin", std::ios::binary | std::ios::trunc)
-        << cablenet::fuzz::mutated_checkpoint(checkpoint, slurp(e.path()));
+    const std::string edits = slurp(e.path()), target = cablenet::fuzz::resume_target(edits);
+    std::ofstream(out / target, std::ios::binary | std::ios::trunc)
+        << cablenet::fuzz::mutated_file(pristine.at(target), edits);
     const auto r = run_cablenet("run --resume " + out.string() + " --quiet");
     INFO(name << ": " << r.output);
     CHECK((r.exit_code == 0 || r.exit_code == 2));
@@ -59,5 +75,5 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
     }
     if (r.exit_code == 0) CHECK(result_files(out) == files);  // a resumed run redoes the same bytes
   }
-  CHECK(seeds >= 9);
+  CHECK(seeds >= 16);
 }
