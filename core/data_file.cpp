@@ -1,5 +1,7 @@
 #include "core/data_file.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -29,9 +31,15 @@ std::optional<std::string> read_input_file(const std::string& path, std::uintmax
               what + " file may have";
     return std::nullopt;
   }
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    problem = "cannot open the " + what + " file";
+    // The cause in words, as for a missing file: a file of mode 000 said only "cannot open".
+    const int e = errno;
+    problem = "cannot open the " + what + " file" +
+              (e == EACCES || e == EPERM ? std::string(" (permission denied: this user may not read it)")
+               : e != 0                  ? " (" + std::string(std::strerror(e)) + ")"
+                                         : std::string());
     return std::nullopt;
   }
   std::string text(static_cast<std::size_t>(size), '\0');

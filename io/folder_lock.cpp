@@ -10,6 +10,7 @@
 #include <string>
 
 #include "io/output_error.hpp"
+#include "io/run_metadata.hpp"
 
 namespace cablenet {
 
@@ -31,8 +32,7 @@ std::string holder_pid(int fd) {
 FolderLock::FolderLock(const std::string& dir) : dir_(dir), path_((fs::path(dir) / kFile).string()) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) {
-    fs::create_directories(dir, ec);
-    if (ec) throw output_failure("create the folder", dir, ec.value());
+    create_results_folder(dir);
     created_dir_ = true;
   }
   // A holder unlinks the file before it closes it (below). A process that opened the old file
@@ -40,7 +40,14 @@ FolderLock::FolderLock(const std::string& dir) : dir_(dir), path_((fs::path(dir)
   // it locked and otherwise tries again with the new one.
   for (int attempt = 0; attempt < 100; ++attempt) {
     const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-    if (fd < 0) throw output_failure("create the lock file", path_, errno);
+    if (fd < 0) {
+      const int e = errno;
+      if (e == EACCES || e == EPERM || e == EROFS)  // the folder exists but is not writable
+        throw OutputError("cannot write into the results folder " + dir + ": " + output_failure_cause(e) +
+                          "; cablenet needs a folder it may write (it could not create its lock file " + path_ +
+                          ")");
+      throw output_failure("create the lock file", path_, e);
+    }
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int e = errno;
       const std::string pid = holder_pid(fd);

@@ -1,5 +1,6 @@
 #include "io/run_metadata.hpp"
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <random>
@@ -70,6 +71,13 @@ Json settings_json(const RunSettings& s) {
 void create_results_folder(const std::filesystem::path& folder) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
+  if (const int e = ec.value(); ec && (e == EACCES || e == EPERM)) {
+    // Name the folder that refused: the nearest one that exists, where the first new one is made.
+    std::filesystem::path parent = std::filesystem::absolute(folder, ec).parent_path();
+    while (parent.has_relative_path() && !std::filesystem::exists(parent, ec)) parent = parent.parent_path();
+    throw OutputError(output_failure("create the folder", folder.string(), e).what() +
+                      std::string("; the folder ") + parent.string() + " cannot be written by this user");
+  }
   if (ec) throw output_failure("create the folder", folder.string(), ec.value());
   if (std::filesystem::is_symlink(folder, ec))
     throw OutputError("cannot write into " + folder.string() +

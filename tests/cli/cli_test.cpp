@@ -1,16 +1,19 @@
 // The command line as a user meets it: help, validation messages, exit codes, results.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
 
 using cablenet::testing::run_cablenet;
+using cablenet::testing::run_shell;
 using cablenet::testing::source_path;
 using cablenet::testing::TempDir;
 
@@ -177,6 +180,66 @@ TEST_CASE("a topology file inside the results folder is refused before anything 
   std::ifstream kept(input);
   CHECK(std::string(std::istreambuf_iterator<char>(kept), {}) == text);  // not removed nor overwritten
   CHECK(std::filesystem::is_empty(out / "nodes"));
+}
+
+namespace {
+
+/// What runs a command as a user whom permissions bind: root ignores them, so as root the command
+/// runs as nobody (setpriv, util-linux); "" when the tests already run unprivileged; nullopt when
+/// neither can be had here.
+std::optional<std::string> unprivileged_prefix() {
+  if (geteuid() != 0) return "";
+  const std::string prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+  if (run_shell(prefix + "true").exit_code != 0) return std::nullopt;
+  return prefix;
+}
+
+}  // namespace
+
+TEST_CASE("permission problems are named in words: an unreadable topology, a folder that cannot be written",
+          "[cli]") {
+  const std::optional<std::string> as_user = unprivileged_prefix();
+  if (!as_user) {
+    WARN("permissions cannot be tested here: running as root without setpriv");
+    return;
+  }
+  TempDir dir;
+  namespace fs = std::filesystem;
+  fs::permissions(dir.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                fs::perms::others_read | fs::perms::others_exec);  // nobody may enter
+  const std::string topology = dir.file("tow.json", single_tow().dump(2));
+  fs::permissions(topology, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  const std::string cablenet = *as_user + CABLENET_BINARY;
+
+  // It said "cannot open the topology file", where a missing file says why.
+  const std::string secret = dir.file("secret.json", single_tow().dump(2));
+  fs::permissions(secret, fs::perms::none);
+  const auto unreadable = run_shell(cablenet + " validate " + secret);
+  INFO(unreadable.output);
+  CHECK(unreadable.exit_code == 2);
+  CHECK(unreadable.output.find(secret + ": cannot open the topology file (permission denied") !=
+        std::string::npos);
+
+  // An existing folder without write permission: it said "cannot create the lock file".
+  const fs::path ro = dir.path / "ro";
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                          fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  const auto into = run_shell(cablenet + " run " + topology + " --duration 0.3 --quiet --out " + ro.string());
+  INFO(into.output);
+  CHECK(into.exit_code == 4);
+  CHECK(into.output.find("cablenet: output failed: cannot write into the results folder " + ro.string() +
+                         ": permission denied") != std::string::npos);
+  // A new folder inside it: which folder refused.
+  const auto below =
+      run_shell(cablenet + " run " + topology + " --duration 0.3 --quiet --out " + (ro / "res").string());
+  INFO(below.output);
+  CHECK(below.exit_code == 4);
+  CHECK(below.output.find("cannot create the folder " + (ro / "res").string() + ": permission denied") !=
+        std::string::npos);
+  CHECK(below.output.find("; the folder " + ro.string() + " cannot be written by this user") !=
+        std::string::npos);
+  CHECK(fs::is_empty(ro));
 }
 
 TEST_CASE("ids outside the safe character set or over 64 characters are refused with their pointer",
