@@ -249,6 +249,7 @@ TEST_CASE("ids outside the safe character set or over 64 characters are refused 
   j["cables"][0]["id"] = "pri,mary";           // would shift shapes.csv's columns
   j["nodes"][1]["id"] = std::string(65, 'd');  // failed only when its file was written
   j["cables"][0]["to"] = std::string(65, 'd');
+  j["nodes"][0]["id"] = "ship\n";  // a byte that does not print is shown in hex
   const std::string f = dir.file("ids.json", j.dump(2));
   const auto r = run_cablenet("validate " + f);
   INFO(r.output);
@@ -256,7 +257,11 @@ TEST_CASE("ids outside the safe character set or over 64 characters are refused 
   const std::string rule =
       "expected an id of 1 to 64 bytes of letters, digits, space and _ - . + ( ) (ids name "
       "result files and CSV fields), got ";
-  CHECK(r.output.find(f + ": /cables/0/id: " + rule + "\"pri,mary\" (byte 4)") != std::string::npos);
+  // Which byte, counted from 1, and what it is (it said "(byte 4)", leaving the count's origin open).
+  CHECK(r.output.find(f + ": /cables/0/id: " + rule + "\"pri,mary\" (the 4th byte, ',')") !=
+        std::string::npos);
+  CHECK(r.output.find(f + ": /nodes/0/id: " + rule + "\"ship\\u000a\" (the 5th byte, 0x0a)") !=
+        std::string::npos);
   CHECK(r.output.find(f + ": /nodes/1/id: " + rule + "65 bytes") != std::string::npos);
 }
 
