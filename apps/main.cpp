@@ -16,6 +16,7 @@
 #include "core/diagnostics.hpp"
 #include "core/out_of_memory.hpp"
 #include "core/registry.hpp"
+#include "io/folder_lock.hpp"
 #include "io/output_error.hpp"
 
 namespace {
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
   } catch (const cablenet::SolverError& e) {
     std::fprintf(stderr, "cablenet: solver failure: %s\n", e.what());
     return 3;
+  } catch (const cablenet::FolderBusy& e) {
+    std::fprintf(stderr, "cablenet: results folder busy: %s\n", e.what());
+    return 4;
   } catch (const cablenet::OutputError& e) {
     std::fprintf(stderr, "cablenet: output failed: %s\n", e.what());
     return 4;

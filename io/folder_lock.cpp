@@ -53,10 +53,10 @@ FolderLock::FolderLock(const std::string& dir) : dir_(dir), path_((fs::path(dir)
       const std::string pid = holder_pid(fd);
       ::close(fd);
       if (e == EWOULDBLOCK)
-        throw OutputError(dir + " is in use by another cablenet process (pid " +
-                          (pid.empty() ? std::string("unknown") : pid) + ", holding " + path_ +
-                          "); two runs in one folder would mix their rows. Wait for it to end, or use "
-                          "another --out");
+        throw FolderBusy(dir + " is in use by another cablenet process (pid " +
+                         (pid.empty() ? std::string("unknown") : pid) + ", holding " + path_ +
+                         "); two runs in one folder would mix their rows. Wait for it to end, or use "
+                         "another --out");
       throw output_failure("lock", path_, e);
     }
     struct stat locked {

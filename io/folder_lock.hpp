@@ -5,12 +5,22 @@
 // interleaving its rows with the first one's.
 #include <string>
 
+#include "io/output_error.hpp"
+
 namespace cablenet {
+
+/// The folder is held by another process. Still exit 4 (the results cannot be written there),
+/// but reported as "results folder busy:", not "output failed:": nothing failed (apps/main.cpp).
+class FolderBusy : public OutputError {
+ public:
+  using OutputError::OutputError;
+};
 
 class FolderLock {
  public:
   /// Creates DIR if it does not exist and takes the lock; OutputError when the folder cannot be
-  /// created, or "DIR is in use by another cablenet process (pid N)" when the lock is held.
+  /// created or written, FolderBusy "DIR is in use by another cablenet process (pid N)" when the
+  /// lock is held.
   explicit FolderLock(const std::string& dir);
   /// Releases the lock and removes the lock file (and DIR, when this lock created it and it is
   /// still empty: a run refused before writing anything leaves no folder behind).

@@ -39,8 +39,10 @@ TEST_CASE("a second run or resume of a folder in use is refused at once, naming 
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   REQUIRE(count_lines(vehicle) >= 10);
 
-  const std::string in_use =
-      out.string() + " is in use by another cablenet process (pid " + std::to_string(first) + ",";
+  // Exit 4 as for an output failure, but said as what it is: nothing failed (it said "output
+  // failed:").
+  const std::string in_use = "cablenet: results folder busy: " + out.string() +
+                             " is in use by another cablenet process (pid " + std::to_string(first) + ",";
   const auto second = run_cablenet("run " + topology + " --duration 3 --quiet --out " + out.string());
   INFO(second.output);
   CHECK(second.exit_code == 4);
