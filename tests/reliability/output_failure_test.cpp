@@ -30,6 +30,36 @@ std::string checkpointed_tow(const TempDir& dir) {
   return cablenet::testing::checkpointed_two_part_tow(dir, 10.0);
 }
 
+using Files = std::map<std::string, std::string>;
+
+/// What an output failure with a checkpoint on disk leaves in `out` (docs/reliability.md, "Output
+/// failures"): no .tmp, a summary saying "completed": false and `cause`, at the checkpoint's
+/// time, and every file a whole-row prefix of the uninterrupted run's (`reference`), shorter
+/// when `cut_short`; then `--resume` gives the uninterrupted bytes. Returns the checkpoint time.
+double check_cut_back_and_resumed(const fs::path& out, const Files& reference, const std::string& cause,
+                                  bool cut_short) {
+  CHECK_FALSE(has_tmp_file(out));
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  CHECK(s["completed"] == false);
+  CHECK(s["results_incomplete"] == false);
+  CHECK(s["stop_reason"].get<std::string>().find(cause) != std::string::npos);
+  const double checkpoint = s["checkpoint"]["time [s]"].get<double>();
+  CHECK(checkpoint == s["time_reached"].get<double>());
+  CHECK(check_results_folder(out).empty());
+  for (const auto& [name, bytes] : result_files(out)) {
+    INFO(name);
+    REQUIRE(reference.count(name) == 1);
+    if (cut_short) CHECK(bytes.size() < reference.at(name).size());
+    CHECK(reference.at(name).compare(0, bytes.size(), bytes) == 0);
+  }
+  const auto resumed = run_cablenet("run --resume " + out.string() + " --quiet");
+  INFO(resumed.output);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(result_files(out) == reference);
+  CHECK(nlohmann::json::parse(slurp(out / "summary.json"))["completed"] == true);
+  return checkpoint;
+}
+
 }  // namespace
 
 TEST_CASE("a full disk stops the run at once with exit 4; the folder resumes to the uninterrupted bytes",
@@ -53,30 +83,10 @@ TEST_CASE("a full disk stops the run at once with exit 4; the folder resumes to 
   CHECK(r.output.find("cablenet: output failed: cannot write " + (cut / "nodes" / "vehicle.csv").string() +
                       ": disk full") != std::string::npos);
   CHECK(r.output.find("--resume") != std::string::npos);
-  CHECK_FALSE(has_tmp_file(cut));
-  const nlohmann::json s = nlohmann::json::parse(slurp(cut / "summary.json"));
-  CHECK(s["completed"] == false);
-  CHECK(s["results_incomplete"] == false);
-  CHECK(s["stop_reason"].get<std::string>().find("disk full") != std::string::npos);
-  const double checkpoint = s["checkpoint"]["time [s]"].get<double>();
-  CHECK(checkpoint == s["time_reached"].get<double>());
-  // The last checkpoint before the disk filled: the first step at or after 20 s (20.1 s with
+  // Cut back to the checkpoint: every file is a prefix of the uninterrupted run's, rows whole;
+  // the last checkpoint before the disk filled is the first step at or after 20 s (20.1 s with
   // dt = 0.3 s; vehicle.csv's half is at about 30 s).
-  CHECK(checkpoint == Approx(20.1).margin(1e-9));
-  // Cut back to the checkpoint: every file is a prefix of the uninterrupted run's, rows whole.
-  CHECK(check_results_folder(cut).empty());
-  for (const auto& [name, bytes] : result_files(cut)) {
-    INFO(name);
-    REQUIRE(reference.count(name) == 1);
-    CHECK(bytes.size() < reference.at(name).size());
-    CHECK(reference.at(name).compare(0, bytes.size(), bytes) == 0);
-  }
-
-  const auto resumed = run_cablenet("run --resume " + cut.string() + " --quiet");
-  INFO(resumed.output);
-  REQUIRE(resumed.exit_code == 0);
-  CHECK(result_files(cut) == reference);
-  CHECK(nlohmann::json::parse(slurp(cut / "summary.json"))["completed"] == true);
+  CHECK(check_cut_back_and_resumed(cut, reference, "disk full", true) == Approx(20.1).margin(1e-9));
 }
 
 TEST_CASE("a failure before the first checkpoint leaves a summary that marks the results incomplete",
@@ -175,24 +185,9 @@ TEST_CASE("a failed close stops the run with exit 4, cut back to the last checkp
   CHECK(r.output.find("cablenet: output failed: cannot close " + (out / "nodes" / "vehicle.csv").string() +
                       ": input/output error") != std::string::npos);
   CHECK(r.output.find("--resume") != std::string::npos);
-  CHECK_FALSE(has_tmp_file(out));
-  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
-  CHECK(s["completed"] == false);
-  CHECK(s["results_incomplete"] == false);
-  CHECK(s["stop_reason"].get<std::string>().find("cannot close") != std::string::npos);
-  CHECK(s["checkpoint"]["time [s]"].get<double>() == s["time_reached"].get<double>());
-  // Every file a whole-row prefix of the uninterrupted run's; resuming gives its bytes.
-  CHECK(check_results_folder(out).empty());
-  for (const auto& [name, bytes] : result_files(out)) {
-    INFO(name);
-    REQUIRE(reference.count(name) == 1);
-    CHECK(reference.at(name).compare(0, bytes.size(), bytes) == 0);
-  }
-  const auto resumed = run_cablenet("run --resume " + out.string() + " --quiet");
-  INFO(resumed.output);
-  REQUIRE(resumed.exit_code == 0);
-  CHECK(result_files(out) == reference);
-  CHECK(nlohmann::json::parse(slurp(out / "summary.json"))["completed"] == true);
+  // The close came at the end: cut back to the last checkpoint (t = 30 s, the final shape after
+  // it), resumable to the uninterrupted bytes.
+  CHECK(check_cut_back_and_resumed(out, reference, "cannot close", false) == Approx(30.0).margin(1e-9));
 }
 
 TEST_CASE("a file-size limit (ulimit -f, SIGXFSZ ignored) stops the shipped run with exit 4",
