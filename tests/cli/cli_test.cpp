@@ -1,16 +1,19 @@
 // The command line as a user meets it: help, validation messages, exit codes, results.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "tests/support/fixtures.hpp"
 #include "tests/support/process.hpp"
 
 using cablenet::testing::run_cablenet;
+using cablenet::testing::run_shell;
 using cablenet::testing::source_path;
 using cablenet::testing::TempDir;
 
@@ -118,14 +121,27 @@ TEST_CASE("command-line values meet the file's rules before anything is computed
     CHECK(r.exit_code == 2);
     CHECK(r.output.find(fragment) != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(out));  // refused before the folder was made
+    // The steps are the duration's and dt's doing, never the cables' (a duration of 1e308 s
+    // gave "/cables/0/segments: estimated memory inf GB ... use fewer segments" first).
+    CHECK(r.output.find("/cables/0/segments") == std::string::npos);
+    CHECK(r.output.find("use fewer segments") == std::string::npos);
+    return r.output;
   };
-  // 1e308 s is out of the file's range; 1e15 s or 1e-20 s steps: the memory estimate counts
-  // the steps' statistics (only the file's values met these checks before; the command line
-  // gave std::bad_alloc, exit 1).
-  refused("--duration 1e308",
-          topology + ": /simulation/duration: expected a number of magnitude at most 1e20");
-  refused("--duration 1e15", topology + ": /simulation/duration: estimated memory");
-  refused("--dt 1e-20", topology + ": /simulation/duration: estimated memory");
+  // 1e308 s and 1e25 s are out of the file's range: that one error, no memory estimate beside
+  // it. 1e15 s or 1e-20 s steps: the memory estimate counts the steps' statistics and says what
+  // to change (only the file's values met these checks before; the command line gave
+  // std::bad_alloc, exit 1).
+  for (const char* huge : {"1e308", "1e25"}) {
+    const std::string output =
+        refused(std::string("--duration ") + huge,
+                topology + ": /simulation/duration: expected a number of magnitude at most 1e20");
+    CHECK(output.find("estimated memory") == std::string::npos);
+  }
+  const std::string advice = "use a shorter /simulation/duration or a larger /simulation/dt";
+  CHECK(refused("--duration 1e15", topology + ": /simulation/duration: estimated memory").find(advice) !=
+        std::string::npos);
+  CHECK(refused("--dt 1e-20", topology + ": /simulation/duration: estimated memory").find(advice) !=
+        std::string::npos);
   refused("--duration 3 --dt 5", topology + ": /simulation/dt: expected dt <= duration");
   const auto empty_out = run_cablenet("run " + topology + " --out \"\"");
   CHECK(empty_out.exit_code == 1);
@@ -166,6 +182,66 @@ TEST_CASE("a topology file inside the results folder is refused before anything 
   CHECK(std::filesystem::is_empty(out / "nodes"));
 }
 
+namespace {
+
+/// What runs a command as a user whom permissions bind: root ignores them, so as root the command
+/// runs as nobody (setpriv, util-linux); "" when the tests already run unprivileged; nullopt when
+/// neither can be had here.
+std::optional<std::string> unprivileged_prefix() {
+  if (geteuid() != 0) return "";
+  const std::string prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+  if (run_shell(prefix + "true").exit_code != 0) return std::nullopt;
+  return prefix;
+}
+
+}  // namespace
+
+TEST_CASE("permission problems are named in words: an unreadable topology, a folder that cannot be written",
+          "[cli]") {
+  const std::optional<std::string> as_user = unprivileged_prefix();
+  if (!as_user) {
+    WARN("permissions cannot be tested here: running as root without setpriv");
+    return;
+  }
+  TempDir dir;
+  namespace fs = std::filesystem;
+  fs::permissions(dir.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                fs::perms::others_read | fs::perms::others_exec);  // nobody may enter
+  const std::string topology = dir.file("tow.json", single_tow().dump(2));
+  fs::permissions(topology, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  const std::string cablenet = *as_user + CABLENET_BINARY;
+
+  // It said "cannot open the topology file", where a missing file says why.
+  const std::string secret = dir.file("secret.json", single_tow().dump(2));
+  fs::permissions(secret, fs::perms::none);
+  const auto unreadable = run_shell(cablenet + " validate " + secret);
+  INFO(unreadable.output);
+  CHECK(unreadable.exit_code == 2);
+  CHECK(unreadable.output.find(secret + ": cannot open the topology file (permission denied") !=
+        std::string::npos);
+
+  // An existing folder without write permission: it said "cannot create the lock file".
+  const fs::path ro = dir.path / "ro";
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                          fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  const auto into = run_shell(cablenet + " run " + topology + " --duration 0.3 --quiet --out " + ro.string());
+  INFO(into.output);
+  CHECK(into.exit_code == 4);
+  CHECK(into.output.find("cablenet: output failed: cannot write into the results folder " + ro.string() +
+                         ": permission denied") != std::string::npos);
+  // A new folder inside it: which folder refused.
+  const auto below =
+      run_shell(cablenet + " run " + topology + " --duration 0.3 --quiet --out " + (ro / "res").string());
+  INFO(below.output);
+  CHECK(below.exit_code == 4);
+  CHECK(below.output.find("cannot create the folder " + (ro / "res").string() + ": permission denied") !=
+        std::string::npos);
+  CHECK(below.output.find("; the folder " + ro.string() + " cannot be written by this user") !=
+        std::string::npos);
+  CHECK(fs::is_empty(ro));
+}
+
 TEST_CASE("ids outside the safe character set or over 64 characters are refused with their pointer",
           "[cli]") {
   TempDir dir;
@@ -173,6 +249,7 @@ TEST_CASE("ids outside the safe character set or over 64 characters are refused 
   j["cables"][0]["id"] = "pri,mary";           // would shift shapes.csv's columns
   j["nodes"][1]["id"] = std::string(65, 'd');  // failed only when its file was written
   j["cables"][0]["to"] = std::string(65, 'd');
+  j["nodes"][0]["id"] = "ship\n";  // a byte that does not print is shown in hex
   const std::string f = dir.file("ids.json", j.dump(2));
   const auto r = run_cablenet("validate " + f);
   INFO(r.output);
@@ -180,7 +257,11 @@ TEST_CASE("ids outside the safe character set or over 64 characters are refused 
   const std::string rule =
       "expected an id of 1 to 64 bytes of letters, digits, space and _ - . + ( ) (ids name "
       "result files and CSV fields), got ";
-  CHECK(r.output.find(f + ": /cables/0/id: " + rule + "\"pri,mary\" (byte 4)") != std::string::npos);
+  // Which byte, counted from 1, and what it is (it said "(byte 4)", leaving the count's origin open).
+  CHECK(r.output.find(f + ": /cables/0/id: " + rule + "\"pri,mary\" (the 4th byte, ',')") !=
+        std::string::npos);
+  CHECK(r.output.find(f + ": /nodes/0/id: " + rule + "\"ship\\u000a\" (the 5th byte, 0x0a)") !=
+        std::string::npos);
   CHECK(r.output.find(f + ": /nodes/1/id: " + rule + "65 bytes") != std::string::npos);
 }
 
