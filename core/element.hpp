@@ -1,7 +1,7 @@
 #pragma once
-// The one plug-in interface (docs/architecture.md, "The element interface"): an element declares blocks, evaluates its
-// equations into a sink, and reports its outputs. Topology nodes (ship, anchor,
-// junction, bodies) derive from NodeElement and are wired to cables through ports.
+// The one plug-in interface (docs/architecture.md, "The element interface"): an element declares blocks,
+// evaluates its equations into a sink, and reports its outputs. Topology nodes (ship, anchor, junction,
+// bodies) derive from NodeElement and are wired to cables through ports.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -227,6 +227,9 @@ class NodeElement : public Element {
   virtual Eigen::Vector3d steady_external_force(const Eigen::Vector3d& /*U*/) const {
     return Eigen::Vector3d::Zero();
   }
+  /// How many unknowns of its own (beyond its cables') the node will declare: asked by the
+  /// loader's memory estimate before any cable exists (docs/reliability.md, "Memory").
+  virtual int own_unknown_count() const { return 0; }
   /// Writes the guess of the node's own unknowns (if any) for a rigid tow at velocity U.
   virtual void guess(const Eigen::Vector3d& /*U*/, double* /*x*/, const std::vector<int>& /*offsets*/) const {
   }

@@ -137,6 +137,7 @@ class Vehicle6Dof : public NodeElement {
   Eigen::Vector3d steady_external_force(const Eigen::Vector3d& U) const override;
   /// (u, v, w) = [E] U at the guess attitude, rates 0, roll = steady_roll, pitch = yaw = 0.
   void guess(const Eigen::Vector3d& U, double* x, const std::vector<int>& offsets) const override;
+  int own_unknown_count() const override { return kVehicleUnknowns; }
   /// R + [E]^T r_T(i) with the cached attitude [m].
   Eigen::Vector3d port_position(int i) const override;
   /// Sets R = p - [E]^T r_T(i) with the cached attitude.

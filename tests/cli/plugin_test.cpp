@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/diagnostics.hpp"
+#include "core/plugin_api.hpp"
 #include "core/plugins.hpp"
 #include "io/checkpoint.hpp"
 #include "io/fnv1a64.hpp"
@@ -174,7 +175,8 @@ TEST_CASE("a plug-in that cannot be used is refused with exit 2, naming it and w
       {(dir.path / "absent.so").string(), "no such file"},
       {not_a_library, "cannot be loaded as a shared library"},
       {plugin("no_entry"), "not a cablenet plug-in: it has no entry point cablenet_plugin_info"},
-      {plugin("api_mismatch"), "built for cablenet plug-in API version 99; this cablenet"},
+      {plugin("api_mismatch"), "built for cablenet plug-in API version " +
+                                   std::to_string(CABLENET_PLUGIN_API_VERSION + 98) + "; this cablenet"},
       {plugin("abi_mismatch"), "built for some other instruction set"},
       {plugin("duplicate_type"),
        "registers the element type \"ball_depressor\", which is already registered"},

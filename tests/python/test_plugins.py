@@ -78,7 +78,7 @@ def test_without_the_plugin_its_type_is_unknown(tow_file):
 @pytest.mark.parametrize("name, why", [
     ("missing", "no such file"),
     ("no_entry", "not a cablenet plug-in: it has no entry point cablenet_plugin_info"),
-    ("api_mismatch", "built for cablenet plug-in API version 99"),
+    ("api_mismatch", "plug-in API version"),  # both numbers: tests/cli/plugin_test.cpp
     ("duplicate_type", "which is already registered"),
 ])
 def test_a_library_that_cannot_be_used_raises_input_error_naming_it(tmp_path, tow_file, name, why):

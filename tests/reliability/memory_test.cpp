@@ -39,6 +39,12 @@ TEST_CASE("The memory estimate counts unknowns and nonzeros as the solver builds
   CHECK(e.nonzeros >= run.sim->assembler().pattern().nonzeros());
   CHECK(e.nonzeros - run.sim->assembler().pattern().nonzeros() < 1000.0);  // only node rows are bounded
   CHECK(e.pointer == "/cables/0/segments");
+  // The shipped two-part tow: the vehicle's own 9 unknowns come from the element itself
+  // (NodeElement::own_unknown_count), as they would for a plug-in's body; exact again.
+  const Json tow = cablenet::testing::read_json_file("topologies/two_part_tow.json");
+  cablenet::testing::Run two_part(tow);
+  CHECK(cablenet::estimate_memory(tow).unknowns == two_part.sim->assembler().dofs().unknowns());
+  CHECK(cablenet::count_nodes(two_part.topology.model->nodes).own_unknowns == 9.0);
 
   // Linear in the segment count, and absurd counts are estimated, not overflowed.
   const cablenet::MemoryEstimate big = cablenet::estimate_memory(single_tow(1e12));
@@ -138,7 +144,7 @@ TEST_CASE("CABLENET_MEMORY_AVAILABLE overrides MemAvailable; malformed values ar
     setenv("CABLENET_MEMORY_AVAILABLE", std::to_string(avail).c_str(), 1);
     cablenet::Diagnostics diag("big.json");
     cablenet::Params root(j, "", diag);
-    CHECK(cablenet::check_memory(root) == (avail > need));
+    CHECK(cablenet::check_memory(root, {2.0, 1.0, 0.0}) == (avail > need));  // the ship, the depressor
     CHECK(diag.ok() == (avail > need));
     if (!diag.ok()) CHECK(diag.problems()[0].pointer == "/cables/0/segments");
   }

@@ -159,7 +159,7 @@ std::unique_ptr<Model> build_model(Params& root, const ElementRegistry& registry
 
   // Memory estimate: a problem too large for the machine is refused here, before any
   // cable allocates its mesh (memory_estimate.hpp, docs/reliability.md "Memory").
-  const bool fits = check_memory(root);
+  const bool fits = check_memory(root, count_nodes(model->nodes));
   // Cables and the links they make.
   struct AttachmentKeys {
     std::optional<std::string> from, to;

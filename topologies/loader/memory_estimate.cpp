@@ -48,9 +48,9 @@ constexpr double kIndexBytesPerUnknown = 12.0;
 constexpr double kBytesPerNonzero = 64.0;
 /// Jacobian nonzeros of one cable segment: 6 rows x (6 + 6) unknowns (cable.cpp declare()).
 constexpr double kNonzerosPerSegment = 72.0;
-/// Nodes: at most 9 own unknowns (vehicle6dof); at most 256 nonzeros of their own rows plus
-/// 64 per cable end bound to them (a vehicle with one cable: 162; a 64-end junction: 3420).
-constexpr double kUnknownsPerVehicle = 9.0;
+/// Nodes: the unknowns of their own they report (9 for the vehicle); at most 256 nonzeros of
+/// their own rows plus 64 per cable end bound to them (a vehicle with one cable: 162; a 64-end
+/// junction: 3420).
 constexpr double kNonzerosPerNode = 256.0;
 constexpr double kNonzerosPerCableEnd = 64.0;
 /// A steady closure (a cable closing a loop) reads every node of its path: 3 rows x 6.
@@ -101,18 +101,6 @@ double cable_segments(const Json& cable, std::string& key) {
   return 1.0;
 }
 
-bool is_prescribed(const Json& node) {
-  if (!node.is_object()) return false;
-  const auto it = node.find("type");
-  return it != node.end() && it->is_string() && (*it == "ship" || *it == "anchor");
-}
-
-bool is_vehicle(const Json& node) {
-  if (!node.is_object()) return false;
-  const auto it = node.find("type");
-  return it != node.end() && it->is_string() && *it == "vehicle6dof";
-}
-
 std::string count(double v) {
   std::ostringstream s;
   if (v < 1e15)
@@ -124,16 +112,20 @@ std::string count(double v) {
 
 }  // namespace
 
-MemoryEstimate estimate_memory(const Json* nodes, const Json* cables, const Json* simulation) {
-  MemoryEstimate e;
-  double n_nodes = 0.0, n_prescribed = 0.0, n_vehicles = 0.0, n_cables = 0.0, listed = 0.0;
-  if (nodes && nodes->is_array()) {
-    for (const Json& n : *nodes) {
-      n_nodes += 1.0;
-      n_prescribed += is_prescribed(n) ? 1.0 : 0.0;
-      n_vehicles += is_vehicle(n) ? 1.0 : 0.0;
-    }
+NodeCounts count_nodes(const std::vector<std::unique_ptr<NodeElement>>& nodes) {
+  NodeCounts c;
+  for (const auto& n : nodes) {
+    c.nodes += 1.0;
+    c.prescribed += n->prescribed() ? 1.0 : 0.0;
+    c.own_unknowns += n->own_unknown_count();
   }
+  return c;
+}
+
+MemoryEstimate estimate_memory(const NodeCounts& node_counts, const Json* cables, const Json* simulation) {
+  MemoryEstimate e;
+  const double n_nodes = node_counts.nodes, n_prescribed = node_counts.prescribed;
+  double n_cables = 0.0, listed = 0.0;
   double largest = 0.0;
   if (cables && cables->is_array()) {
     for (std::size_t i = 0; i < cables->size(); ++i) {
@@ -149,7 +141,7 @@ MemoryEstimate estimate_memory(const Json* nodes, const Json* cables, const Json
     }
   }
   e.cable_nodes = e.segments + n_cables;
-  e.unknowns = 6.0 * e.cable_nodes + kUnknownsPerVehicle * n_vehicles;
+  e.unknowns = 6.0 * e.cable_nodes + node_counts.own_unknowns;
   // Every node but the prescribed ones has one parent cable in the spanning forest; the
   // other cables close loops, each with a closure reading (at most) every cable node.
   const double closures = std::max(0.0, n_cables - (n_nodes - n_prescribed));
@@ -180,13 +172,27 @@ MemoryEstimate estimate_memory(const Json* nodes, const Json* cables, const Json
   return e;
 }
 
-MemoryEstimate estimate_memory(const Json& topology) {
+MemoryEstimate estimate_memory(const Json& topology, const ElementRegistry& registry) {
   auto section = [&](const char* key) -> const Json* {
     if (!topology.is_object()) return nullptr;
     const auto it = topology.find(key);
     return it == topology.end() ? nullptr : &*it;
   };
-  return estimate_memory(section("nodes"), section("cables"), section("simulation"));
+  std::vector<std::unique_ptr<NodeElement>> nodes;
+  if (const Json* list = section("nodes"); list && list->is_array()) {
+    Diagnostics ignored;
+    Environment env;
+    const BuildContext ctx{&env, nullptr, "."};
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const Json& n = (*list)[i];
+      const NodeFactory* f =
+          n.is_object() && n.contains("type") && n["type"].is_string() ? registry.node(n["type"]) : nullptr;
+      Params p(n, "/nodes/" + std::to_string(i), ignored);
+      if (f)
+        if (auto node = (*f)(n.value("id", std::string()), p, ctx)) nodes.push_back(std::move(node));
+    }
+  }
+  return estimate_memory(count_nodes(nodes), section("cables"), section("simulation"));
 }
 
 namespace {
@@ -296,8 +302,8 @@ std::string format_gigabytes(double bytes) {
   return s.str() + " GB";
 }
 
-bool check_memory(Params& root) {
-  const MemoryEstimate e = estimate_memory(root.raw("nodes"), root.raw("cables"), root.raw("simulation"));
+bool check_memory(Params& root, const NodeCounts& nodes) {
+  const MemoryEstimate e = estimate_memory(nodes, root.raw("cables"), root.raw("simulation"));
   const AvailableMemory avail = available_memory();
   std::ostringstream what;
   what << count(e.segments) << " segments in all make " << count(e.unknowns) << " unknowns, "

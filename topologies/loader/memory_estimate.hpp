@@ -1,11 +1,16 @@
 #pragma once
-// Peak-memory estimate of a run, from the topology's JSON alone (docs/reliability.md,
-// "Memory"). The loader calls check_memory() before any element is built, so a problem
+// Peak-memory estimate of a run, from the topology's JSON and its nodes (docs/reliability.md,
+// "Memory"). The loader calls check_memory() once the nodes exist (each says how many
+// unknowns of its own it will declare) and before any cable is built, so a problem
 // too large for the machine is refused with the estimate in the message instead of being
 // attempted (and killed by the kernel, or ending in std::bad_alloc half way).
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "core/element.hpp"
 #include "core/params.hpp"
+#include "core/registry.hpp"
 
 namespace cablenet {
 
@@ -32,11 +37,22 @@ struct MemoryEstimate {
   std::string pointer;
 };
 
-/// Estimate from the parsed topology (the whole file). Values the loader will refuse
-/// anyway (a negative or non-numeric segment count) count as one segment.
-MemoryEstimate estimate_memory(const Json& topology);
-/// Same, from the file's "nodes", "cables" and "simulation" sections (each may be null).
-MemoryEstimate estimate_memory(const Json* nodes, const Json* cables, const Json* simulation);
+/// What the estimate needs of the nodes, asked of the built elements themselves (no type name
+/// is tested: a plug-in's body counts as it declares, NodeElement::own_unknown_count).
+struct NodeCounts {
+  double nodes = 0.0;
+  double prescribed = 0.0;    ///< NodeElement::prescribed(): no parent cable in the forest
+  double own_unknowns = 0.0;  ///< sum of NodeElement::own_unknown_count()
+};
+NodeCounts count_nodes(const std::vector<std::unique_ptr<NodeElement>>& nodes);
+
+/// Estimate from the nodes and the file's "cables" and "simulation" sections (each may be
+/// null). Values the loader will refuse anyway (a negative or non-numeric segment count)
+/// count as one segment.
+MemoryEstimate estimate_memory(const NodeCounts& nodes, const Json* cables, const Json* simulation);
+/// Same from a whole topology's JSON, its nodes built through `registry` to be asked (nodes
+/// that do not build are left out); for tests and tools that have no loaded model.
+MemoryEstimate estimate_memory(const Json& topology, const ElementRegistry& registry = builtin_registry());
 
 /// Memory the run may use [bytes] and where that number came from.
 struct AvailableMemory {
@@ -65,10 +81,10 @@ AvailableMemory available_memory();
 /// "1.23 GB" (GB = 1e9 bytes).
 std::string format_gigabytes(double bytes);
 
-/// The loader's check (topologies/loader/builder.cpp, before any element is built):
+/// The loader's check (topologies/loader/builder.cpp, after the nodes, before any cable):
 /// records "POINTER: estimated memory X GB exceeds the Y GB available ..." when the run
 /// would not fit, or a problem when the counts exceed the sparse solver's 32-bit indices.
 /// Returns true when the run fits.
-bool check_memory(Params& root);
+bool check_memory(Params& root, const NodeCounts& nodes);
 
 }  // namespace cablenet
