@@ -73,6 +73,7 @@ file(GLOB_RECURSE CABLENET_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/elements/*.cpp ${CMAKE_SOURCE_DIR}/topologies/*.cpp
      ${CMAKE_SOURCE_DIR}/io/*.cpp ${CMAKE_SOURCE_DIR}/run/*.cpp
      ${CMAKE_SOURCE_DIR}/study/*.cpp)
+list(FILTER CABLENET_SOURCES EXCLUDE REGEX "/study/mpi/")  # libcablenet_study_mpi, below
 # The commit the binary was built from (core/build_info.hpp), refreshed at every build but
 # rewritten only when it changed.
 set(CABLENET_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
@@ -102,6 +103,35 @@ target_compile_options(cablenet_lib PRIVATE ${CABLENET_WARNINGS} -fno-semantic-i
 if(CABLENET_ARCH STREQUAL "x86-64-v3")
   target_compile_options(cablenet_lib INTERFACE $<INSTALL_INTERFACE:-march=x86-64-v3>)
 endif()
+
+# `cablenet study` looks for libcablenet_study_mpi beside the program, then in the installed
+# library folder (study/case_distributor.cpp).
+file(RELATIVE_PATH CABLENET_LIB_FROM_BIN /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR})
+set_source_files_properties(${CMAKE_SOURCE_DIR}/study/case_distributor.cpp PROPERTIES
+                            COMPILE_DEFINITIONS CABLENET_LIB_FROM_BIN="${CABLENET_LIB_FROM_BIN}")
+
+# Studies across machines under mpirun (docs/studies.md): its own library, which `cablenet study`
+# dlopen()s only under mpirun, so that neither the program nor libcablenet links libmpi (start-up
+# time of `cablenet run`). Built into the program's folder, where the program finds it.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no libmpi_cxx (deprecated C++ bindings)
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  set(CABLENET_MPI_DEFAULT ON)
+else()
+  set(CABLENET_MPI_DEFAULT OFF)
+endif()
+option(CABLENET_MPI "Build libcablenet_study_mpi: 'mpirun -n K cablenet study' spreads a study over K ranks"
+       ${CABLENET_MPI_DEFAULT})
+if(CABLENET_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_library(cablenet_study_mpi MODULE ${CMAKE_SOURCE_DIR}/study/mpi/mpi_case_distributor.cpp)
+  target_link_libraries(cablenet_study_mpi PRIVATE cablenet_lib MPI::MPI_CXX)
+  target_compile_options(cablenet_study_mpi PRIVATE ${CABLENET_WARNINGS})
+  set_target_properties(cablenet_study_mpi PROPERTIES PREFIX "lib" OUTPUT_NAME cablenet_study_mpi
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} INSTALL_RPATH "$ORIGIN")
+  install(TARGETS cablenet_study_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
+message(STATUS "cablenet: MPI studies (CABLENET_MPI) ${CABLENET_MPI}")
 
 # The conformance kit (conformance/element_conformance.hpp): the checks of the built-in
 # elements for a plug-in's, installed as cablenet::conformance (docs/extending.md).
@@ -183,6 +213,13 @@ add_test(NAME schema COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/reliabil
 # The VTK output read back with the VTK library itself against the CSVs (Debian's python3-vtk9).
 add_test(NAME vtk COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/vtk/vtk_check.py $<TARGET_FILE:cablenet>
                           ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/vtk_check)
+# A study under `mpirun -n 2` against the same study in one process (docs/studies.md, "Across machines").
+add_test(NAME mpi COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/mpi_study_check.sh $<TARGET_FILE:cablenet>
+                          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/mpi_study_check ${CABLENET_MPI})
+set_tests_properties(mpi PROPERTIES LABELS mpi SKIP_RETURN_CODE 77)
+if(CABLENET_MPI)
+  add_dependencies(cablenet_tests cablenet_study_mpi)  # built with what the tests run
+endif()
 # examples/paper/make_figures.sh, the paper's figures, on a 20 s run (Debian's python3-matplotlib).
 add_test(NAME paper_figures COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/make_figures_check.sh $<TARGET_FILE:cablenet>
                                     ${CMAKE_BINARY_DIR}/paper_figures_check)

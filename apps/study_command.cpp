@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -10,6 +11,7 @@
 #include "apps/options.hpp"
 #include "apps/python_script.hpp"
 #include "core/plugins.hpp"
+#include "study/case_distributor.hpp"
 #include "study/study_runner.hpp"
 
 namespace cablenet {
@@ -37,7 +39,10 @@ const char* kStudyHelp =
     "  --no-figures  results.csv only\n"
     "\n"
     "Exit codes: 0 every case ran, 1 usage, 2 bad study file, 3 some cases failed (see results.csv),\n"
-    "4 results.csv could not be written, or the figures could not be drawn.\n";
+    "4 results.csv could not be written, or the figures could not be drawn.\n"
+    "\n"
+    "Under 'mpirun -n K' the cases are spread over the K ranks (each with --jobs threads), which\n"
+    "share DIR; rank 0 writes results.csv, prints and draws (docs/studies.md, \"Across machines\").\n";
 
 /// "study: 12/16 cases (1 failed, 3 done before), 0.80 cases/s, ETA 5 s": a redrawn bar on a
 /// terminal, one line per case otherwise.
@@ -71,6 +76,9 @@ bool draw_figures(const std::string& dir) {
 }  // namespace
 
 int command_study(const std::vector<std::string>& args, const ElementRegistry& registry) {
+  // First, so that under mpirun only rank 0 prints even a usage error (docs/studies.md, "Across machines").
+  const std::unique_ptr<CaseDistributor> distributor = load_case_distributor();
+  const bool leader = !distributor || distributor->leader();
   std::string file, out;
   std::vector<std::string> plugins;
   std::vector<Override> settings;  // --duration, --dt: checked by the loader like the file's
@@ -115,9 +123,17 @@ int command_study(const std::vector<std::string>& args, const ElementRegistry& r
   options.jobs = static_cast<unsigned>(std::min(jobs, 4096L));
   options.command = "cablenet study " + file;
   for (const std::string& p : plugins) options.command += " --plugin " + p;
+  options.distributor = distributor.get();
   const bool terminal = isatty(STDERR_FILENO) != 0;
   if (!quiet) options.on_case = [terminal](const StudyProgress& p) { print_progress(p, terminal); };
-  const StudyReport report = run_study(study, types, options);
+  StudyReport report;
+  try {
+    report = run_study(study, types, options);
+  } catch (const std::exception& e) {
+    if (distributor) distributor->abort_if_running(e.what());
+    throw;
+  }
+  if (!leader) return 0;  // rank 0 reports, draws and gives the study's exit code
   if (!quiet)
     std::fprintf(stderr, "%s: %zu cases, %zu failed, %zu done before, in %.2f s wall\nresults: %s/%s\n",
                  study.name.c_str(), report.cases, report.failed, report.cached, report.wall,

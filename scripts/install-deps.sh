@@ -4,6 +4,7 @@ set -euo pipefail
 #   scripts/install-deps.sh          what building, running and testing need
 #   scripts/install-deps.sh fuzz     and clang with its sanitizer runtimes (scripts/fuzz.sh)
 packages=(cmake g++ make libeigen3-dev libsuitesparse-dev nlohmann-json3-dev catch2 python3-matplotlib python3-numpy python3-jsonschema
+          openmpi-bin libopenmpi-dev                                   # studies under mpirun (docs/studies.md)
           python3-vtk9                                                 # the VTK output's test (tests/vtk)
           pybind11-dev python3-pybind11 python3-dev python3-pytest)  # the Python module (docs/python.md)
 [ "${1:-}" != fuzz ] || packages+=(clang libclang-rt-14-dev)

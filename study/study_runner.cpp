@@ -7,11 +7,13 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "io/folder_lock.hpp"
 #include "io/run_metadata.hpp"
+#include "study/case_distributor.hpp"
 #include "study/case_run.hpp"
 #include "study/results_table.hpp"
 #include "study/target_solve.hpp"
@@ -75,22 +77,41 @@ class StudyRun {
       : study_(study),
         registry_(registry),
         options_(options),
+        distributor_(options.distributor),
         base_(read_base(study, registry)),
         cases_(study_cases(study, base_gravity(base_, study))) {}
 
   StudyReport run() {
     check_paths(study_, base_, cases_);
-    const FolderLock lock(options_.directory);  // one study per folder at a time
-    fs::create_directories(case_root());
-    write_file_atomically(fs::path(options_.directory) / kStudyPlanFile, study_plan(study_).dump(2) + "\n");
+    std::optional<FolderLock> lock;
+    // The leader's setup; another process runs nothing until begin() says it succeeded.
+    std::exception_ptr setup_failure;
+    try {
+      if (leader()) {
+        lock.emplace(options_.directory);  // one study per folder at a time (its other processes share it)
+        fs::create_directories(case_root());
+        write_file_atomically(fs::path(options_.directory) / kStudyPlanFile,
+                              study_plan(study_).dump(2) + "\n");
+      }
+    } catch (...) {
+      setup_failure = std::current_exception();
+    }
     plan();
+    if (distributor_)
+      distributor_->begin(!setup_failure, to_run_.size(), [this](CaseRow row) {
+        const std::size_t i = row.index;
+        finished(i, std::move(row));
+      });
+    if (setup_failure) std::rethrow_exception(setup_failure);
     const unsigned jobs =
         std::max(1u, std::min<unsigned>(options_.jobs, static_cast<unsigned>(to_run_.size())));
     std::vector<std::thread> threads;
     for (unsigned w = 1; w < jobs; ++w) threads.emplace_back([this, w] { work(w); });
     work(0);
     for (std::thread& t : threads) t.join();
+    if (distributor_) distributor_->end();
     if (output_failure_) std::rethrow_exception(output_failure_);
+    if (!leader()) return StudyReport{ran_here_, progress_.failed, progress_.cached, seconds_since(start_)};
     // A case with the topology of an earlier one has its results.
     for (std::size_t i = 0; i < cases_.size(); ++i) {
       if (same_as_[i] == cases_.size()) continue;
@@ -108,6 +129,7 @@ class StudyRun {
   }
 
  private:
+  bool leader() const { return !distributor_ || distributor_->leader(); }
   fs::path case_root() const { return fs::path(options_.directory) / "cases"; }
   static double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -152,10 +174,10 @@ class StudyRun {
 
   /// Takes cases off the list until none is left.
   void work(unsigned worker) {
-    for (std::size_t k; (k = next_++) < to_run_.size();) {
+    for (std::size_t k; (k = take()) < to_run_.size();) {
       const std::size_t i = to_run_[k];
       CaseRow row = rows_[i];
-      row.worker = std::to_string(worker);
+      row.worker = distributor_ ? distributor_->worker(worker) : std::to_string(worker);
       const Clock::time_point t0 = Clock::now();
       try {
         const fs::path dir = case_root() / row.key;
@@ -192,6 +214,12 @@ class StudyRun {
     }
   }
 
+  /// The next entry of to_run_: this process's own count, or the distributor's for all of them.
+  std::size_t take() {
+    if (next_ >= to_run_.size()) return to_run_.size();  // after a failed write
+    return distributor_ ? distributor_->next() : next_++;
+  }
+
   /// The target's value for case i (its steady solves counted in the row); std::runtime_error
   /// with the root finder's reason when it found none.
   double solve(CaseRow& row, std::size_t i) {
@@ -209,8 +237,17 @@ class StudyRun {
     }
   }
 
-  /// Records a case's row and rewrites results.csv; after a failed write no case starts.
+  /// Records a case's row and rewrites results.csv; after a failed write no case starts. Under
+  /// a distributor, a process other than the leader sends the row to it instead.
   void finished(std::size_t i, CaseRow row) {
+    if (!leader()) {
+      distributor_->finished(row);
+      const std::lock_guard<std::mutex> guard(mutex_);
+      ++ran_here_;
+      progress_.failed += row.status != "ok";
+      progress_.cached += row.worker == "cached";
+      return;
+    }
     const std::lock_guard<std::mutex> guard(mutex_);
     rows_[i] = std::move(row);
     done_[i] = true;
@@ -230,7 +267,8 @@ class StudyRun {
   const Study& study_;
   const ElementRegistry& registry_;
   const StudyOptions& options_;
-  const Json base_;  ///< the base topology's JSON
+  CaseDistributor* const distributor_;  ///< null: this process runs every case
+  const Json base_;                     ///< the base topology's JSON
   const std::vector<StudyCase> cases_;
   const Clock::time_point start_ = Clock::now();
   std::vector<CaseRow> rows_;
@@ -240,6 +278,7 @@ class StudyRun {
   std::atomic<std::size_t> next_{0};  ///< the next entry of to_run_ to take
   std::mutex mutex_;                  ///< guards rows_, done_, progress_ and results.csv
   StudyProgress progress_;
+  std::size_t ran_here_ = 0;  ///< the cases a process other than the leader ran
   std::exception_ptr output_failure_;
 };
 

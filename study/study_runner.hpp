@@ -12,6 +12,8 @@
 
 namespace cablenet {
 
+class CaseDistributor;
+
 struct StudyProgress {
   std::size_t done = 0, total = 0, failed = 0, cached = 0;
   double wall = 0.0;  ///< [s] since the study started
@@ -22,6 +24,9 @@ struct StudyOptions {
   unsigned jobs = 1;                                  ///< threads
   std::string command;                                ///< recorded in every case's summary.json
   std::function<void(const StudyProgress&)> on_case;  ///< after every case, on one thread at a time
+  /// Several processes sharing the study (study/case_distributor.hpp); null: this one runs
+  /// every case. Only its leader writes results.csv and calls on_case (for every process's cases).
+  CaseDistributor* distributor = nullptr;
 };
 
 struct StudyReport {
@@ -29,7 +34,8 @@ struct StudyReport {
   double wall = 0.0;  ///< [s]
 };
 
-/// Runs the study. InputError (before any case runs) when a parameter's path does not resolve
+/// Runs the study. Under a distributor, the report of a process other than the leader counts
+/// only its own cases. InputError (before any case runs) when a parameter's path does not resolve
 /// in the base topology; OutputError when results.csv cannot be written.
 StudyReport run_study(const Study& study, const ElementRegistry& registry, const StudyOptions& options);
 
