@@ -4,11 +4,13 @@
 # ranks ran cases, rank 0 alone printed, a re-run under mpirun reads every case back, and a bad
 # study file or a missing MPI library stops every rank with one message.
 #   tests/mpi/mpi_study_check.sh CABLENET_BINARY SOURCE_DIR WORK_DIR CABLENET_MPI
-# Exit 77 (ctest: skipped) when the build has no MPI.
+# Exit 77 (ctest: skipped) when the build has no MPI, except under CI=true (.ci/run), where it fails.
 set -euo pipefail
 cablenet="$1" root="$2" work="$3" with_mpi="$4"
 if [ "$with_mpi" != ON ] || ! command -v mpirun >/dev/null; then
   echo "skipped: this build has no MPI (CABLENET_MPI=$with_mpi; scripts/install-deps.sh installs OpenMPI)"
+  # CI installs OpenMPI (scripts/install-deps.sh): there a skip would hide a broken setup.
+  [ "${CI:-}" != true ] || { echo "FAIL: CI=true, and the MPI study must run" >&2; exit 1; }
   exit 77
 fi
 rm -rf "$work" && mkdir -p "$work"
