@@ -21,6 +21,25 @@ using cablenet::testing::result_files;
 using cablenet::testing::run_cablenet;
 using cablenet::testing::slurp;
 
+namespace {
+
+/// True when the pieces of `pattern` between its '*'s occur in `text` in order.
+bool contains_in_order(const std::string& text, const std::string& pattern) {
+  std::size_t at = 0, start = 0;
+  while (true) {
+    const std::size_t star = pattern.find('*', start);
+    const std::string piece =
+        pattern.substr(start, star == std::string::npos ? std::string::npos : star - start);
+    at = text.find(piece, at);
+    if (at == std::string::npos) return false;
+    at += piece.size();
+    if (star == std::string::npos) return true;
+    start = star + 1;
+  }
+}
+
+}  // namespace
+
 TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "[reliability]") {
   cablenet::testing::TempDir dir;
   const std::string topo = dir.file("tow.json", cablenet::fuzz::resume_fuzz_topology());
@@ -48,8 +67,10 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
       {"tracks_byte.bin", {2, "checkpoint-tracks.bin: does not hold the 5 samples the checkpoint recorded"}},
       {"tracks_cut.bin",
        {2, "checkpoint-tracks.bin: 200 bytes, shorter than the 440 it had at the checkpoint"}},
-      {"csv_byte.bin", {2, "nodes/depressor.csv: its first 418 bytes are not those the checkpoint recorded"}},
-      {"csv_cut.bin", {2, "nodes/depressor.csv: 10 bytes, shorter than the 418 it had at the checkpoint"}},
+      // (a CSV's length at the checkpoint depends on the build: its numbers are printed shortest
+      // round-trip, and -O1 and x86-64-v3 builds differ at rounding level; '*' is any text)
+      {"csv_byte.bin", {2, "nodes/depressor.csv: its first * bytes are not those the checkpoint recorded"}},
+      {"csv_cut.bin", {2, "nodes/depressor.csv: 10 bytes, shorter than the * it had at the checkpoint"}},
       // A byte after the checkpoint's offset: cut back with the rows after it, then redone.
       {"csv_after_checkpoint.bin", {0, ""}},
       // A damaged summary.json is not the run's record any more: the resume writes its own
@@ -71,7 +92,7 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
     if (r.exit_code == 2) CHECK(r.output.find(out.string()) != std::string::npos);  // names what it refused
     if (const auto it = expected.find(name); it != expected.end()) {
       CHECK(r.exit_code == it->second.first);
-      CHECK(r.output.find(it->second.second) != std::string::npos);
+      CHECK(contains_in_order(r.output, it->second.second));
     }
     if (r.exit_code == 0) CHECK(result_files(out) == files);  // a resumed run redoes the same bytes
   }

@@ -30,8 +30,9 @@ Json max_gaps(const cablenet::testing::TempDir& dir, const std::string& file, co
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   std::ifstream in(out + "/summary.json");
+  const Json summary = Json::parse(in);  // named: a range-for would not keep a temporary alive
   Json gaps;
-  for (const auto& [id, node] : Json::parse(in)["nodes"].items()) gaps[id] = node["max_position_gap [m]"];
+  for (const auto& [id, node] : summary["nodes"].items()) gaps[id] = node["max_position_gap [m]"];
   return gaps;
 }
 
