@@ -191,6 +191,10 @@ std::optional<std::string> unprivileged_prefix() {
   if (geteuid() != 0) return "";
   const std::string prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
   if (run_shell(prefix + "true").exit_code != 0) return std::nullopt;
+  // The other user must be able to reach the program and its libraries: a checkout inside a
+  // folder of mode 0700 (mktemp -d) hides the build from it (the loader exits 127).
+  const int probe = run_shell(prefix + CABLENET_BINARY + " --help").exit_code;
+  if (probe == 126 || probe == 127) return std::nullopt;
   return prefix;
 }
 
@@ -200,7 +204,9 @@ TEST_CASE("permission problems are named in words: an unreadable topology, a fol
           "[cli]") {
   const std::optional<std::string> as_user = unprivileged_prefix();
   if (!as_user) {
-    WARN("permissions cannot be tested here: running as root without setpriv");
+    WARN(
+        "permissions cannot be tested here: running as root, and no other user can run this build "
+        "(no setpriv, or the build folder is not reachable by user nobody)");
     return;
   }
   TempDir dir;
