@@ -209,7 +209,8 @@ foreach(group unit conformance validation cli reliability)
   set_tests_properties(${group} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
 # The topology JSON Schema against the shipped files and the broken-topology table (Debian's python3-jsonschema).
-add_test(NAME schema COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/reliability/schema_check.py ${CMAKE_SOURCE_DIR})
+add_test(NAME schema COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/reliability/schema_check.py ${CMAKE_SOURCE_DIR}
+                                $<TARGET_FILE:cablenet>)
 # The VTK output read back with the VTK library itself against the CSVs (Debian's python3-vtk9).
 add_test(NAME vtk COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/vtk/vtk_check.py $<TARGET_FILE:cablenet>
                           ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/vtk_check)

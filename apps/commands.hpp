@@ -27,6 +27,8 @@ using StopCheck = std::function<int()>;
 int command_run(const std::vector<std::string>& args, bool steady_only, const ElementRegistry& registry,
                 StopCheck stop = {});
 int command_validate(const std::vector<std::string>& args, const ElementRegistry& registry);
+/// `cablenet schema`: the format's JSON Schema or key tables, plug-ins included (apps/schema_command.cpp).
+int command_schema(const std::vector<std::string>& args, const ElementRegistry& registry);
 /// `cablenet study STUDY.json` (docs/studies.md).
 int command_study(const std::vector<std::string>& args, const ElementRegistry& registry);
 int command_bench(const std::vector<std::string>& args, const ElementRegistry& registry);

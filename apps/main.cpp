@@ -1,7 +1,6 @@
-// cablenet command line: run, steady, validate, study, plot, bench, conformance. Errors are caught here once
-// and printed as one clear message; exit codes: 0 ok, 1 usage, 2 bad input,
-// 3 solver failure, 4 output failed (a results file could not be written), 128+signal when
-// interrupted.
+// cablenet command line: run, steady, validate, schema, study, plot, bench, conformance. Errors are caught
+// here once and printed as one clear message; exit codes: 0 ok, 1 usage, 2 bad input, 3 solver failure, 4
+// output failed (a results file could not be written), 128+signal when interrupted.
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -30,6 +29,8 @@ const char* kUsage =
     "  run FILE.json       solve the steady state, step it in time, write results\n"
     "  steady FILE.json    solve only the steady state and write it\n"
     "  validate FILE.json  check a topology file and report every problem in it\n"
+    "  schema              print the topology format's JSON Schema (or --markdown key tables), plug-ins "
+    "included\n"
     "  study STUDY.json    run the cases of a parameter study on every core, into one results.csv\n"
     "  plot RESULTS_DIR    draw a results folder's shapes, bodies, tensions and Newton iterations\n"
     "  bench               time Newton iterations and steps of the single tow (Release build)\n"
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     if (command == "run") return cablenet::command_run(args, false, registry);
     if (command == "steady") return cablenet::command_run(args, true, registry);
     if (command == "validate") return cablenet::command_validate(args, registry);
+    if (command == "schema") return cablenet::command_schema(args, registry);
     if (command == "study") return cablenet::command_study(args, registry);
     if (command == "plot") return cablenet::command_plot(args);
     if (command == "bench") return cablenet::command_bench(args, registry);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/diagnostics.hpp"
+#include "core/plugins.hpp"
 #include "solver/jacobian_check.hpp"
 #include "solver/simulation.hpp"
 #include "solver/simulation_checkpoint.hpp"
@@ -14,10 +15,8 @@ namespace cablenet {
 
 namespace {
 
-/// Keys every object may carry and no parser reads (core/params.cpp).
-bool ignored_key(const std::string& k) {
-  return k == "id" || k == "type" || k == "$schema" || k == "description" || k == "comment";
-}
+/// Keys the builder reads for every node, and those every object may carry and no parser reads.
+bool not_the_factorys(const std::string& k) { return k == "id" || k == "type" || ignored_key(k); }
 
 /// `key` with its second and third letters swapped ("diameter" -> "daimeter"); empty when
 /// that changes nothing (too short, or the letters are equal).
@@ -197,7 +196,28 @@ class Checker {
     return {};
   }
 
+  /// The type declares its keys (core/key_table.hpp), so `cablenet schema` describes them; that
+  /// its factory reads no other key, the load has shown (Params refuses an undeclared one).
+  void key_declarations() {
+    // A type of a plug-in the topology's "plugins" key loaded is in the loader's registry, not
+    // in the one given: the same libraries (loaded once, so these are the same types) add it.
+    std::vector<std::string> libraries;
+    if (!registry_.has(report_.type))
+      for (const PluginRecord& p : topo_.plugins) libraries.push_back(p.path);
+    const ElementRegistry types = with_plugins(registry_, libraries, file_ + ": /plugins");
+    const std::shared_ptr<const KeyTable> keys = types.keys(report_.type);
+    std::string undeclared;
+    if (keys)
+      for (const auto& [key, value] : topo_.source["nodes"][json_index_].items())
+        if (!not_the_factorys(key) && !keys->find(key)) undeclared += (undeclared.empty() ? "" : ", ") + key;
+    add("its JSON keys are declared", keys && undeclared.empty(),
+        !keys ? "registered without a key table: register it with add_node(type, summary, keys, factory)"
+        : undeclared.empty() ? std::to_string(keys->keys.size()) + " keys declared"
+                             : "keys read but not declared: " + undeclared);
+  }
+
   void json_errors() {
+    key_declarations();
     const std::string at = "/nodes/" + std::to_string(json_index_) + "/";
     const std::vector<Problem> unknown = problems_with([](Json& o) { o["conformance_unknown_key"] = 1; });
     bool named = false;
@@ -211,7 +231,7 @@ class Checker {
     const Json& object = topo_.source["nodes"][json_index_];
     for (auto it = object.begin(); it != object.end(); ++it) {
       const std::string key = it.key(), wrong = misspelt(key);
-      if (ignored_key(key) || wrong.empty() || object.contains(wrong)) continue;
+      if (not_the_factorys(key) || wrong.empty() || object.contains(wrong)) continue;
       const std::vector<Problem> found = problems_with([&](Json& o) {
         o[wrong] = o[key];
         o.erase(key);

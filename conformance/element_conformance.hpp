@@ -41,6 +41,7 @@ struct ConformanceReport {
 ///    equations) and at `random_states` perturbed states, every entry inside a declared coupling;
 ///  - a step restored from a checkpoint repeats the original bit for bit, and save_state /
 ///    load_state round-trip its state exactly;
+///  - its keys are declared (a key table, core/key_table.hpp) and the object uses no other;
 ///  - an unknown key in its JSON object is refused with the key's JSON pointer, a misspelt one
 ///    with a did-you-mean of the right key (its parser reads keys through Params and finishes).
 /// Never throws for a failing element: every problem is a failed check in the report.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/number_rule.hpp"
 
@@ -75,8 +76,8 @@ std::string pointer_escape(const std::string& key) {
   return out;
 }
 
-Params::Params(const Json& object, std::string pointer, Diagnostics& diag)
-    : json_(&object), pointer_(std::move(pointer)), diag_(&diag) {
+Params::Params(const Json& object, std::string pointer, Diagnostics& diag, const KeyTable* keys)
+    : json_(&object), pointer_(std::move(pointer)), diag_(&diag), keys_(keys) {
   if (!json_->is_object()) {
     diag_->add(pointer_, "expected an object");
     json_ = &kEmpty;
@@ -86,6 +87,7 @@ Params::Params(const Json& object, std::string pointer, Diagnostics& diag)
 bool Params::has(const std::string& key) const { return json_->contains(key); }
 
 const Json* Params::lookup(const std::string& key, bool required, const char* expected) {
+  if (keys_ && !keys_->find(key) && !ignored_key(key)) throw undeclared(key);
   used_.insert(key);
   auto it = json_->find(key);
   if (it == json_->end()) {
@@ -240,8 +242,129 @@ Params Params::object(const std::string& key, bool required) {
   return Params(*v, pointer(key), *diag_);
 }
 
+std::logic_error Params::undeclared(const std::string& key) const {
+  return std::logic_error("the reader of " + pointer_ + " reads the key \"" + key +
+                          "\", which its key table does not declare (core/key_table.hpp)" +
+                          (keys_ ? "" : "; it has no key table: Params::get reads declared keys only"));
+}
+
+const KeySpec& Params::spec(const std::string& key, std::initializer_list<KeyKind> kinds) const {
+  const KeySpec* k = keys_ ? keys_->find(key) : nullptr;
+  if (!k) throw undeclared(key);
+  for (KeyKind kind : kinds)
+    if (k->kind == kind) return *k;
+  throw std::logic_error("Params::get(\"" + key + "\") at " + pointer_ +
+                         " reads it as another kind than declared");
+}
+
+double Params::declared_number(const KeySpec& k, std::optional<double> def) {
+  if (!def && k.default_value.is_number()) def = k.default_value.get<double>();
+  const double v = k.sign == Sign::kPositive      ? positive(k.name, def)
+                   : k.sign == Sign::kNonNegative ? non_negative(k.name, def)
+                                                  : number(k.name, def);
+  if (has(k.name) && ((k.minimum && v < *k.minimum) || (k.maximum && v > *k.maximum))) {
+    std::ostringstream m;
+    m << "expected a number from " << k.minimum.value_or(-kMaxMagnitude) << " to "
+      << k.maximum.value_or(kMaxMagnitude) << ", got " << v;
+    diag_->add(pointer(k.name), m.str());
+    return def.value_or(k.minimum.value_or(0.0));
+  }
+  return v;
+}
+
+Eigen::Vector3d Params::declared_vec3(const KeySpec& k, std::optional<Eigen::Vector3d> def) {
+  if (!def && k.default_value.is_array() && k.default_value.size() == 3)
+    def = Eigen::Vector3d(k.default_value[0].get<double>(), k.default_value[1].get<double>(),
+                          k.default_value[2].get<double>());
+  return vec3(k.name, def);
+}
+
+template <>
+double Params::get<double>(const std::string& key) {
+  return declared_number(spec(key, {KeyKind::kNumber}), std::nullopt);
+}
+
+template <>
+double Params::get<double>(const std::string& key, const double& computed_default) {
+  return declared_number(spec(key, {KeyKind::kNumber}), computed_default);
+}
+
+template <>
+long Params::get<long>(const std::string& key) {
+  const KeySpec& k = spec(key, {KeyKind::kInteger});
+  std::optional<long> def;
+  if (k.default_value.is_number_integer()) def = k.default_value.get<long>();
+  return integer(key, def, static_cast<long>(*k.minimum), static_cast<long>(*k.maximum));
+}
+
+template <>
+long Params::get<long>(const std::string& key, const long& computed_default) {
+  const KeySpec& k = spec(key, {KeyKind::kInteger});
+  return integer(key, computed_default, static_cast<long>(*k.minimum), static_cast<long>(*k.maximum));
+}
+
+template <>
+bool Params::get<bool>(const std::string& key) {
+  const KeySpec& k = spec(key, {KeyKind::kBoolean});
+  return boolean(key, k.default_value.is_boolean() && k.default_value.get<bool>());
+}
+
+template <>
+bool Params::get<bool>(const std::string& key, const bool& computed_default) {
+  spec(key, {KeyKind::kBoolean});
+  return boolean(key, computed_default);
+}
+
+namespace {
+std::optional<std::string> declared_string_default(const KeySpec& k) {
+  if (k.default_value.is_string()) return k.default_value.get<std::string>();
+  return std::nullopt;
+}
+}  // namespace
+
+template <>
+std::string Params::get<std::string>(const std::string& key, const std::string& computed_default) {
+  const KeySpec& k = spec(key, {KeyKind::kString, KeyKind::kChoice});
+  return k.kind == KeyKind::kChoice ? choice(key, k.options, computed_default)
+                                    : string(key, computed_default);
+}
+
+template <>
+std::string Params::get<std::string>(const std::string& key) {
+  const KeySpec& k = spec(key, {KeyKind::kString, KeyKind::kChoice});
+  const std::optional<std::string> def = declared_string_default(k);
+  return k.kind == KeyKind::kChoice ? choice(key, k.options, def) : string(key, def);
+}
+
+template <>
+Eigen::Vector3d Params::get<Eigen::Vector3d>(const std::string& key) {
+  return declared_vec3(spec(key, {KeyKind::kVec3}), std::nullopt);
+}
+
+template <>
+Eigen::Vector3d Params::get<Eigen::Vector3d>(const std::string& key,
+                                             const Eigen::Vector3d& computed_default) {
+  return declared_vec3(spec(key, {KeyKind::kVec3}), computed_default);
+}
+
+template <>
+std::vector<double> Params::get<std::vector<double>>(const std::string& key) {
+  spec(key, {KeyKind::kNumbers});
+  return numbers(key);
+}
+
+Params Params::sub(const std::string& key) {
+  const KeySpec& k = spec(key, {KeyKind::kObject, KeyKind::kTagged});
+  Params out = object(key, k.is_required);
+  if (k.table) out.declare(k.table.get());
+  return out;
+}
+
 void Params::finish() {
   std::vector<std::string> known(used_.begin(), used_.end());
+  if (keys_)
+    for (const KeySpec& k : keys_->keys)
+      if (!used_.count(k.name)) known.push_back(k.name);
   for (auto it = json_->begin(); it != json_->end(); ++it) {
     const std::string& key = it.key();
     if (used_.count(key) || key == "$schema" || key == "description" || key == "comment") continue;

@@ -6,10 +6,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/diagnostics.hpp"
+#include "core/key_table.hpp"
 
 namespace cablenet {
 
@@ -17,7 +19,25 @@ using Json = nlohmann::json;
 
 class Params {
  public:
-  Params(const Json& object, std::string pointer, Diagnostics& diag);
+  Params(const Json& object, std::string pointer, Diagnostics& diag, const KeyTable* keys = nullptr);
+
+  /// Reads this object's keys through `keys` (core/key_table.hpp) from now on: get() takes
+  /// kind, default and range from there, and every getter refuses (std::logic_error) a key
+  /// the table does not declare: a factory that reads what it did not declare is a bug the
+  /// first load of it shows.
+  void declare(const KeyTable* keys) { keys_ = keys; }
+  const KeyTable* declared() const { return keys_; }
+
+  /// A declared key (T: double, long, bool, std::string, Eigen::Vector3d, std::vector<double>),
+  /// checked as its declaration says (sign, range, options), its declared default when absent;
+  /// a missing key without a default is reported as missing.
+  template <class T>
+  T get(const std::string& key);
+  /// The same, for a key declared `defaults_from`: the caller computes the default.
+  template <class T>
+  T get(const std::string& key, const T& computed_default);
+  /// The nested object of a declared object key, reading through its table.
+  Params sub(const std::string& key);
 
   bool has(const std::string& key) const;
   std::string pointer(const std::string& key) const { return pointer_ + "/" + key; }
@@ -53,12 +73,18 @@ class Params {
 
  private:
   const Json* lookup(const std::string& key, bool required, const char* expected);
+  /// The declaration of key (of one of the kinds given); logic_error when it has none.
+  const KeySpec& spec(const std::string& key, std::initializer_list<KeyKind> kinds) const;
+  std::logic_error undeclared(const std::string& key) const;
+  double declared_number(const KeySpec& k, std::optional<double> computed_default);
+  Eigen::Vector3d declared_vec3(const KeySpec& k, std::optional<Eigen::Vector3d> computed_default);
   bool check_number(const Json& v, const std::string& key, double& out);
 
   const Json* json_;
   std::string pointer_;
   Diagnostics* diag_;
   std::set<std::string> used_;
+  const KeyTable* keys_ = nullptr;
   static const Json kEmpty;
 };
 

@@ -3,7 +3,9 @@
 // stock program loads (`cablenet run --plugin lib.so`, the topology's "plugins" key;
 // docs/extending.md). A plug-in defines its entry point with CABLENET_PLUGIN:
 //
-//   void register_towfish(cablenet::ElementRegistry& r) { r.add_node("towfish", "...", make_towfish); }
+//   void register_towfish(cablenet::ElementRegistry& r) {
+//     r.add_node("towfish", "...", towfish_keys(), make_towfish);  // keys: core/key_table.hpp
+//   }
 //   CABLENET_PLUGIN("towfish", "1.0", register_towfish)
 //
 // The loader reads PluginInfo's first two fields before anything else, so they never move:
@@ -13,7 +15,7 @@
 
 /// Bumped whenever a change to the element interface (core/element.hpp, core/registry.hpp and
 /// what they include) would break a plug-in built before it.
-#define CABLENET_PLUGIN_API_VERSION 2
+#define CABLENET_PLUGIN_API_VERSION 3
 
 // Eigen lays out fixed-size members by the largest vector it may use: 32 bytes with AVX, 16
 // without. A plug-in and the program must agree, or an element's members are misplaced.

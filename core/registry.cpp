@@ -2,6 +2,33 @@
 
 namespace cablenet {
 
+void ElementRegistry::add_node(const std::string& type, std::string summary,
+                               std::shared_ptr<const KeyTable> keys, NodeFactory f) {
+  // The factory reads through its table whoever calls it (the builder, a test, a plug-in that
+  // registers a built-in factory under another name).
+  add_node(type, std::move(summary),
+           [keys, f = std::move(f)](const std::string& id, Params& p, const BuildContext& ctx) {
+             p.declare(keys.get());
+             return f(id, p, ctx);
+           });
+  keys_[type] = std::move(keys);
+}
+
+void ElementRegistry::add_cable(const std::string& type, std::string summary,
+                                std::shared_ptr<const KeyTable> keys, CableFactory f) {
+  add_cable(type, std::move(summary),
+            [keys, f = std::move(f)](const std::string& id, Params& p, const BuildContext& ctx) {
+              p.declare(keys.get());
+              return f(id, p, ctx);
+            });
+  keys_[type] = std::move(keys);
+}
+
+std::shared_ptr<const KeyTable> ElementRegistry::keys(const std::string& type) const {
+  const auto it = keys_.find(type);
+  return it == keys_.end() ? nullptr : it->second;
+}
+
 void ElementRegistry::add_node(const std::string& type, std::string summary, NodeFactory f) {
   if (has(type)) throw DuplicateElementType(type);
   nodes_[type] = std::move(f);

@@ -11,6 +11,7 @@
 #include "core/data_file.hpp"
 #include "core/element.hpp"
 #include "core/environment.hpp"
+#include "core/key_table.hpp"
 #include "core/params.hpp"
 
 namespace cablenet {
@@ -60,8 +61,21 @@ struct PluginRecord {
 
 class ElementRegistry {
  public:
+  /// A type with its key declarations (core/key_table.hpp): the factory's Params reads through
+  /// `keys` (the builder has read "id" and "type" already), and `cablenet schema` describes the
+  /// type from them. `keys->description` is the schema's description of the type.
+  void add_node(const std::string& type, std::string summary, std::shared_ptr<const KeyTable> keys,
+                NodeFactory f);
+  /// ... a cable model, selected by a cable's "element" (the builder has read "id", "from", "to",
+  /// "from_point", "to_point" and "element").
+  void add_cable(const std::string& type, std::string summary, std::shared_ptr<const KeyTable> keys,
+                 CableFactory f);
+  /// A type that declares no keys (plug-ins written before key declarations): its factory reads
+  /// with the plain getters, and the schema accepts any keys on it.
   void add_node(const std::string& type, std::string summary, NodeFactory f);
   void add_cable(const std::string& type, std::string summary, CableFactory f);
+  /// The declared keys of a type; null when it declares none.
+  std::shared_ptr<const KeyTable> keys(const std::string& type) const;
   const NodeFactory* node(const std::string& type) const;
   const CableFactory* cable(const std::string& type) const;
   std::vector<std::string> node_types() const;
@@ -76,6 +90,7 @@ class ElementRegistry {
   std::map<std::string, NodeFactory> nodes_;
   std::map<std::string, CableFactory> cables_;
   std::map<std::string, std::string> summaries_;
+  std::map<std::string, std::shared_ptr<const KeyTable>> keys_;
   std::vector<PluginRecord> plugins_;
 };
 

@@ -31,6 +31,47 @@ std::vector<double> graded_lengths(double L, long n, double ratio, const std::st
   return out;
 }
 
+std::shared_ptr<const KeyTable> cable_keys() {
+  KeySpec lengths =
+      numbers_key("segment_lengths", "m",
+                  "Explicit mesh: segment lengths, each > 0, summing to length (within 1e-9 relative)");
+  lengths.sign = Sign::kPositive;
+  lengths.max_items = kMaxSegments;
+  KeySpec pole = vec3_key("pole", "-",
+                          "Third axis of the angle frame (nonzero; normalised); use a horizontal pole for a "
+                          "near-vertical cable")
+                     .required()
+                     .with_schema({{"not", {{"const", {0, 0, 0}}}}});
+  return make_table(
+      "cable",
+      "A cable between two nodes; s = 0 at \"from\", s = length at \"to\" (elements/cable/README.md)",
+      {string_key("cable_type", "A name from cable_types").required(),
+       positive_key("length", "m", "L, unstretched length").required(),
+       integer_key("segments", 1, kMaxSegments, "Number of equal segments"),
+       lengths.with_schema({{"maxItems", kMaxSegments}}),
+       object_key(
+           "grading",
+           make_table("", "Geometric mesh",
+                      {integer_key("segments", 1, kMaxSegments, "Number of segments").required(),
+                       positive_key("ratio", "-",
+                                    "Length ratio of the two end segments (r and 1/r give the same mesh)")
+                           .required(),
+                       choice_key("toward", {"start", "end"}, "The end with the short segments")
+                           .defaults_to("end")}),
+           "Geometric mesh"),
+       object_key(
+           "angle_frame", make_table("", "The cable's angle frame [C] (model.md M11)", {pole}),
+           "{\"pole\": [x, y, z]}: the axis the cable's angles are measured from (model.md M11). Without it "
+           "the steady start chooses a pole away from the cable's guessed shape when that shape comes within "
+           "10 deg of the vertical (docs/model.md 5.1, \"The angle frame\"); a pole given here is kept"),
+       boolean_key("paper_tdot_terms", "Include the paper's T-dot column of N (model.md M14)")
+           .defaults_to(false),
+       choice_key("added_mass_form", {"momentum", "normal_acceleration"}, "Added-mass form (model.md M14)")
+           .defaults_to("momentum")},
+      {{"oneOf",
+        {{{"required", {"segments"}}}, {{"required", {"segment_lengths"}}}, {{"required", {"grading"}}}}}});
+}
+
 /// Reads exactly one of "segments", "segment_lengths", "grading" (problems otherwise).
 std::vector<double> read_mesh(Params& p, double L) {
   const char* keys[] = {"segments", "segment_lengths", "grading"};
@@ -48,11 +89,11 @@ std::vector<double> read_mesh(Params& p, double L) {
     return {L};
   }
   if (given[0] == "segments") {
-    const long n = p.integer("segments", std::nullopt, 1, kMaxSegments);
+    const long n = p.get<long>("segments");
     return std::vector<double>(static_cast<std::size_t>(n), L / static_cast<double>(n));
   }
   if (given[0] == "segment_lengths") {
-    std::vector<double> ds = p.numbers("segment_lengths");
+    std::vector<double> ds = p.get<std::vector<double>>("segment_lengths");
     if (ds.empty()) return {L};
     if (ds.size() > static_cast<std::size_t>(kMaxSegments)) {
       p.diagnostics().add(p.pointer("segment_lengths"), "at most 1000000 segments");
@@ -75,10 +116,10 @@ std::vector<double> read_mesh(Params& p, double L) {
     }
     return ds;
   }
-  Params g = p.object("grading", true);
-  const long n = g.integer("segments", std::nullopt, 1, kMaxSegments);
-  const double ratio = g.positive("ratio");
-  const std::string toward = g.choice("toward", {"start", "end"}, std::string("end"));
+  Params g = p.sub("grading");
+  const long n = g.get<long>("segments");
+  const double ratio = g.get<double>("ratio");
+  const std::string toward = g.get<std::string>("toward");
   g.finish();
   return graded_lengths(L, n, ratio, toward);
 }
@@ -86,7 +127,7 @@ std::vector<double> read_mesh(Params& p, double L) {
 /// Cable properties by name from the topology's "cable_types" (loader-validated).
 CableProperties read_cable_type(Params& p, const BuildContext& ctx) {
   CableProperties props{1.0, 0.01, 0.0, 0.0, 1.0};  // placeholder when the name is unknown
-  const std::string name = p.string("cable_type");
+  const std::string name = p.get<std::string>("cable_type");
   if (!p.has("cable_type")) return props;
   std::vector<std::string> known;
   const CableType* found = nullptr;
@@ -121,12 +162,11 @@ CableProperties read_cable_type(Params& p, const BuildContext& ctx) {
 
 CableOptions read_options(Params& p) {
   CableOptions opts;
-  opts.paper_tdot_terms = p.boolean("paper_tdot_terms", false);
-  opts.normal_acceleration_added_mass = p.choice("added_mass_form", {"momentum", "normal_acceleration"},
-                                                 std::string("momentum")) == "normal_acceleration";
+  opts.paper_tdot_terms = p.get<bool>("paper_tdot_terms");
+  opts.normal_acceleration_added_mass = p.get<std::string>("added_mass_form") == "normal_acceleration";
   if (p.has("angle_frame")) {
-    Params f = p.object("angle_frame");
-    const Eigen::Vector3d pole = f.vec3("pole");
+    Params f = p.sub("angle_frame");
+    const Eigen::Vector3d pole = f.get<Eigen::Vector3d>("pole");
     f.finish();
     if (!(pole.norm() > 0.0))
       f.diagnostics().add(f.pointer("pole"), "expected a nonzero vector (the angle frame's third axis)");
@@ -139,7 +179,7 @@ CableOptions read_options(Params& p) {
 
 std::unique_ptr<CableBase> make_cable(const std::string& id, Params& p, const BuildContext& ctx) {
   const CableProperties props = read_cable_type(p, ctx);
-  const double L = p.positive("length", std::nullopt);
+  const double L = p.get<double>("length");
   std::vector<double> ds = read_mesh(p, L);
   const CableOptions opts = read_options(p);
   p.finish();
@@ -152,7 +192,7 @@ std::unique_ptr<CableBase> make_cable(const std::string& id, Params& p, const Bu
 void register_cable_elements(ElementRegistry& registry) {
   registry.add_cable("cable",
                      "Ablow-Schechter elastic cable: box scheme, inertial-form compatibility (model.md 2-3)",
-                     make_cable);
+                     cable_keys(), make_cable);
 }
 
 }  // namespace cablenet

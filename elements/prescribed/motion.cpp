@@ -194,33 +194,77 @@ namespace {
 
 constexpr double kDegree = kPi / 180.0;
 
+std::shared_ptr<const KeyTable> constant_velocity_keys() {
+  return make_table("motion_constant_velocity",
+                    "Constant velocity: r(t) = U t (elements/prescribed/README.md)",
+                    {vec3_key("velocity", "m/s", "U, inertial (x, y horizontal, z down)").required()});
+}
+
+std::shared_ptr<const KeyTable> wave_path_keys() {
+  return make_table(
+      "motion_wave_path", "Wave-and-sway path of model.md M21, eq. 37; the ship moves towards -x",
+      {non_negative_key("speed", "m/s", "V0, ship speed (towards -x)").required(),
+       non_negative_key("wave_amplitude", "m", "eta0, wave amplitude").defaults_to(0.0),
+       positive_key("wave_period", "s", "T0, wave period").defaults_to(6.0),
+       choice_key("sea", {"head", "following"},
+                  "'head': we = k V0 + 2 pi/T0; 'following': we = |2 pi/T0 - k V0|, k = (2 pi/T0)^2/g")
+           .defaults_to("head"),
+       non_negative_key("encounter_frequency", "rad/s", "we; overrides sea and wave_period")
+           .defaults_from("from sea, wave_period, speed and gravity"),
+       non_negative_key("sway_amplitude", "m", "eta_y, sway amplitude").defaults_to(0.0),
+       positive_key("sway_period", "s", "T_y, sway period").defaults_to(150.0),
+       number_key("surge_ratio", "-", "rs, surge amplitude / wave amplitude").defaults_to(0.1),
+       number_key("heave_ratio", "-", "rh, heave amplitude / wave amplitude").defaults_to(0.9),
+       number_key("surge_phase", "deg", "phi_s, surge phase").defaults_to(0.0),
+       number_key("heave_phase", "deg", "phi_h, heave phase").defaults_to(0.0),
+       non_negative_key("ramp_time", "s", "the wave part starts smoothly over this time (0: no ramp)")
+           .defaults_to(0.0)});
+}
+
+std::shared_ptr<const KeyTable> time_series_keys() {
+  KeySpec file = string_key("file", "CSV path, relative to the topology file's folder").required();
+  file.non_empty = true;
+  return make_table(
+      "motion_time_series",
+      "Piecewise-linear time series from a CSV file (header row, then rows t,x,y,z with strictly increasing "
+      "t)",
+      {file,
+       choice_key("quantity", {"velocity", "position"},
+                  "What the CSV columns x, y, z are: velocity [m/s] or position [m] (inertial)")
+           .required(),
+       choice_key(
+           "beyond_end", {"error", "hold"},
+           "A run longer than the series: 'error' (refused when the file is loaded) or 'hold' (the last "
+           "value is held: the velocity, or the position)")
+           .defaults_to("error")});
+}
+
 std::unique_ptr<MotionLaw> parse_wave_path(Params& p, const BuildContext& ctx) {
   const double gravity = ctx.env ? ctx.env->gravity : Environment{}.gravity;
   WavePathParams w;
-  w.speed = p.non_negative("speed");
-  w.wave_amplitude = p.non_negative("wave_amplitude", 0.0);
-  const double period = p.positive("wave_period", 6.0);
-  const Sea sea = p.choice("sea", {"head", "following"}, "head") == "head" ? Sea::kHead : Sea::kFollowing;
-  w.encounter_frequency = p.has("encounter_frequency") ? p.non_negative("encounter_frequency")
-                                                       : encounter_frequency(w.speed, period, sea, gravity);
-  p.accept("encounter_frequency");
-  w.sway_amplitude = p.non_negative("sway_amplitude", 0.0);
-  w.sway_period = p.positive("sway_period", 150.0);
-  w.surge_ratio = p.number("surge_ratio", 0.1);
-  w.heave_ratio = p.number("heave_ratio", 0.9);
-  w.surge_phase = p.number("surge_phase", 0.0) * kDegree;
-  w.heave_phase = p.number("heave_phase", 0.0) * kDegree;
-  w.ramp_time = p.non_negative("ramp_time", 0.0);
+  w.speed = p.get<double>("speed");
+  w.wave_amplitude = p.get<double>("wave_amplitude");
+  const double period = p.get<double>("wave_period");
+  const Sea sea = p.get<std::string>("sea") == "head" ? Sea::kHead : Sea::kFollowing;
+  w.encounter_frequency =
+      p.get<double>("encounter_frequency",
+                    p.has("encounter_frequency") ? 0.0 : encounter_frequency(w.speed, period, sea, gravity));
+  w.sway_amplitude = p.get<double>("sway_amplitude");
+  w.sway_period = p.get<double>("sway_period");
+  w.surge_ratio = p.get<double>("surge_ratio");
+  w.heave_ratio = p.get<double>("heave_ratio");
+  w.surge_phase = p.get<double>("surge_phase") * kDegree;
+  w.heave_phase = p.get<double>("heave_phase") * kDegree;
+  w.ramp_time = p.get<double>("ramp_time");
   return std::make_unique<WavePathMotion>(w);
 }
 
 std::unique_ptr<MotionLaw> parse_time_series(Params& p, const BuildContext& ctx) {
   const bool has_file = p.has("file");
-  const std::string file = p.string("file");
-  const SeriesQuantity quantity = p.choice("quantity", {"velocity", "position"}) == "position"
-                                      ? SeriesQuantity::kPosition
-                                      : SeriesQuantity::kVelocity;
-  const bool hold = p.choice("beyond_end", {"error", "hold"}, "error") == "hold";
+  const std::string file = p.get<std::string>("file");
+  const SeriesQuantity quantity =
+      p.get<std::string>("quantity") == "position" ? SeriesQuantity::kPosition : SeriesQuantity::kVelocity;
+  const bool hold = p.get<std::string>("beyond_end") == "hold";
   if (!has_file || file.empty()) {
     if (has_file) p.diagnostics().add(p.pointer("file"), "expected a file name, got an empty string");
     return nullptr;
@@ -241,15 +285,30 @@ std::unique_ptr<MotionLaw> parse_time_series(Params& p, const BuildContext& ctx)
 
 }  // namespace
 
+std::shared_ptr<const TaggedTables> motion_keys() {
+  auto t = std::make_shared<TaggedTables>();
+  t->name = "motion";
+  t->description =
+      "Motion law: constant_velocity, wave_path (model.md M21, eq. 37), time_series (CSV) or schedule (legs, "
+      "model.md M39)";
+  t->variants = {{"constant_velocity", constant_velocity_keys()},
+                 {"wave_path", wave_path_keys()},
+                 {"time_series", time_series_keys()},
+                 {"schedule", schedule_keys()}};
+  return t;
+}
+
 std::unique_ptr<MotionLaw> parse_motion(Params& p, const BuildContext& ctx) {
+  static const std::shared_ptr<const TaggedTables> laws = motion_keys();  // Params keep pointers into it
   const std::size_t before = p.diagnostics().problems().size();
-  const std::string type = p.choice("type", {"constant_velocity", "wave_path", "time_series", "schedule"});
+  const std::string type = p.choice("type", laws->names());
   // With a missing or unknown type, the other keys are not reported: the type problem says enough.
   const bool type_ok = p.diagnostics().problems().size() == before;
   std::unique_ptr<MotionLaw> law;
   if (type_ok) {
+    p.declare(laws->find(type));
     if (type == "constant_velocity")
-      law = std::make_unique<ConstantVelocityMotion>(p.vec3("velocity"));
+      law = std::make_unique<ConstantVelocityMotion>(p.get<Eigen::Vector3d>("velocity"));
     else if (type == "wave_path")
       law = parse_wave_path(p, ctx);
     else if (type == "schedule")

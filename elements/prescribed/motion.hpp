@@ -164,5 +164,7 @@ class TimeSeriesMotion : public MotionLaw {
 /// the object and calls p.finish(). Returns a FixedMotion (and records a problem) when
 /// the object is unusable, so construction can continue and report everything at once.
 std::unique_ptr<MotionLaw> parse_motion(Params& p, const BuildContext& ctx);
+/// The motion laws' keys, by "type" (the ship's "motion").
+std::shared_ptr<const TaggedTables> motion_keys();
 
 }  // namespace cablenet

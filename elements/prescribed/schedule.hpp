@@ -55,5 +55,7 @@ class ScheduleMotion : public MotionLaw {
 /// Reads a "schedule" motion object (keys: docs/topology-format.md); nullptr on problems,
 /// each reported at its pointer.
 std::unique_ptr<MotionLaw> parse_schedule(Params& p);
+/// The keys of a "schedule" motion (and of its legs).
+std::shared_ptr<const KeyTable> schedule_keys();
 
 }  // namespace cablenet

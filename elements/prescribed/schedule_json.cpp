@@ -57,7 +57,7 @@ double turn_angle(Params& p, double heading) {
     return a;
   }
   const double target = p.number("to_heading") * kDegree;
-  const std::string dir = p.choice("direction", {"shortest", "starboard", "port"}, "shortest");
+  const std::string dir = p.get<std::string>("direction");
   double d = std::remainder(target - heading, 2.0 * kPi);  // (-pi, pi]
   if (dir == "starboard" && d < 0.0) d += 2.0 * kPi;
   if (dir == "port" && d > 0.0) d -= 2.0 * kPi;
@@ -110,14 +110,58 @@ ScheduleLeg read_speed_change(Params& p, const ShipState& s) {
 
 }  // namespace
 
+std::shared_ptr<const KeyTable> schedule_leg_keys() {
+  const Json by_type = Json::parse(R"({"allOf": [
+    {"if": {"properties": {"type": {"const": "turn"}}, "required": ["type"]},
+     "then": {"oneOf": [{"required": ["rate"]}, {"required": ["radius"]}],
+              "allOf": [{"oneOf": [{"required": ["angle"]}, {"required": ["to_heading"]}]}]}},
+    {"if": {"properties": {"type": {"const": "speed_change"}}, "required": ["type"]},
+     "then": {"required": ["to_speed"], "oneOf": [{"required": ["rate"]}, {"required": ["duration"]}]}}]})");
+  return make_table(
+      "schedule_leg",
+      "One leg: straight (keeps speed and heading), turn (keeps speed) or speed_change (keeps heading)",
+      {choice_key("type", {"straight", "turn", "speed_change"}, "What the leg does").required(),
+       non_negative_key(
+           "start", "s",
+           "when the leg starts (default: when the previous leg ends; a gap is run straight); legs may "
+           "not overlap"),
+       non_negative_key("duration", "s",
+                        "straight: >= 0 (absent: until the next leg's start, or for ever on the last leg); "
+                        "speed_change: > 0 (or rate)"),
+       positive_key("rate", "deg/s or m/s^2",
+                    "turn: the turn rate (or radius); speed_change: the acceleration (or duration)"),
+       positive_key("radius", "m", "turn: the radius (or rate); needs the ship moving"),
+       number_key("angle", "deg",
+                  "turn: nonzero, + = starboard (heading increasing), - = port (or to_heading)"),
+       number_key("to_heading", "deg", "turn: the heading to turn to (or angle)"),
+       choice_key("direction", {"shortest", "starboard", "port"}, "turn with to_heading: which way round")
+           .defaults_to("shortest"),
+       non_negative_key("to_speed", "m/s", "speed_change: the speed to reach")},
+      by_type);
+}
+
+std::shared_ptr<const KeyTable> schedule_keys() {
+  static const std::shared_ptr<const KeyTable> leg = schedule_leg_keys();  // Params keep a pointer to it
+  return make_table("motion_schedule",
+                    "A manoeuvre as a list of legs, each integrated in closed form (model.md M39; "
+                    "elements/prescribed/README.md)",
+                    {non_negative_key("speed", "m/s", "the speed at t = 0").required(),
+                     number_key("heading", "deg",
+                                "the heading at t = 0; 0 = +x, 90 = +y (clockwise seen from above, z down)")
+                         .defaults_to(0.0),
+                     array_key("legs", object_key("", leg, ""),
+                               "The legs in order; after the last one the ship runs straight on")
+                         .required()});
+}
+
 // model.md M39. Builds contiguous legs: every gap before an explicit "start" is a straight
 // leg, and the ship runs straight on after the last leg.
 std::unique_ptr<MotionLaw> parse_schedule(Params& p) {
   Diagnostics& diag = p.diagnostics();
   const std::size_t before = diag.problems().size();
   ShipState s;
-  s.speed = p.non_negative("speed");
-  s.heading = p.number("heading", 0.0) * kDegree;
+  s.speed = p.get<double>("speed");
+  s.heading = p.get<double>("heading") * kDegree;
   const Json* raw = p.raw("legs");
   const std::string where = p.pointer("legs");
   std::vector<ScheduleLeg> legs{leg_from(s, ScheduleLeg::Kind::kStraight)};
@@ -133,7 +177,7 @@ std::unique_ptr<MotionLaw> parse_schedule(Params& p) {
       diag.add(at, "expected a leg object ({\"type\": \"straight\" | \"turn\" | \"speed_change\", ...})");
       continue;
     }
-    Params leg((*raw)[i], at, diag);
+    Params leg((*raw)[i], at, diag, p.declared()->find("legs")->item->table.get());
     const std::string type = leg.choice("type", {"straight", "turn", "speed_change"});
     if (leg.has("start")) {
       const double start = leg.non_negative("start");

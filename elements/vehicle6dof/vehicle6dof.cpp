@@ -385,8 +385,10 @@ std::array<double, 6> six_numbers(Params& p, const std::string& key, const std::
 
 void parse_added_mass(Params& p, VehicleParams& vp) {
   static const char* kNames[6] = {"X_udot", "Y_vdot", "Z_wdot", "K_pdot", "M_qdot", "N_rdot"};
-  Params am = p.object("added_mass");
+  Params am = p.sub("added_mass");
   for (int i = 0; i < 6; ++i) {
+    // Read unchecked, then checked here: the message says why the sign (the table's maximum 0
+    // is the schema's).
     const double v = am.number(kNames[i], vp.added_mass[i]);
     if (v > 0.0) {
       am.diagnostics().add(am.pointer(kNames[i]),
@@ -404,7 +406,7 @@ void parse_added_mass(Params& p, VehicleParams& vp) {
 void parse_tow_points(Params& p, VehicleParams& vp) {
   if (p.has("tow_point") && p.has("tow_points"))
     p.diagnostics().add(p.pointer("tow_points"), "give either tow_point or tow_points, not both");
-  vp.tow_point = p.vec3("tow_point", vp.tow_point);
+  vp.tow_point = p.get<Eigen::Vector3d>("tow_point", vp.tow_point);
   const Json* list = p.raw("tow_points");
   if (!list) return;
   if (!list->is_array() || list->empty()) {
@@ -413,16 +415,17 @@ void parse_tow_points(Params& p, VehicleParams& vp) {
     return;
   }
   for (std::size_t k = 0; k < list->size(); ++k) {
-    Params entry((*list)[k], p.pointer("tow_points") + "/" + std::to_string(k), p.diagnostics());
+    Params entry((*list)[k], p.pointer("tow_points") + "/" + std::to_string(k), p.diagnostics(),
+                 p.declared()->find("tow_points")->item->table.get());
     if (!(*list)[k].is_object()) continue;  // reported by Params
     TowPoint t;
-    t.id = entry.string("id");
+    t.id = entry.get<std::string>("id");
     if (entry.has("id") && t.id.empty())
       entry.diagnostics().add(entry.pointer("id"), "expected a non-empty string");
     for (const TowPoint& other : vp.tow_points)
       if (!t.id.empty() && other.id == t.id)
         entry.diagnostics().add(entry.pointer("id"), "tow point id \"" + t.id + "\" given twice");
-    t.position = entry.vec3("position");
+    t.position = entry.get<Eigen::Vector3d>("position");
     entry.finish();
     vp.tow_points.push_back(t);
   }
@@ -437,46 +440,48 @@ void check_positive_definite(Params& p, const std::string& what, const Eigen::Ma
 }  // namespace
 
 VehicleParams parse_vehicle_params(Params& p, const Environment& env) {
-  const double length = p.positive("length", 2.0);
-  const double diameter = p.positive("diameter", 0.3);
+  static const std::shared_ptr<const KeyTable> plain = vehicle_keys("vehicle6dof", "");
+  if (!p.declared()) p.declare(plain.get());
+  const double length = p.get<double>("length");
+  const double diameter = p.get<double>("diameter");
   VehicleParams vp = VehicleParams::defaults(length, diameter, env);
-  vp.mass = p.positive("mass", vp.mass);
-  vp.weight = p.non_negative("weight", vp.mass * env.gravity);
-  vp.buoyancy = p.non_negative("buoyancy", vp.buoyancy);
-  vp.centre_of_gravity = p.vec3("centre_of_gravity", vp.centre_of_gravity);
-  vp.centre_of_buoyancy = p.vec3("centre_of_buoyancy", vp.centre_of_buoyancy);
+  vp.mass = p.get<double>("mass", vp.mass);
+  vp.weight = p.get<double>("weight", vp.mass * env.gravity);
+  vp.buoyancy = p.get<double>("buoyancy", vp.buoyancy);
+  vp.centre_of_gravity = p.get<Eigen::Vector3d>("centre_of_gravity");
+  vp.centre_of_buoyancy = p.get<Eigen::Vector3d>("centre_of_buoyancy");
   if (p.has("mass") && !p.has("inertia")) {
     // Keep the solid-cylinder radii of gyration for a user-given mass.
     vp.inertia *= vp.mass / VehicleParams::defaults(length, diameter, env).mass;
   }
-  const Eigen::Vector3d inertia = p.vec3("inertia", vp.inertia);
+  const Eigen::Vector3d inertia = p.get<Eigen::Vector3d>("inertia", vp.inertia);
   if (inertia.minCoeff() > 0.0)
     vp.inertia = inertia;
   else
     p.diagnostics().add(p.pointer("inertia"), "expected 3 numbers > 0 [Ix, Iy, Iz] in kg m^2");
-  vp.products = p.vec3("products_of_inertia", vp.products);
+  vp.products = p.get<Eigen::Vector3d>("products_of_inertia");
   parse_added_mass(p, vp);
   if (p.has("X_uu") && p.has("axial_drag_coefficient"))
     p.diagnostics().add(p.pointer("X_uu"), "give either X_uu or axial_drag_coefficient, not both");
   if (p.has("X_uu")) {
-    vp.x_uu = p.non_negative("X_uu", vp.x_uu);
+    vp.x_uu = p.get<double>("X_uu");
     p.accept("axial_drag_coefficient");
   } else {
-    const double cdx = p.non_negative("axial_drag_coefficient", 0.85);
+    const double cdx = p.get<double>("axial_drag_coefficient");
     vp.x_uu = 0.5 * env.water_density * cdx * 0.25 * kPi * diameter * diameter;
   }
-  vp.crossflow_cd = p.non_negative("crossflow_drag_coefficient", vp.crossflow_cd);
+  vp.crossflow_cd = p.get<double>("crossflow_drag_coefficient");
   parse_tow_points(p, vp);
-  vp.quadrature_points = static_cast<int>(p.integer("quadrature_points", 16, 16, 256));
-  vp.munk_terms = p.boolean("munk_terms", false);
-  const std::string form = p.choice("added_mass_form", {"potential", "inertial"}, "potential");
+  vp.quadrature_points = static_cast<int>(p.get<long>("quadrature_points"));
+  vp.munk_terms = p.get<bool>("munk_terms");
+  const std::string form = p.get<std::string>("added_mass_form");
   vp.added_mass_form = form == "inertial" ? AddedMassForm::kInertial : AddedMassForm::kPotential;
   if (vp.munk_terms && vp.added_mass_form == AddedMassForm::kInertial)
     p.diagnostics().add(p.pointer("munk_terms"),
                         "munk_terms adds the potential-flow added-mass terms; with added_mass_form "
                         "\"inertial\" the added mass already carries its own velocity terms (use one)");
   vp.control_forces = six_numbers(p, "control_forces", vp.control_forces);
-  vp.steady_roll = p.number("steady_roll", 0.0) * kDeg;
+  vp.steady_roll = p.get<double>("steady_roll") * kDeg;
   if (std::abs(vp.steady_roll) >= 0.5 * kPi)
     p.diagnostics().add(p.pointer("steady_roll"), "expected an angle in (-90, 90) degrees");
 

@@ -77,7 +77,18 @@ Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p);
 
 /// Reads the JSON keys of elements/vehicle6dof/README.md (angles in degrees), validates
 /// them and records every problem in p's diagnostics. Does not call p.finish().
+/// p reads through vehicle_keys() (or a table that extends it); one without a table is given
+/// the vehicle's.
 VehicleParams parse_vehicle_params(Params& p, const Environment& env);
+
+/// The vehicle's key declarations (elements/vehicle6dof/vehicle_keys.cpp).
+std::vector<KeySpec> vehicle_key_specs();
+/// The keys that exclude each other (JSON Schema).
+Json vehicle_key_conditions();
+/// The key table of a body built on the vehicle: the vehicle's keys, then `more` (its own);
+/// the schema names it "node_" + type.
+std::shared_ptr<const KeyTable> vehicle_keys(const std::string& type, std::string description,
+                                             std::vector<KeySpec> more = {});
 
 /// Control-surface forces and moments X_C..N_C [N, N m, body frame] (model.md M24): the
 /// hook for a fin model. Both overloads must give the same function: the double one serves

@@ -3,6 +3,7 @@
 // reloaded by --resume, and by `cablenet study --plugin` into every case; every way a plug-in
 // can be wrong ends in exit 2 with a message naming it, never a crash. The libraries are
 // tests/plugins/*.cpp.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -223,4 +224,29 @@ TEST_CASE("the conformance kit checks a plug-in's type from the command line", "
         std::string::npos);
   CHECK(run_cablenet("conformance " + file + " --type plugin_depressor").exit_code ==
         5);  // unknown type: load fails
+}
+
+TEST_CASE("cablenet schema describes a plug-in's types from their key declarations", "[cli]") {
+  const auto plain = run_cablenet("schema");
+  REQUIRE(plain.exit_code == 0);
+  const auto with = run_cablenet("schema --plugin " + plugin("good"));
+  INFO(with.output);
+  REQUIRE(with.exit_code == 0);
+  const nlohmann::json schema = nlohmann::json::parse(with.output),
+                       builtin = nlohmann::json::parse(plain.output);
+  // The plug-in's type is in the node enum and has the ball depressor's keys, as it declares them.
+  const auto& types = schema["$defs"]["node"]["properties"]["type"]["enum"];
+  CHECK(std::find(types.begin(), types.end(), "plugin_depressor") != types.end());
+  const auto& own = schema["$defs"]["node_plugin_depressor"];
+  REQUIRE(own.is_object());
+  CHECK(own["properties"]["diameter"] == builtin["$defs"]["node_ball_depressor"]["properties"]["diameter"]);
+  CHECK(own["required"] == builtin["$defs"]["node_ball_depressor"]["required"]);
+  CHECK(own["additionalProperties"] == false);
+  CHECK(builtin["$defs"].count("node_plugin_depressor") == 0);
+  // And in the Markdown tables.
+  const auto tables = run_cablenet("schema --markdown --plugin " + plugin("good"));
+  CHECK(tables.exit_code == 0);
+  CHECK(tables.output.find("### `nodes[i]` with `\"type\": \"plugin_depressor\"`") != std::string::npos);
+  // A file argument is a usage error (the schema describes the format, not a file).
+  CHECK(run_cablenet("schema topology.json").exit_code == 1);
 }

@@ -5,8 +5,9 @@
 namespace {
 
 void register_elements(cablenet::ElementRegistry& registry) {
+  const cablenet::ElementRegistry& builtin = cablenet::builtin_registry();
   registry.add_node("plugin_depressor", "the ball depressor, registered by a test plug-in",
-                    *cablenet::builtin_registry().node("ball_depressor"));
+                    builtin.keys("ball_depressor"), *builtin.node("ball_depressor"));
 }
 
 }  // namespace

@@ -11,16 +11,17 @@
 #include "topologies/loader/read_current.hpp"
 #include "topologies/loader/safe_id.hpp"
 #include "topologies/loader/steady_feasibility.hpp"
+#include "topologies/loader/topology_keys.hpp"
 
 namespace cablenet {
 
 namespace {
 
 Environment read_environment(Params& root) {
-  Params p = root.object("environment");
+  Params p = root.sub("environment");
   Environment env;
-  env.water_density = p.positive("water_density", 1025.0);
-  env.gravity = p.positive("gravity", 9.81);
+  env.water_density = p.get<double>("water_density");
+  env.gravity = p.get<double>("gravity");
   if (p.has("current")) env.current = read_current(p);
   p.finish();
   return env;
@@ -38,24 +39,24 @@ std::map<std::string, CableType> read_cable_types(Params& root, double root_env_
     return out;
   }
   for (auto it = types->begin(); it != types->end(); ++it) {
-    Params p(it.value(), "/cable_types/" + pointer_escape(it.key()), root.diagnostics());
+    Params p(it.value(), "/cable_types/" + pointer_escape(it.key()), root.diagnostics(), &cable_type_keys());
     CableType t;
     t.name = it.key();
-    t.diameter = p.positive("diameter");
+    t.diameter = p.get<double>("diameter");
     // A neutrally buoyant cable (the paper's secondary) has m = rho A exactly, w = 0.
-    if (p.boolean("neutrally_buoyant", false)) {
+    if (p.get<bool>("neutrally_buoyant")) {
       if (p.has("mass_per_length"))
         p.diagnostics().add(p.pointer("mass_per_length"),
                             "give either mass_per_length or neutrally_buoyant, not both");
       p.accept("mass_per_length");  // reported above, not also as an unknown key
       t.mass_per_length = root_env_density * 3.14159265358979323846 * 0.25 * t.diameter * t.diameter;
     } else {
-      t.mass_per_length = p.positive("mass_per_length");
+      t.mass_per_length = p.get<double>("mass_per_length");
     }
-    t.tangential_drag = p.non_negative("tangential_drag");
-    t.normal_drag = p.non_negative("normal_drag");
-    t.axial_stiffness = p.positive("axial_stiffness");
-    if (p.has("breaking_load")) t.breaking_load = p.positive("breaking_load");
+    t.tangential_drag = p.get<double>("tangential_drag");
+    t.normal_drag = p.get<double>("normal_drag");
+    t.axial_stiffness = p.get<double>("axial_stiffness");
+    if (p.has("breaking_load")) t.breaking_load = p.get<double>("breaking_load", 0.0);
     p.finish();
     out[t.name] = t;
   }

@@ -26,7 +26,7 @@ bool read_row(const Json& row, const std::string& where, Diagnostics& diag, doub
 }  // namespace
 
 Current read_current(Params& env) {
-  Params p = env.object("current");
+  Params p = env.sub("current");
   Diagnostics& diag = p.diagnostics();
   const std::size_t before = diag.problems().size();
   Current out;

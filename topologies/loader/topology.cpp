@@ -9,6 +9,7 @@
 #include "topologies/loader/builder.hpp"
 #include "topologies/loader/duplicate_keys.hpp"
 #include "topologies/loader/plugin_key.hpp"
+#include "topologies/loader/topology_keys.hpp"
 
 namespace cablenet {
 
@@ -86,46 +87,33 @@ class PointerTracker : public nlohmann::json_sax<Json> {
 
 RunSettings read_settings(Params& root, const std::string& name) {
   RunSettings s;
-  Params sim = root.object("simulation");
-  s.duration = sim.positive("duration", s.duration);
-  s.dt = sim.positive("dt", s.dt);
-  s.solver.alpha = sim.number("alpha", s.solver.alpha);
-  if (s.solver.alpha < 0.5 || s.solver.alpha > 1.0) {
-    std::ostringstream m;
-    m << "expected a number from 0.5 (the paper's centred scheme) to 1 (backward Euler), got "
-      << s.solver.alpha;
-    sim.diagnostics().add(sim.pointer("alpha"), m.str());
-  }
-  s.solver.max_step_halvings =
-      static_cast<int>(sim.integer("max_step_halvings", s.solver.max_step_halvings, 0, 30));
-  s.solver.extrapolate = sim.boolean("extrapolate", s.solver.extrapolate);
-  Params newton = sim.object("newton");
-  s.solver.newton.tolerance = newton.positive("tolerance", s.solver.newton.tolerance);
-  s.solver.newton.max_iterations =
-      static_cast<int>(newton.integer("max_iterations", s.solver.newton.max_iterations, 1, 1000));
-  s.solver.newton.reuse_jacobian =
-      newton.choice("jacobian", {"reuse", "exact"}, s.solver.newton.reuse_jacobian ? "reuse" : "exact") ==
-      "reuse";
+  Params sim = root.sub("simulation");
+  s.duration = sim.get<double>("duration");
+  s.dt = sim.get<double>("dt");
+  s.solver.alpha = sim.get<double>("alpha");
+  s.solver.max_step_halvings = static_cast<int>(sim.get<long>("max_step_halvings"));
+  s.solver.extrapolate = sim.get<bool>("extrapolate");
+  Params newton = sim.sub("newton");
+  s.solver.newton.tolerance = newton.get<double>("tolerance");
+  s.solver.newton.max_iterations = static_cast<int>(newton.get<long>("max_iterations"));
+  s.solver.newton.reuse_jacobian = newton.get<std::string>("jacobian") == "reuse";
   newton.finish();
-  Params steady = sim.object("steady");
-  s.solver.steady.method = steady.choice("method", {"pseudo_transient", "newton"}, s.solver.steady.method);
-  s.solver.steady.initial_pseudo_step =
-      steady.positive("initial_pseudo_step", s.solver.steady.initial_pseudo_step);
-  s.solver.steady.max_pseudo_steps =
-      static_cast<int>(steady.integer("max_pseudo_steps", s.solver.steady.max_pseudo_steps, 1, 100000));
+  Params steady = sim.sub("steady");
+  s.solver.steady.method = steady.get<std::string>("method");
+  s.solver.steady.initial_pseudo_step = steady.get<double>("initial_pseudo_step");
+  s.solver.steady.max_pseudo_steps = static_cast<int>(steady.get<long>("max_pseudo_steps"));
   steady.finish();
   sim.finish();
   if (s.dt > s.duration) root.diagnostics().add("/simulation/dt", "expected dt <= duration");
 
-  Params out = root.object("output");
-  s.output.directory = out.string("directory", "results/" + name);
-  s.output.shape_interval = out.non_negative("shape_interval", s.output.shape_interval);
-  if (out.has("shape_times")) s.output.shape_times = out.numbers("shape_times");
-  s.output.history_every = static_cast<int>(out.integer("history_every", s.output.history_every, 1, 1000000));
-  s.output.vtk = out.boolean("vtk", s.output.vtk);
-  s.output.checkpoint_interval = out.non_negative("checkpoint_interval", s.output.checkpoint_interval);
-  s.output.checkpoint_wall_interval =
-      out.non_negative("checkpoint_wall_interval", s.output.checkpoint_wall_interval);
+  Params out = root.sub("output");
+  s.output.directory = out.get<std::string>("directory", "results/" + name);
+  s.output.shape_interval = out.get<double>("shape_interval");
+  if (out.has("shape_times")) s.output.shape_times = out.get<std::vector<double>>("shape_times");
+  s.output.history_every = static_cast<int>(out.get<long>("history_every"));
+  s.output.vtk = out.get<bool>("vtk");
+  s.output.checkpoint_interval = out.get<double>("checkpoint_interval");
+  s.output.checkpoint_wall_interval = out.get<double>("checkpoint_wall_interval");
   out.finish();
   return s;
 }
@@ -177,8 +165,8 @@ Topology load_topology_text(const std::string& text, const std::string& label, c
       for (const auto& [key, value] : simulation_overrides.items()) sim[key] = value;
   }
   Diagnostics diag(label);
-  Params root(t.source, "", diag);
-  t.name = root.string("name", std::filesystem::path(label).stem().string());
+  Params root(t.source, "", diag, &topology_keys());
+  t.name = root.get<std::string>("name", std::filesystem::path(label).stem().string());
   std::optional<ElementRegistry> with_plugins;
   const ElementRegistry& types = registry_with_plugins_key(root, label, base_dir, registry, with_plugins);
   t.plugins = types.plugins();
