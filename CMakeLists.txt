@@ -189,6 +189,16 @@ foreach(plugin good api_mismatch abi_mismatch no_entry duplicate_type throws)
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
   add_dependencies(cablenet_tests cablenet_test_plugin_${plugin})
 endforeach()
+# The example's towfish (examples/custom_body/towfish.cpp, the same source an installed user
+# builds) as a test plug-in: tests/validation/towfish_test.cpp checks its claims in this suite.
+add_library(cablenet_test_plugin_towfish MODULE ${CMAKE_SOURCE_DIR}/examples/custom_body/towfish.cpp)
+target_link_libraries(cablenet_test_plugin_towfish PRIVATE cablenet_lib)
+target_compile_options(cablenet_test_plugin_towfish PRIVATE ${CABLENET_WARNINGS})
+set_target_properties(cablenet_test_plugin_towfish PROPERTIES PREFIX "" OUTPUT_NAME towfish
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
+add_dependencies(cablenet_tests cablenet_test_plugin_towfish)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/validation/towfish_test.cpp PROPERTIES
+                            COMPILE_DEFINITIONS CABLENET_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
 
 if(CABLENET_FUZZ)
   add_executable(cablenet_fuzz_loader ${CMAKE_SOURCE_DIR}/tests/fuzz/loader_fuzz.cpp)

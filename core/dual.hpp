@@ -192,6 +192,11 @@ Dual<W> tan(const Dual<W>& a) {
   return detail::chain(a, t, 1.0 + t * t);
 }
 template <int W>
+Dual<W> tanh(const Dual<W>& a) {
+  const double t = std::tanh(a.v);  // a smooth limit (a fin's deflection, examples/custom_body)
+  return detail::chain(a, t, 1.0 - t * t);
+}
+template <int W>
 Dual<W> exp(const Dual<W>& a) {
   const double e = std::exp(a.v);
   return detail::chain(a, e, e);

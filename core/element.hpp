@@ -262,6 +262,11 @@ class NodeElement : public Element {
   /// The water's velocity at the node [m/s, inertial], held until the next call (docs/model.md
   /// M36); drag and hydrodynamics read the velocity relative to it.
   virtual void set_water_velocity(const Eigen::Vector3d& /*u*/) {}
+  /// True for a body whose forces read its own depth (a depth-keeping fin): its steady
+  /// equations then read the depth given by assume_steady_depth, which the steady solve
+  /// iterates to the depth the body is placed at (docs/model.md 5.2, solver/steady_depth.hpp).
+  virtual bool reads_depth() const { return false; }
+  virtual void assume_steady_depth(double /*z*/) {}
   /// Integrates the position trapezoidally with the scheme's weights (model.md M5).
   void accept(const EvalContext& ctx) override;
   /// The integrated position (3 values); bodies with more state extend both.

@@ -4,7 +4,8 @@
 # tests/plugins/good.cpp are copied to a folder outside the tree, configured with only
 # CMAKE_PREFIX_PATH pointing at the prefix, built, the plug-in run by the installed program, and
 # the conformance kit run on it (by the program, and by a test built against cablenet::conformance);
-# the installed Python module, when built, imported from the prefix and run on the same file.
+# the installed Python module, when built, imported from the prefix and run on the same file; and
+# the towfish example (examples/custom_body) built, checked and run the same way.
 #
 #   scripts/install_check.sh [BUILD_DIR]      default: build (configured and built already)
 set -euo pipefail
@@ -37,6 +38,19 @@ grep -q '"test_good"' "$work/results/summary.json"
 # The conformance kit, from the installed program and from the author's own test program.
 "$cablenet" conformance "$work/tow.json" --type plugin_depressor
 "$work/build/good_conformance" "$work/build/good.so" "$work/tow.json" >/dev/null
+# The example of docs/extending.md, examples/custom_body (the towfish), as its README has a user
+# do it: copied outside the tree, configured with only the prefix, built, its conformance test
+# run by its own ctest, and towfish_tow.json run by the installed program through its "plugins"
+# key (build/towfish.so beside the file) and validated with --plugin naming the same library.
+cp -r examples/custom_body "$work/custom_body"
+rm -rf "$work/custom_body/build"
+cmake -S "$work/custom_body" -B "$work/custom_body/build" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/custom_body/build" >/dev/null
+(cd "$work/custom_body/build" && ctest --output-on-failure >/dev/null) ||
+  { echo "install_check.sh: the towfish example's conformance test failed" >&2; exit 1; }
+"$cablenet" run "$work/custom_body/towfish_tow.json" --out "$work/towfish_results" --quiet
+grep -q '"towfish"' "$work/towfish_results/summary.json"
+"$cablenet" validate "$work/custom_body/towfish_tow.json" --plugin "$work/custom_body/build/towfish.so" >/dev/null
 # cablenet plot runs the figure script installed beside the program (share/cablenet/scripts),
 # not the source tree's: a stand-in there that leaves a mark must be the one that runs.
 scripts="$prefix/share/cablenet/scripts"
@@ -63,4 +77,4 @@ fi
 if ldd "$cablenet" | grep -q "$(cd "$build" && pwd)"; then
   echo "install_check.sh: the installed cablenet links the build tree's library" >&2; exit 1
 fi
-echo "install_check.sh: installed to a prefix, built a plug-in and its conformance test outside the tree, ran both: OK"
+echo "install_check.sh: installed to a prefix, built the test plug-in and the towfish example with their conformance tests outside the tree, ran them: OK"

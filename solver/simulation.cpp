@@ -9,6 +9,7 @@
 #include "core/out_of_memory.hpp"
 #include "solver/network_statics.hpp"
 #include "solver/simulation_checkpoint.hpp"
+#include "solver/steady_depth.hpp"
 #include "solver/steady_start.hpp"
 #include "solver/water_velocity.hpp"
 
@@ -37,6 +38,10 @@ namespace {
 
 constexpr int kMaxSteadyDepthPasses = 50;       ///< steady solves in a sheared current (M36)
 constexpr double kSteadyDepthTolerance = 1e-9;  ///< [m] depth change at which they stop
+/// [m] |placed - assumed| depth of a body that reads its depth at which the steady solve stops
+/// (docs/model.md 5.2): well below anything a depth controller resolves, above the noise of the
+/// placed depth (the solve's tolerance times the loop slope, measured under 1e-10 m).
+constexpr double kAssumedDepthTolerance = 1e-8;
 
 /// One sentence on the first guess (docs/model.md 5.1) for a failure message.
 std::string guess_summary(const NetworkStaticsReport& s) {
@@ -94,6 +99,7 @@ SteadyReport Simulation::solve_steady() {
   const TimeLevels pure{Mode::kSteady, t0, t0, 0.0, 1.0, 0.0};
   const bool sheared = model_->env.current.sheared();
   if (sheared) set_water_velocity(*model_, view(), 0.0, depths_);
+  SteadyDepths assumed(*model_);  // bodies that read their depth assume where the guess put them
   double tau = settings_.steady.initial_pseudo_step;
   if (settings_.steady.method == "newton") {
     const NewtonResult r = newton_.solve(pure, x_, x_);
@@ -114,23 +120,38 @@ SteadyReport Simulation::solve_steady() {
                         "there is no regularisation).");
   accept_all(pure, x_);
   place_nodes(*model_, view(), t0);
-  // A sheared current is read at the depths of the last placement (M36): solve again from
-  // there until the shape and the depths agree.
-  for (int pass = 0; sheared; ++pass) {
-    const double change = set_water_velocity(*model_, view(), 0.0, depths_);
-    if (change < kSteadyDepthTolerance) break;
+  // A sheared current is read at the depths of the last placement (M36), and bodies that read
+  // their depth see an assumed one (docs/model.md 5.2): solve again until the shape and the
+  // depths agree, the current by fixed point, the assumed depths by safeguarded secant steps.
+  for (int pass = 0; sheared || !assumed.empty(); ++pass) {
+    const double change = sheared ? set_water_velocity(*model_, view(), 0.0, depths_) : 0.0;
+    const double mismatch = assumed.mismatch();
+    if (change < kSteadyDepthTolerance && mismatch < kAssumedDepthTolerance) break;
     if (pass == kMaxSteadyDepthPasses) {
       std::ostringstream m;
-      m << "steady state in a sheared current: the depths of the shape did not settle after " << pass
-        << " solves (last change " << change << " m). A current that changes fast with depth can push a "
-        << "slack or light cable between shapes; check environment.current.profile.";
+      if (mismatch >= kAssumedDepthTolerance)
+        m << "steady state: the depth a body's forces read did not reach the depth the cables place it at "
+             "after "
+          << pass << " solves (largest gap " << mismatch << " m; " << assumed.describe()
+          << "). Tried: secant steps on each body's assumed depth from where the first guess placed it (the "
+             "first "
+          << DepthRoot::kFirstStep
+          << " of the gap), kept inside the bracket once the gap changed sign (Illinois). A depth controller "
+             "may have no steady depth within its deflection limit (check "
+             "the commanded depth can be reached) or change too abruptly with depth (check its gains).";
+      else
+        m << "steady state in a sheared current: the depths of the shape did not settle after " << pass
+          << " solves (last change " << change << " m). A current that changes fast with depth can push a "
+          << "slack or light cable between shapes; check environment.current.profile.";
       throw SolverError(m.str());
     }
     ++report.depth_passes;
+    if (mismatch >= kAssumedDepthTolerance) assumed.update();
     if (settings_.steady.method == "newton") {
       const NewtonResult r = newton_.solve(pure, x_, x_);
       report.newton_iterations += r.iterations;
-      if (!r.converged) throw SolverError("steady state in a sheared current (plain Newton): " + r.failure);
+      if (!r.converged)
+        throw SolverError("steady state at the depths of the last shape (plain Newton): " + r.failure);
     } else {
       continue_pseudo_transient(report, pure, tau, pole_hint);
     }

@@ -34,7 +34,9 @@ struct SteadyReport {
   int pseudo_steps = 0;
   int newton_iterations = 0;
   double residual = 0.0;  ///< scaled max residual of the steady equations
-  int depth_passes = 0;   ///< solves repeated at the depths of the last shape (sheared current, M36)
+  /// Solves repeated at the depths of the last shape: a sheared current (M36), bodies that read
+  /// their depth (docs/model.md 5.2).
+  int depth_passes = 0;
 };
 
 struct SimulationCheckpoint;  // solver/simulation_checkpoint.hpp

@@ -98,7 +98,7 @@ Eigen::Matrix<double, 6, 6> vehicle_mass_matrix(const VehicleParams& p) {
 Vehicle6Dof::Vehicle6Dof(std::string id, std::string where, const VehicleParams& params)
     : NodeElement(std::move(id), std::move(where)),
       params_(params),
-      constant_control_(params.control_forces) {
+      constant_control_{params.control_forces} {
   const VehicleParams& p = params_;
   mass_ = vehicle_mass_matrix(p);
   gauss_legendre(std::max(1, p.quadrature_points), quad_x_, quad_w_);
@@ -188,12 +188,22 @@ constexpr std::array<double, 6> kNoForce{};
 
 }  // namespace
 
-std::array<double, Vehicle6Dof::kOldKey> Vehicle6Dof::old_key(const double* x, const double* y, double t) {
+std::array<double, Vehicle6Dof::kOldKey> Vehicle6Dof::old_key(const double* x, const double* y, double t,
+                                                              double depth) const {
   std::array<double, kOldKey> key{};
   std::copy(x, x + kVehicleUnknowns, key.begin());
   if (y) std::copy(y, y + kCableUnknowns, key.begin() + kVehicleUnknowns);
-  key.back() = t;
+  double* rest = key.data() + kVehicleUnknowns + kCableUnknowns;
+  rest[0] = t;
+  rest[1] = depth;
+  std::copy(water_.data(), water_.data() + 3, rest + 2);
   return key;
+}
+
+void Vehicle6Dof::add_component(std::unique_ptr<BodyComponent> component) {
+  reads_depth_ = reads_depth_ || component->reads_depth();
+  components_.push_back(std::move(component));
+  old_body_.invalidate();
 }
 
 void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) const {
@@ -201,19 +211,33 @@ void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) 
   // section 1); this call holds everything but the tow wrench, added per port below.
   // Every term reads the velocity through the water, (u, v, w) - [E] U_c (model.md M35): the
   // still-water equations of the relative motion, so a uniform current is a change of frame.
+  // The components see their level's depth (body_component.hpp): the old level's is where the
+  // body was placed (or, steady, the assumed depth); the new level's is level_depth.
   const TimeLevels& tl = ctx.time;
+  const double* x_abs_old = ctx.state.old(state_);
   double old[kVehicleUnknowns];
-  through_water(ctx.state.old(state_), old);
+  through_water(x_abs_old, old);
+  const bool has_components = !components_.empty();
+  const double depth_old = tl.steady() ? steady_depth() : position_.z();
   const std::array<double, 6>& phi_old =
-      tl.w_old != 0.0 ? old_body_.get(old_key(old, nullptr, tl.t_old).data(),
-                                      [&](std::array<double, 6>& f) { body_forces(old, tl.t_old, f.data()); })
-                      : kNoForce;
+      tl.w_old != 0.0
+          ? old_body_.get(old_key(x_abs_old, nullptr, tl.t_old, depth_old).data(),
+                          [&](std::array<double, 6>& f) {
+                            const double rate = has_components ? depth_rate(x_abs_old) : 0.0;
+                            body_forces(BodyLevel<double>{x_abs_old, old, depth_old, rate, tl.t_old, false,
+                                                          x_abs_old, depth_old, &tl},
+                                        f.data());
+                          })
+          : kNoForce;
   add_autodiff<kVehicleUnknowns>(ctx, sink, dynamics_, {state_}, [&](const auto* x_abs, auto* r) {
     using S = std::decay_t<decltype(x_abs[0])>;
     S x[kVehicleUnknowns];
     through_water(x_abs, x);
     S phi[6];
-    body_forces(x, tl.t_new, phi);
+    // Depth and its rate cost trigonometry in Dual<9>: only a body with components pays.
+    const S depth = has_components ? level_depth(x_abs, x_abs_old, tl) : S(0.0);
+    const S rate = has_components ? depth_rate(x_abs) : S(0.0);
+    body_forces(BodyLevel<S>{x_abs, x, depth, rate, tl.t_new, true, x_abs_old, depth_old, &tl}, phi);
     for (int i = 0; i < 6; ++i) {
       S acc(0.0);
       if (tl.inv_dt != 0.0) {
@@ -240,7 +264,7 @@ void Vehicle6Dof::evaluate_port(const EvalContext& ctx, ResidualSink& sink, int 
   const double* y_old = ctx.state.old(port.node);
   const std::array<double, 6>& tow_old =
       tl.w_old != 0.0
-          ? old_tow_[i].get(old_key(x_old, y_old, 0.0).data(),
+          ? old_tow_[i].get(old_key(x_old, y_old, 0.0, 0.0).data(),
                             [&](std::array<double, 6>& f) { tow_wrench(i, x_old, y_old, f.data()); })
           : kNoForce;
   add_autodiff<kWidth>(ctx, sink, dynamics_, {state_, port.node}, [&](const auto* x, auto* r) {
@@ -330,7 +354,7 @@ Eigen::Vector3d Vehicle6Dof::steady_external_force(const Eigen::Vector3d& U) con
   const Eigen::Vector3d vb = e * U;
   const double x[kVehicleUnknowns] = {vb.x(), vb.y(), vb.z(), 0, 0, 0, a.x(), a.y(), a.z()};
   double f[6];
-  body_forces(x, 0.0, f);
+  body_forces(x, 0.0, f);  // the components as in a steady solve, at the depth the body assumes
   return e.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
 }
 

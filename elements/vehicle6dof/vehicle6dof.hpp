@@ -10,6 +10,7 @@
 // steady mode the roll-moment row pins the roll, section 6) and 3 "kinematics" rows (5.4).
 // A vehicle has one anonymous tow point or a list of named ones (a bridle), one cable end
 // each; port i acts at tow point ports()[i].attachment (the builder's binding order).
+// Forces of fins, thrusters, controllers: body components (body_component.hpp).
 #include <Eigen/Core>
 #include <array>
 #include <memory>
@@ -19,13 +20,12 @@
 #include "core/dual.hpp"
 #include "core/element.hpp"
 #include "core/environment.hpp"
+#include "core/frames.hpp"
 #include "core/old_level_cache.hpp"
 #include "core/params.hpp"
+#include "elements/vehicle6dof/body_component.hpp"
 
 namespace cablenet {
-
-/// Layout of the vehicle's "state" block.
-enum VehicleUnknown : int { kU = 0, kV, kW, kP, kQ, kR, kRoll, kPitch, kYaw, kVehicleUnknowns };
 
 /// A named tow point (JSON `tow_points`), the attachment of one cable end.
 struct TowPoint {
@@ -90,36 +90,9 @@ Json vehicle_key_conditions();
 std::shared_ptr<const KeyTable> vehicle_keys(const std::string& type, std::string description,
                                              std::vector<KeySpec> more = {});
 
-/// Control-surface forces and moments X_C..N_C [N, N m, body frame] (model.md M24): the
-/// hook for a fin model. Both overloads must give the same function: the double one serves
-/// residual-only evaluations and the old time level, the dual one the Jacobian. A state-
-/// dependent model typically forwards both to one template. `state` is the vehicle's 9
-/// unknowns (layout VehicleUnknown); `t` the time of that level [s]; `out` is ADDED to.
-class ControlSurfaces {
- public:
-  using Dual9 = Dual<kVehicleUnknowns>;
-  virtual ~ControlSurfaces() = default;
-  virtual void add(const double* state, double t, double* out) const = 0;
-  virtual void add(const Dual9* state, double t, Dual9* out) const = 0;
-};
-
-/// The default: a constant 6-vector (JSON `control_forces`).
-class ConstantControl final : public ControlSurfaces {
- public:
-  explicit ConstantControl(const std::array<double, 6>& f) : f_(f) {}
-  void add(const double*, double, double* out) const override { apply(out); }
-  void add(const Dual9*, double, Dual9* out) const override { apply(out); }
-
- private:
-  template <class S>
-  void apply(S* out) const {
-    for (int i = 0; i < 6; ++i) out[i] += f_[i];
-  }
-  std::array<double, 6> f_;
-};
-
 /// Not final: a body built on the vehicle (a towfish with a fin, a vehicle with a thruster)
-/// derives from it, adds its forces with set_control and gives its own type() name.
+/// adds its forces as body components (add_component) and gives its own type() name
+/// (VehicleBody, register_vehicle_body: vehicle_body.hpp).
 class Vehicle6Dof : public NodeElement {
  public:
   Vehicle6Dof(std::string id, std::string where, const VehicleParams& params);
@@ -167,11 +140,30 @@ class Vehicle6Dof : public NodeElement {
   /// Appends u, v, w [m/s], p, q, r [deg/s], roll, pitch, yaw [deg].
   void extra_values(const StateView& state, std::vector<double>& out) const override;
 
-  /// Adds a control-surface model (a fin, a controller) to the constant `control_forces`,
-  /// which stay; a second call replaces the model the first added.
-  void set_control(std::unique_ptr<ControlSurfaces> control) {
-    control_ = std::move(control);
-    old_body_.invalidate();
+  /// Adds a body component (a fin, a thruster, a controller; body_component.hpp) to the
+  /// control term of M24. Components add up, after the constant `control_forces`, which stay.
+  void add_component(std::unique_ptr<BodyComponent> component);
+  const std::vector<std::unique_ptr<BodyComponent>>& components() const { return components_; }
+  /// True when a component reads the depth (the steady solve then iterates it).
+  bool reads_depth() const override { return reads_depth_; }
+  /// The depth [m] the components see in steady mode, set by the steady solve; until then the
+  /// placed depth.
+  void assume_steady_depth(double z) override {
+    assumed_depth_ = z;
+    has_assumed_depth_ = true;
+  }
+  double steady_depth() const { return has_assumed_depth_ ? assumed_depth_ : position_.z(); }
+  /// The depth of the body's origin at the new level of a transient step [m], the one accept()
+  /// then places it at: tow point 0 integrated with the scheme's weights and its velocity
+  /// [E]^T (V + omega x r_T) from the body's own unknowns (equal to the cable end's by the
+  /// coupling M8), minus the new attitude's arm, z of [E]^T r_T (model.md M19, M28).
+  /// x: new unknowns (over ground), x_old: old ones; in steady mode steady_depth().
+  template <class S>
+  S level_depth(const S* x, const double* x_old, const TimeLevels& tl) const;
+  /// d(depth)/dt, the z-component of [E]^T (u, v, w) [m/s] (model.md M19, M28).
+  template <class S>
+  static S depth_rate(const S* x) {
+    return body_to_inertial(x[kRoll], x[kPitch], x[kYaw], V3<S>{x[kU], x[kV], x[kW]}).z;
   }
 
   const VehicleParams& params() const { return params_; }
@@ -184,11 +176,19 @@ class Vehicle6Dof : public NodeElement {
   const Eigen::Matrix<double, 6, 6>& mass_matrix() const { return mass_; }
   const Eigen::Vector3d& attitude() const { return angles_; }  ///< cached (roll, pitch, yaw) [rad]
 
-  /// Phi without the tow force (model.md M24-M27): hydrodynamics, hydrostatics, control,
-  /// optional Munk terms, minus the non-acceleration rigid-body terms. x: the 9 state
-  /// unknowns; f: 6 generalized forces [N, N m, body frame] (written, not added).
+  /// Phi without the tow force (model.md M24-M27): hydrodynamics, hydrostatics, control
+  /// (constant `control_forces` and the components, at `body`), optional Munk terms, minus the
+  /// non-acceleration rigid-body terms; the hull terms read body.water. f: 6 generalized forces
+  /// [N, N m, body frame] (written, not added).
+  template <class S>
+  void body_forces(const BodyLevel<S>& body, S* f) const;
+  /// body_forces as a steady evaluation at time t sees them: x (through the water, also taken
+  /// as over ground), at steady_depth() (the steady guess's forces; tests).
   template <class S>
   void body_forces(const S* x, double t, S* f) const;
+  /// body_forces without the control term, from the unknowns through the water.
+  template <class S>
+  void hull_forces(const S* x, S* f) const;
   /// Cross-flow drag (Y_H, Z_H, M_H, N_H) of model.md M25 by Gauss-Legendre quadrature.
   template <class S>
   void crossflow(const S& v, const S& w, const S& q, const S& r, S* yzmn) const;
@@ -215,22 +215,27 @@ class Vehicle6Dof : public NodeElement {
   void check_attachments() const;
 
   /// An old-level generalized force (6 values), keyed on the vehicle's old unknowns, the
-  /// old unknowns of a cable end and the old time (core/old_level_cache.hpp).
-  static constexpr std::size_t kOldKey = std::size_t(kVehicleUnknowns) + std::size_t(kCableUnknowns) + 1;
+  /// old unknowns of a cable end, the old time, the old depth and the water's velocity
+  /// (core/old_level_cache.hpp).
+  static constexpr std::size_t kOldKey = std::size_t(kVehicleUnknowns) + std::size_t(kCableUnknowns) + 5;
   using OldForces = OldLevelCache<kOldKey, std::array<double, 6>>;
-  /// The key: the vehicle's old unknowns x, a cable end's old unknowns y (null: zeros), t.
-  static std::array<double, kOldKey> old_key(const double* x, const double* y, double t);
+  /// The key: the vehicle's old unknowns x, a cable end's old unknowns y (null: zeros), t, depth
+  /// and the water's velocity.
+  std::array<double, kOldKey> old_key(const double* x, const double* y, double t, double depth) const;
 
   VehicleParams params_;
   mutable OldForces old_body_;
   mutable std::vector<OldForces> old_tow_;  ///< per port
   Eigen::Matrix<double, 6, 6> mass_;
-  std::vector<double> quad_x_, quad_w_;       ///< nodes [m] and weights [m] on [-L/2, L/2]
-  double crossflow_coef_ = 0.0;               ///< 1/2 rho CDv Dv [kg/m^3 * m]
-  std::vector<Eigen::Vector3d> tow_points_;   ///< r_T per tow point [m, body frame]
-  std::vector<std::string> tow_point_ids_;    ///< their ids; empty for the anonymous one
-  ConstantControl constant_control_;          ///< JSON `control_forces`, always applied
-  std::unique_ptr<ControlSurfaces> control_;  ///< added by set_control; null: none
+  std::vector<double> quad_x_, quad_w_;                     ///< nodes [m] and weights [m] on [-L/2, L/2]
+  double crossflow_coef_ = 0.0;                             ///< 1/2 rho CDv Dv [kg/m^3 * m]
+  std::vector<Eigen::Vector3d> tow_points_;                 ///< r_T per tow point [m, body frame]
+  std::vector<std::string> tow_point_ids_;                  ///< their ids; empty for the anonymous one
+  ConstantForce constant_control_;                          ///< JSON `control_forces`, always applied
+  std::vector<std::unique_ptr<BodyComponent>> components_;  ///< added by add_component
+  bool reads_depth_ = false;                                ///< a component reads the depth
+  bool has_assumed_depth_ = false;
+  double assumed_depth_ = 0.0;  ///< steady mode's depth, set by the steady solve [m]
   Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d water_ = Eigen::Vector3d::Zero();  ///< the water's velocity here (M36) [m/s]
 
@@ -294,7 +299,39 @@ void Vehicle6Dof::rigid_body_terms(const S* x, S* c) const {
 }
 
 template <class S>
+void Vehicle6Dof::body_forces(const BodyLevel<S>& body, S* f) const {
+  hull_forces(body.water, f);
+  constant_control_(body, f);
+  for (const auto& c : components_) c->add(body, f);
+}
+
+template <class S>
 void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
+  static const TimeLevels kSteady{Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0};
+  const double depth = steady_depth();
+  double x_values[kVehicleUnknowns];
+  for (int i = 0; i < kVehicleUnknowns; ++i) x_values[i] = value_of(x[i]);
+  body_forces(BodyLevel<S>{x, x, S(depth), depth_rate(x), t, true, x_values, depth, &kSteady}, f);
+}
+
+template <class S>
+S Vehicle6Dof::level_depth(const S* x, const double* x_old, const TimeLevels& tl) const {
+  if (tl.steady()) return S(steady_depth());
+  if (ports().empty()) return S(position_.z());  // accept() integrates nothing then
+  const Eigen::Vector3d& rt = tow_point(0);
+  const V3<double> rtv{rt.x(), rt.y(), rt.z()};
+  auto tow_point_zdot = [&](const auto* y) {
+    using T = std::decay_t<decltype(y[0])>;
+    const V3<T> vb{y[kU], y[kV], y[kW]}, om{y[kP], y[kQ], y[kR]};
+    return body_to_inertial(y[kRoll], y[kPitch], y[kYaw], vb + cross(om, rtv)).z;
+  };
+  const S arm = body_to_inertial(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(rt)).z;
+  return port_position(0).z() + tl.dt() * (tl.w_new * tow_point_zdot(x) + tl.w_old * tow_point_zdot(x_old)) -
+         arm;
+}
+
+template <class S>
+void Vehicle6Dof::hull_forces(const S* x, S* f) const {
   using std::cos;
   using std::sin;
   const S &u = x[kU], &v = x[kV], &w = x[kW], &p = x[kP], &q = x[kQ], &r = x[kR];
@@ -340,8 +377,6 @@ void Vehicle6Dof::body_forces(const S* x, double t, S* f) const {
   S c[6];
   rigid_body_terms(x, c);
   for (int i = 0; i < 6; ++i) f[i] -= c[i];
-  constant_control_.add(x, t, f);
-  if (control_) control_->add(x, t, f);
 }
 
 template <class S>

@@ -124,7 +124,8 @@ TEST_CASE("every shipped topology and example and the every-key file pass valida
       files.push_back(e.path());
   for (const auto& e :
        fs::recursive_directory_iterator(source_path("examples")))  // study files are not topologies
-    if (e.path().extension() == ".json" && !cablenet::testing::is_study_file(e.path()))
+    if (e.path().extension() == ".json" && !cablenet::testing::is_study_file(e.path()) &&
+        !cablenet::testing::needs_plugins(e.path()))  // tests/validation/towfish_test.cpp, install_check.sh
       files.push_back(e.path());
   REQUIRE(files.size() >= 4);
   // all_keys_valid.json uses every key of the format (schema_check.py proves it covers every

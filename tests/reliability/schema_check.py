@@ -32,6 +32,18 @@ except ImportError:
 IGNORED_KEYS = {"$schema", "description", "comment"}  # accepted anywhere, ignored (core/params.cpp)
 
 
+def plugins_of(path):
+    """The plug-ins a topology names (examples/custom_body/towfish_tow.json); [] for none. The
+    shipped schema knows the built-in types only: such a file is checked against the schema
+    `cablenet schema --plugin` generates with the build's copies of them (test_plugins/)."""
+    try:
+        with open(path) as f:
+            doc = json.load(f)
+    except ValueError:
+        return []
+    return doc.get("plugins", []) if isinstance(doc, dict) else []
+
+
 def is_study_file(path):
     """A study file (docs/studies.md), not a topology: an object with "base" and "parameters"."""
     try:
@@ -137,7 +149,9 @@ def main():
     # 2. Shipped files.
     shipped = sorted(glob.glob(os.path.join(src, "topologies", "*.json")) +
                      glob.glob(os.path.join(src, "examples", "**", "*.json"), recursive=True))
-    shipped = [f for f in shipped if os.path.abspath(f) != schema_path and not is_study_file(f)]
+    with_plugins = [f for f in shipped if plugins_of(f)]
+    shipped = [f for f in shipped if os.path.abspath(f) != schema_path and not is_study_file(f) and
+               not plugins_of(f)]
     if not shipped:
         fail("no shipped topologies found under %s" % src)
     for f in shipped:
@@ -156,6 +170,19 @@ def main():
             fail("%s: \"$schema\": \"%s\" does not resolve to topologies/cablenet.schema.json (relative "
                  "to the file it is \"%s\")" % (rel, ref, os.path.relpath(schema_path, os.path.dirname(f))))
     print("schema_check: %d shipped files checked" % len(shipped))
+    if len(sys.argv) > 2:
+        built = os.path.join(os.path.dirname(sys.argv[2]), "test_plugins")
+        for f in with_plugins:
+            libraries = [os.path.join(built, os.path.basename(p)) for p in plugins_of(f)]
+            missing = [l for l in libraries if not os.path.exists(l)]
+            if missing:
+                fail("%s: names plug-ins the build does not have: %s" % (os.path.relpath(f, src), ", ".join(missing)))
+                continue
+            args = [a for l in libraries for a in ("--plugin", l)]
+            plugin_validator = jsonschema.Draft202012Validator(json.loads(generated(sys.argv[2], *args)))
+            for msg in first_errors(plugin_validator, load_strict(f)):
+                fail("%s: schema violation (with its plug-ins) %s" % (os.path.relpath(f, src), msg))
+        print("schema_check: %d files with plug-ins checked against the schema with their types" % len(with_plugins))
 
     # 3. The broken-topology table.
     broken = os.path.join(src, "tests", "reliability", "broken")

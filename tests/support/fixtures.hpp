@@ -28,9 +28,18 @@ inline bool is_study_file(const std::filesystem::path& file) {
   return j.is_object() && j.contains("base") && j.contains("parameters");
 }
 
+/// A topology that names plug-ins ("plugins": examples/custom_body/towfish_tow.json): its types
+/// exist only once the example is built outside the tree, so "every shipped file" leaves it to
+/// tests/validation/towfish_test.cpp and scripts/install_check.sh.
+inline bool needs_plugins(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  const Json j = Json::parse(in, nullptr, false);
+  return j.is_object() && j.contains("plugins");
+}
+
 /// Every shipped topology, relative to the source tree and sorted: topologies/*.json (the
-/// schema excepted) and examples/**/*.json (study files excepted). Tests that mean "every
-/// shipped file" use this, so a file added to either folder is covered without editing them.
+/// schema excepted) and examples/**/*.json (study files and files that need plug-ins excepted). Tests that
+/// mean "every shipped file" use this, so a file added to either folder is covered without editing them.
 inline std::vector<std::string> shipped_topology_files() {
   namespace fs = std::filesystem;
   const fs::path root(CABLENET_SOURCE_DIR);
@@ -40,7 +49,8 @@ inline std::vector<std::string> shipped_topology_files() {
         e.path().filename() != "cablenet.schema.json")
       files.push_back(fs::relative(e.path(), root).generic_string());
   for (const auto& e : fs::recursive_directory_iterator(root / "examples"))
-    if (e.is_regular_file() && e.path().extension() == ".json" && !is_study_file(e.path()))
+    if (e.is_regular_file() && e.path().extension() == ".json" && !is_study_file(e.path()) &&
+        !needs_plugins(e.path()))
       files.push_back(fs::relative(e.path(), root).generic_string());
   std::sort(files.begin(), files.end());
   return files;

@@ -1,37 +1,27 @@
-// A body built on the vehicle (elements/vehicle6dof/README.md): Vehicle6Dof is not final, a
-// derived body names its own type, and set_control adds its forces to `control_forces`
-// instead of dropping them.
+// A body built on the vehicle (elements/vehicle6dof/README.md, "Body components"): a VehicleBody
+// names its own type, and its components add their forces to `control_forces` instead of
+// replacing them.
 #include <catch2/catch.hpp>
 #include <memory>
 
-#include "elements/vehicle6dof/vehicle6dof.hpp"
+#include "elements/vehicle6dof/vehicle_body.hpp"
 #include "tests/support/vehicle_rig.hpp"
 
-namespace {
-
-/// A body built on the vehicle with a JSON type name of its own.
-class TestTowfish : public cablenet::Vehicle6Dof {
- public:
-  using Vehicle6Dof::Vehicle6Dof;
-  std::string_view type() const override { return "test_towfish"; }
-};
-
-}  // namespace
-
-TEST_CASE("vehicle6dof: set_control adds to control_forces; a derived body has its own type", "[unit]") {
+TEST_CASE("vehicle6dof: components add to control_forces; a vehicle body has its own type", "[unit]") {
   const Eigen::Vector3d U(-2.0, 0.3, 0.1);  // a tow with some sway and heave [m/s]
   cablenet::VehicleParams p = cablenet::testing::default_vehicle();
   const cablenet::Vehicle6Dof bare("veh", "/nodes/0", p);
   p.control_forces = {0.0, 0.0, 500.0, 0.0, 0.0, 0.0};  // heave force [N, body frame]
   const cablenet::Vehicle6Dof all_constant("veh", "/nodes/0", p);
   p.control_forces = {0.0, 0.0, 200.0, 0.0, 0.0, 0.0};
-  TestTowfish added("veh", "/nodes/0", p);
-  added.set_control(std::make_unique<cablenet::ConstantControl>(std::array<double, 6>{0, 0, 300, 0, 0, 0}));
+  cablenet::VehicleBody added("test_towfish", "veh", "/nodes/0", p);
+  added.add_component(cablenet::make_body_component(cablenet::ConstantForce{{0, 0, 100, 0, 0, 0}}));
+  added.add_component(cablenet::make_body_component(cablenet::ConstantForce{{0, 0, 200, 0, 0, 0}}));
 
   const Eigen::Vector3d f500 = all_constant.steady_external_force(U);
   const Eigen::Vector3d f200_300 = added.steady_external_force(U);
-  // 200 N from control_forces and 300 N from the added model: the 500 N of control_forces
-  // alone, but for the rounding of adding in two parts (ulps of the forces summed: under
+  // 200 N from control_forces and 100 + 200 N from the components: the 500 N of control_forces
+  // alone, but for the rounding of adding in three parts (ulps of the forces summed: under
   // 2e-12 N for forces under 1e4 N; the bound is 1e-9 N).
   CHECK((f200_300 - f500).norm() <= 1e-9);
   // And the 500 N are there at all: 500 N more than the bare vehicle, along the body heave axis.
@@ -40,4 +30,5 @@ TEST_CASE("vehicle6dof: set_control adds to control_forces; a derived body has i
   const cablenet::NodeElement& as_node = added;
   CHECK(as_node.type() == "test_towfish");
   CHECK(bare.type() == "vehicle6dof");
+  CHECK_FALSE(as_node.reads_depth());  // constant forces read no depth
 }
