@@ -2,25 +2,29 @@
 
 namespace cablenet {
 
+namespace {
+
+/// The factory reading through its table whoever calls it (the builder, a test, a plug-in that
+/// registers a built-in factory under another name).
+template <class Factory>
+Factory declaring(std::shared_ptr<const KeyTable> keys, Factory f) {
+  return [keys = std::move(keys), f = std::move(f)](const std::string& id, Params& p, const BuildContext& ctx) {
+    p.declare(keys.get());
+    return f(id, p, ctx);
+  };
+}
+
+}  // namespace
+
 void ElementRegistry::add_node(const std::string& type, std::string summary,
                                std::shared_ptr<const KeyTable> keys, NodeFactory f) {
-  // The factory reads through its table whoever calls it (the builder, a test, a plug-in that
-  // registers a built-in factory under another name).
-  add_node(type, std::move(summary),
-           [keys, f = std::move(f)](const std::string& id, Params& p, const BuildContext& ctx) {
-             p.declare(keys.get());
-             return f(id, p, ctx);
-           });
+  add_node(type, std::move(summary), declaring(keys, std::move(f)));
   keys_[type] = std::move(keys);
 }
 
 void ElementRegistry::add_cable(const std::string& type, std::string summary,
                                 std::shared_ptr<const KeyTable> keys, CableFactory f) {
-  add_cable(type, std::move(summary),
-            [keys, f = std::move(f)](const std::string& id, Params& p, const BuildContext& ctx) {
-              p.declare(keys.get());
-              return f(id, p, ctx);
-            });
+  add_cable(type, std::move(summary), declaring(keys, std::move(f)));
   keys_[type] = std::move(keys);
 }
 
