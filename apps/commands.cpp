@@ -269,7 +269,14 @@ int command_run(const std::vector<std::string>& args, bool steady_only, const El
   stop = stop_check(std::move(stop));
   const Clock::time_point wall0 = Clock::now();  // the wall time includes the steady solve
   Simulation sim(*topo.model, rs.solver);
-  const SteadyReport steady = sim.solve_steady();
+  // A failure names the file it is of (a study or a script runs many).
+  const SteadyReport steady = [&] {
+    try {
+      return sim.solve_steady();
+    } catch (const SolverError& e) {
+      throw SolverError(file + ": " + e.what());
+    }
+  }();
   ResultsWriter writer(topo, sim, rs.output.directory);
   const std::string command = join(steady_only ? "steady" : "run", args);
   try {

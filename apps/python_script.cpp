@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/program_folder.hpp"
+
 extern char** environ;
 
 namespace cablenet {
@@ -44,10 +46,9 @@ std::string script_path(const char* env, const std::string& name) {
   const char* value = std::getenv(env);
   if (value && *value) return value;
   namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = program.parent_path() / CABLENET_INSTALLED_SCRIPTS / name;
+  if (const std::optional<fs::path> folder = program_folder()) {
+    const fs::path installed = *folder / CABLENET_INSTALLED_SCRIPTS / name;
+    std::error_code ec;
     if (fs::is_regular_file(installed, ec)) return installed.lexically_normal().string();
   }
   return (fs::path(CABLENET_SOURCE_SCRIPTS) / name).string();

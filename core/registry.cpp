@@ -8,10 +8,11 @@ namespace {
 /// registers a built-in factory under another name).
 template <class Factory>
 Factory declaring(std::shared_ptr<const KeyTable> keys, Factory f) {
-  return [keys = std::move(keys), f = std::move(f)](const std::string& id, Params& p, const BuildContext& ctx) {
-    p.declare(keys.get());
-    return f(id, p, ctx);
-  };
+  return
+      [keys = std::move(keys), f = std::move(f)](const std::string& id, Params& p, const BuildContext& ctx) {
+        p.declare(keys.get());
+        return f(id, p, ctx);
+      };
 }
 
 }  // namespace

@@ -16,8 +16,13 @@ RunIdentity new_run_identity(const Topology& topology) {
   // Two runs of one topology must differ: 64 bits from the system's entropy source.
   std::random_device entropy;
   const std::uint64_t id = (std::uint64_t{entropy()} << 32) ^ std::uint64_t{entropy()};
-  RunIdentity run;
+  RunIdentity run = input_identity(topology);
   run.run_id = hex64(id);
+  return run;
+}
+
+RunIdentity input_identity(const Topology& topology) {
+  RunIdentity run;
   // The hashes taken when the loader read the files (core/data_file.hpp), not now: the steady
   // solve lies between, and the run used what was read.
   for (const DataFile& f : topology.model->data_files) run.data_files.push_back({f.path, f.hash});

@@ -30,6 +30,8 @@ struct RunIdentity {
 /// A fresh identity for a run of `topology`: a new random run id, the data files' hashes as
 /// read, the plug-ins' as loaded.
 RunIdentity new_run_identity(const Topology& topology);
+/// The files a run of `topology` reads, with their hashes (data files, plug-ins), without an id.
+RunIdentity input_identity(const Topology& topology);
 /// InputError naming the first data file the resumed run read (`read`, hashed as the loader
 /// read it) whose content is not what `run` recorded (a time series edited since the run
 /// started), before a resume of the results in `dir`.

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/program_folder.hpp"
+
 namespace cablenet {
 
 namespace fs = std::filesystem;
@@ -25,11 +27,9 @@ long mpi_world_size() {
 /// folder), else the installed library folder next to the program's (bin/../lib).
 std::vector<fs::path> library_candidates() {
   if (const char* given = std::getenv("CABLENET_STUDY_MPI_LIBRARY")) return {given};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return {kMpiDistributorLibrary};  // the loader's search path
-  const fs::path dir = exe.parent_path();
-  return {dir / kMpiDistributorLibrary, dir / CABLENET_LIB_FROM_BIN / kMpiDistributorLibrary};
+  const std::optional<fs::path> dir = program_folder();
+  if (!dir) return {kMpiDistributorLibrary};  // the loader's search path
+  return {*dir / kMpiDistributorLibrary, *dir / CABLENET_LIB_FROM_BIN / kMpiDistributorLibrary};
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ std::string case_key(const Topology& topology, bool steady_only, const Json& tar
   if (!target.is_null()) identity += "target " + target.dump() + "\n";
   // A time series the topology reads is part of the case: its content, not only its name; so
   // is a plug-in library its elements come from (a rebuilt one computes something else).
-  const RunIdentity run = new_run_identity(topology);
+  const RunIdentity run = input_identity(topology);
   for (const HashedFile& f : run.data_files) identity += f.path + " " + f.hash + "\n";
   for (const HashedFile& p : run.plugins) identity += "plugin " + p.path + " " + p.hash + "\n";
   identity += std::string(build_version()) + " " + build_commit();

@@ -77,7 +77,6 @@ class StudyRun {
       : study_(study),
         registry_(registry),
         options_(options),
-        distributor_(options.distributor),
         base_(read_base(study, registry)),
         cases_(study_cases(study, base_gravity(base_, study))) {}
 
@@ -97,8 +96,8 @@ class StudyRun {
       setup_failure = std::current_exception();
     }
     plan();
-    if (distributor_)
-      distributor_->begin(!setup_failure, to_run_.size(), [this](CaseRow row) {
+    if (options_.distributor)
+      options_.distributor->begin(!setup_failure, to_run_.size(), [this](CaseRow row) {
         const std::size_t i = row.index;
         finished(i, std::move(row));
       });
@@ -109,7 +108,7 @@ class StudyRun {
     for (unsigned w = 1; w < jobs; ++w) threads.emplace_back([this, w] { work(w); });
     work(0);
     for (std::thread& t : threads) t.join();
-    if (distributor_) distributor_->end();
+    if (options_.distributor) options_.distributor->end();
     if (output_failure_) std::rethrow_exception(output_failure_);
     if (!leader()) return StudyReport{ran_here_, progress_.failed, progress_.cached, seconds_since(start_)};
     // A case with the topology of an earlier one has its results.
@@ -129,7 +128,7 @@ class StudyRun {
   }
 
  private:
-  bool leader() const { return !distributor_ || distributor_->leader(); }
+  bool leader() const { return !options_.distributor || options_.distributor->leader(); }
   fs::path case_root() const { return fs::path(options_.directory) / "cases"; }
   static double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -177,7 +176,7 @@ class StudyRun {
     for (std::size_t k; (k = take()) < to_run_.size();) {
       const std::size_t i = to_run_[k];
       CaseRow row = rows_[i];
-      row.worker = distributor_ ? distributor_->worker(worker) : std::to_string(worker);
+      row.worker = options_.distributor ? options_.distributor->worker(worker) : std::to_string(worker);
       const Clock::time_point t0 = Clock::now();
       try {
         const fs::path dir = case_root() / row.key;
@@ -217,7 +216,7 @@ class StudyRun {
   /// The next entry of to_run_: this process's own count, or the distributor's for all of them.
   std::size_t take() {
     if (next_ >= to_run_.size()) return to_run_.size();  // after a failed write
-    return distributor_ ? distributor_->next() : next_++;
+    return options_.distributor ? options_.distributor->next() : next_++;
   }
 
   /// The target's value for case i (its steady solves counted in the row); std::runtime_error
@@ -241,7 +240,7 @@ class StudyRun {
   /// a distributor, a process other than the leader sends the row to it instead.
   void finished(std::size_t i, CaseRow row) {
     if (!leader()) {
-      distributor_->finished(row);
+      options_.distributor->finished(row);
       const std::lock_guard<std::mutex> guard(mutex_);
       ++ran_here_;
       progress_.failed += row.status != "ok";
@@ -267,8 +266,7 @@ class StudyRun {
   const Study& study_;
   const ElementRegistry& registry_;
   const StudyOptions& options_;
-  CaseDistributor* const distributor_;  ///< null: this process runs every case
-  const Json base_;                     ///< the base topology's JSON
+  const Json base_;  ///< the base topology's JSON
   const std::vector<StudyCase> cases_;
   const Clock::time_point start_ = Clock::now();
   std::vector<CaseRow> rows_;

@@ -74,6 +74,7 @@ TEST_CASE("cablenet steady with too few pseudo-time steps exits 3 with the same 
   const auto r = cablenet::testing::run_cablenet("steady " + file);
   INFO(r.output);
   CHECK(r.exit_code == 3);
+  CHECK_THAT(r.output, Catch::StartsWith("cablenet: solver failure: " + file + ": steady state"));
   check_advice(r.output);
   check_named_element(r.output, j);
 }
