@@ -248,9 +248,18 @@ std::logic_error Params::undeclared(const std::string& key) const {
                           (keys_ ? "" : "; it has no key table: Params::get reads declared keys only"));
 }
 
-const KeySpec& Params::spec(const std::string& key, std::initializer_list<KeyKind> kinds) const {
+const KeySpec& Params::spec(const std::string& key, std::initializer_list<KeyKind> kinds,
+                            bool computed) const {
   const KeySpec* k = keys_ ? keys_->find(key) : nullptr;
   if (!k) throw undeclared(key);
+  // The default is written once: in the declaration, or (declared defaults_from) by the caller.
+  if (computed && !k->default_value.is_null())
+    throw std::logic_error("Params::get(\"" + key + "\", default) at " + pointer_ +
+                           ": the key declares its default; read it with get(\"" + key + "\")");
+  if (!computed && !k->derived_default.empty())
+    throw std::logic_error("Params::get(\"" + key + "\") at " + pointer_ +
+                           ": the key's default is computed (" + k->derived_default + "); pass it: get(\"" +
+                           key + "\", default)");
   for (KeyKind kind : kinds)
     if (k->kind == kind) return *k;
   throw std::logic_error("Params::get(\"" + key + "\") at " + pointer_ +
@@ -286,7 +295,7 @@ double Params::get<double>(const std::string& key) {
 
 template <>
 double Params::get<double>(const std::string& key, const double& computed_default) {
-  return declared_number(spec(key, {KeyKind::kNumber}), computed_default);
+  return declared_number(spec(key, {KeyKind::kNumber}, true), computed_default);
 }
 
 template <>
@@ -299,7 +308,7 @@ long Params::get<long>(const std::string& key) {
 
 template <>
 long Params::get<long>(const std::string& key, const long& computed_default) {
-  const KeySpec& k = spec(key, {KeyKind::kInteger});
+  const KeySpec& k = spec(key, {KeyKind::kInteger}, true);
   return integer(key, computed_default, static_cast<long>(*k.minimum), static_cast<long>(*k.maximum));
 }
 
@@ -311,7 +320,7 @@ bool Params::get<bool>(const std::string& key) {
 
 template <>
 bool Params::get<bool>(const std::string& key, const bool& computed_default) {
-  spec(key, {KeyKind::kBoolean});
+  spec(key, {KeyKind::kBoolean}, true);
   return boolean(key, computed_default);
 }
 
@@ -324,7 +333,7 @@ std::optional<std::string> declared_string_default(const KeySpec& k) {
 
 template <>
 std::string Params::get<std::string>(const std::string& key, const std::string& computed_default) {
-  const KeySpec& k = spec(key, {KeyKind::kString, KeyKind::kChoice});
+  const KeySpec& k = spec(key, {KeyKind::kString, KeyKind::kChoice}, true);
   return k.kind == KeyKind::kChoice ? choice(key, k.options, computed_default)
                                     : string(key, computed_default);
 }
@@ -344,7 +353,7 @@ Eigen::Vector3d Params::get<Eigen::Vector3d>(const std::string& key) {
 template <>
 Eigen::Vector3d Params::get<Eigen::Vector3d>(const std::string& key,
                                              const Eigen::Vector3d& computed_default) {
-  return declared_vec3(spec(key, {KeyKind::kVec3}), computed_default);
+  return declared_vec3(spec(key, {KeyKind::kVec3}, true), computed_default);
 }
 
 template <>

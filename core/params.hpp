@@ -74,7 +74,9 @@ class Params {
  private:
   const Json* lookup(const std::string& key, bool required, const char* expected);
   /// The declaration of key (of one of the kinds given); logic_error when it has none.
-  const KeySpec& spec(const std::string& key, std::initializer_list<KeyKind> kinds) const;
+  /// `computed`: the caller passes the default (the key must be declared defaults_from).
+  const KeySpec& spec(const std::string& key, std::initializer_list<KeyKind> kinds,
+                      bool computed = false) const;
   std::logic_error undeclared(const std::string& key) const;
   double declared_number(const KeySpec& k, std::optional<double> computed_default);
   Eigen::Vector3d declared_vec3(const KeySpec& k, std::optional<Eigen::Vector3d> computed_default);
