@@ -8,12 +8,14 @@ void register_prescribed_elements(ElementRegistry& registry);  // elements/presc
 void register_point_body_elements(
     ElementRegistry& registry);  // elements/point_body: ball_depressor, junction, drogue
 void register_vehicle_elements(ElementRegistry& registry);  // elements/vehicle6dof
+void register_foil_elements(ElementRegistry& registry);     // elements/foil: paravane, bird, depressor
 
 void register_builtin_elements(ElementRegistry& registry) {
   register_cable_elements(registry);
   register_prescribed_elements(registry);
   register_point_body_elements(registry);
   register_vehicle_elements(registry);
+  register_foil_elements(registry);
 }
 
 const ElementRegistry& builtin_registry() {

@@ -112,6 +112,7 @@ SteadyReport Simulation::solve_steady() {
   } else {
     continue_pseudo_transient(report, pure, tau, pole_hint);
   }
+  polish_for_depths(report, pure, assumed);
   // slack check (docs/reliability.md): a steady state with a slack cable cannot be stepped.
   for (const auto& c : model_->cables)
     if (const std::optional<std::string> slack = c->slack_report(view(), kSlackTension))
@@ -155,6 +156,7 @@ SteadyReport Simulation::solve_steady() {
     } else {
       continue_pseudo_transient(report, pure, tau, pole_hint);
     }
+    polish_for_depths(report, pure, assumed);
     accept_all(pure, x_);
     place_nodes(*model_, view(), t0);
   }
@@ -164,6 +166,21 @@ SteadyReport Simulation::solve_steady() {
   x_old_ = x_prev_ = x_;
   have_prev_ = false;
   return report;
+}
+
+void Simulation::polish_for_depths(SteadyReport& report, const TimeLevels& pure,
+                                   const SteadyDepths& assumed) {
+  // The placed depth D(d) of a body that reads its depth is only as exact as the solve: at the
+  // Newton tolerance (1e-8 of a 1000 N force scale) a bird 100 m behind the ship on a 2.4 kN
+  // lead-in is placed to about 4e-7 m (1e-5 N times L/T), above the 1e-8 m the iteration on d
+  // asks for, and a solve whose residual a small change of d leaves below the tolerance does not
+  // move at all; the secant steps then stall (docs/model.md 5.2). One more Newton
+  // iteration (quadratic there) places it to round-off. Nothing changes without such bodies.
+  if (assumed.empty()) return;
+  x_guess_ = x_;
+  const NewtonResult r = newton_.solve(pure, x_guess_, x_);
+  report.newton_iterations += r.iterations;
+  if (r.converged) x_ = x_guess_;
 }
 
 void Simulation::continue_pseudo_transient(SteadyReport& report, const TimeLevels& pure, double& tau,

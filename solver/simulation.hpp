@@ -40,6 +40,7 @@ struct SteadyReport {
 };
 
 struct SimulationCheckpoint;  // solver/simulation_checkpoint.hpp
+class SteadyDepths;           // solver/steady_depth.hpp
 
 struct SolverStats {
   long steps = 0;
@@ -87,6 +88,9 @@ class Simulation {
   /// step tau (updated); throws SolverError naming what was tried.
   void continue_pseudo_transient(SteadyReport& report, const TimeLevels& pure, double& tau,
                                  const std::string& pole_hint);
+  /// With bodies that read their depth: one more Newton iteration on the converged steady state,
+  /// so that their placed depth is exact to round-off, not to the tolerance (docs/model.md 5.2).
+  void polish_for_depths(SteadyReport& report, const TimeLevels& pure, const SteadyDepths& assumed);
   /// The retries of a failed step: halvings down to the floor (throws SolverError).
   void retry_halving(double dt, NewtonResult& result);
   void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old);

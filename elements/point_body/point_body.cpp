@@ -17,6 +17,17 @@ PointBody::PointBody(std::string id, std::string where, std::string type, const 
       max_ports_(max_ports),
       drag_factor_(0.5 * params.water_density * params.drag_area) {}
 
+void PointBody::add_component(std::unique_ptr<PointBodyComponent> component) {
+  reads_depth_ = reads_depth_ || component->reads_depth();
+  components_.push_back(std::move(component));
+}
+
+Eigen::Vector3d PointBody::steady_external_force(const Eigen::Vector3d& U) const {
+  static const TimeLevels kSteady{Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0};
+  const V3<double> u{U.x(), U.y(), U.z()};
+  return to_eigen(level_force(PointBodyLevel<double>{u, u, steady_depth(), U.z(), 0.0, true, &kSteady}));
+}
+
 void PointBody::declare(BlockRegistry& blocks) {
   const auto& ports = this->ports();
   continuity_eqs_.clear();
@@ -64,6 +75,9 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   const double wn = dynamic ? tl.w_new : 1.0;
   const double wo = dynamic ? tl.w_old : 0.0;
   const double m_rate = dynamic ? inertia * tl.inv_dt : 0.0;  // (m + ma)/dt [kg/s]
+  // The old level's velocity, for the new level's depth (the one accept() places the body at).
+  const V3<double> v0_old = port_velocity(ports[0], ctx.state.old(ports[0].node));
+  const double z_old = position_.z();
 
   // Each port's pull is its own 6-wide kernel; the body terms ride on port 0's.
   for (std::size_t a = 0; a < ports.size(); ++a) {
@@ -76,7 +90,8 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
       c = -wo * to_eigen(port_pull(p, y_old));
       if (body) {
         const V3<double> v_old = port_velocity(p, y_old);
-        c -= m_rate * to_eigen(v_old) + wo * to_eigen(body_force(v_old - water_));
+        const PointBodyLevel<double> old{v_old, v_old - water_, z_old, v_old.z, tl.t_old, false, &tl};
+        c -= m_rate * to_eigen(v_old) + wo * to_eigen(level_force(old));
       }
     }
     add_autodiff<kCableUnknowns>(ctx, sink, force_eq_, {p.node}, [&](const auto* y, auto* r) {
@@ -84,8 +99,13 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
       V3<S> res = (-wn) * port_pull(p, y);
       if (body) {
         const V3<S> v = port_velocity(p, y);
-        // Drag on the velocity through the water (model.md M34), inertia on V itself.
-        res = res + m_rate * v - wn * body_force(v - water_);
+        // The new level's depth: steady, the assumed one (model.md 5.2); in a step, the
+        // trapezoidal position update of accept() (model.md M5), exact in V_0,new.
+        const S depth =
+            tl.steady() ? S(steady_depth()) : z_old + tl.dt() * (tl.w_new * v.z + tl.w_old * v0_old.z);
+        const PointBodyLevel<S> now{v, v - water_, depth, v.z, tl.t_new, true, &tl};
+        // Drag and lift on the velocity through the water (model.md M34), inertia on V itself.
+        res = res + m_rate * v - wn * level_force(now);
       }
       for (int i = 0; i < 3; ++i) r[i] = res[i] + c[i];
     });

@@ -3,6 +3,7 @@
 // optional lumped body (model.md M7; a clump weight or a float is the same element) and a
 // drogue that ends a cable's free tail (model.md section 3.5). One class, three registered types.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "core/dual.hpp"
 #include "core/element.hpp"
 #include "core/vec3.hpp"
+#include "elements/point_body/point_body_component.hpp"
 
 namespace cablenet {
 
@@ -37,10 +39,22 @@ class PointBody : public NodeElement {
   int max_ports() const override { return max_ports_; }
   const PointBodyParams& params() const { return params_; }
 
-  /// W k - 1/2 rho CdA |U| U [N, inertial] (weight, buoyancy and drag moving at U through the water).
-  Eigen::Vector3d steady_external_force(const Eigen::Vector3d& U) const override {
-    return to_eigen(body_force(V3<double>{U.x(), U.y(), U.z()}));
+  /// W k - 1/2 rho CdA |U| U plus the components' forces [N, inertial] (weight, buoyancy, drag
+  /// and lift moving at U through the water, at the steady depth).
+  Eigen::Vector3d steady_external_force(const Eigen::Vector3d& U) const override;
+
+  /// Adds a force component (a foil's lift; point_body_component.hpp), evaluated at both time
+  /// levels of the force balance with the body's own terms.
+  void add_component(std::unique_ptr<PointBodyComponent> component);
+  const std::vector<std::unique_ptr<PointBodyComponent>>& components() const { return components_; }
+  /// True when a component reads the depth (the steady solve then iterates it, model.md 5.2).
+  bool reads_depth() const override { return reads_depth_; }
+  void assume_steady_depth(double z) override {
+    assumed_depth_ = z;
+    has_assumed_depth_ = true;
   }
+  /// The depth [m] the components see in steady mode: the assumed one once set, else the placed one.
+  double steady_depth() const { return has_assumed_depth_ ? assumed_depth_ : position_.z(); }
 
   /// "port a continuity" for each port a >= 1 (reads ports a and 0, plus a's closure path)
   /// and "force balance" (reads every port), scale max(1000 N, |W|).
@@ -53,6 +67,8 @@ class PointBody : public NodeElement {
   void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
 
   void set_water_velocity(const Eigen::Vector3d& u) override { water_ = {u.x(), u.y(), u.z()}; }
+  /// The water's velocity at the body, as last set (model.md M36) [m/s].
+  const V3<double>& water_velocity() const { return water_; }
 
   EquationBlock force_equation() const { return force_eq_; }
   /// Continuity block of port a >= 1 (valid after declare()).
@@ -68,6 +84,14 @@ class PointBody : public NodeElement {
     return f;
   }
 
+  /// body_force of the level's velocity through the water plus every component's force.
+  template <class S>
+  V3<S> level_force(const PointBodyLevel<S>& level) const {
+    V3<S> f = body_force(level.water);
+    for (const auto& c : components_) c->add(level, f);
+    return f;
+  }
+
  private:
   std::string type_;
   PointBodyParams params_;
@@ -76,6 +100,10 @@ class PointBody : public NodeElement {
   V3<double> water_{};  ///< the water's velocity at the body (model.md M36) [m/s]
   EquationBlock force_eq_;
   std::vector<EquationBlock> continuity_eqs_;  ///< ports 1..k-1
+  std::vector<std::unique_ptr<PointBodyComponent>> components_;
+  bool reads_depth_ = false;  ///< a component reads the depth
+  bool has_assumed_depth_ = false;
+  double assumed_depth_ = 0.0;  ///< steady mode's depth, set by the steady solve [m]
 };
 
 /// Registers "ball_depressor", "junction" and "drogue" (called from elements/register_builtin.cpp).
