@@ -266,7 +266,10 @@ class NodeElement : public Element {
   /// equations then read the depth given by assume_steady_depth, which the steady solve
   /// iterates to the depth the body is placed at (docs/model.md 5.2, solver/steady_depth.hpp).
   virtual bool reads_depth() const { return false; }
-  virtual void assume_steady_depth(double /*z*/) {}
+  /// Sets the depth [m] such a body's steady equations read.
+  void assume_steady_depth(double z) { assumed_depth_ = z; }
+  /// The depth [m] the steady equations read: the assumed one once set, else the placed one.
+  double steady_depth() const { return assumed_depth_.value_or(position_.z()); }
   /// Integrates the position trapezoidally with the scheme's weights (model.md M5).
   void accept(const EvalContext& ctx) override;
   /// The integrated position (3 values); bodies with more state extend both.
@@ -282,6 +285,7 @@ class NodeElement : public Element {
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
 
  private:
+  std::optional<double> assumed_depth_;  ///< set by the steady solve (solver/steady_depth.hpp)
   std::vector<CablePort> ports_;
 };
 

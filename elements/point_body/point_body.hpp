@@ -49,12 +49,6 @@ class PointBody : public NodeElement {
   const std::vector<std::unique_ptr<PointBodyComponent>>& components() const { return components_; }
   /// True when a component reads the depth (the steady solve then iterates it, model.md 5.2).
   bool reads_depth() const override { return reads_depth_; }
-  void assume_steady_depth(double z) override {
-    assumed_depth_ = z;
-    has_assumed_depth_ = true;
-  }
-  /// The depth [m] the components see in steady mode: the assumed one once set, else the placed one.
-  double steady_depth() const { return has_assumed_depth_ ? assumed_depth_ : position_.z(); }
 
   /// "port a continuity" for each port a >= 1 (reads ports a and 0, plus a's closure path)
   /// and "force balance" (reads every port), scale max(1000 N, |W|).
@@ -102,8 +96,6 @@ class PointBody : public NodeElement {
   std::vector<EquationBlock> continuity_eqs_;  ///< ports 1..k-1
   std::vector<std::unique_ptr<PointBodyComponent>> components_;
   bool reads_depth_ = false;  ///< a component reads the depth
-  bool has_assumed_depth_ = false;
-  double assumed_depth_ = 0.0;  ///< steady mode's depth, set by the steady solve [m]
 };
 
 /// Registers "ball_depressor", "junction" and "drogue" (called from elements/register_builtin.cpp).

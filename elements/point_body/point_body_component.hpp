@@ -18,6 +18,7 @@
 #include "core/dual.hpp"
 #include "core/element.hpp"
 #include "core/eval.hpp"
+#include "core/templated_component.hpp"
 #include "core/vec3.hpp"
 
 namespace cablenet {
@@ -39,10 +40,15 @@ struct PointBodyLevel {
 };
 
 /// A force model on a point body. Implement it through make_point_body_component: the two
-/// overloads then cannot differ.
+/// overloads then cannot differ (core/templated_component.hpp).
 class PointBodyComponent {
  public:
   using Dual6 = Dual<kCableUnknowns>;
+  template <class S>
+  using Level = PointBodyLevel<S>;
+  template <class S>
+  using Out = V3<S>&;
+  using DualScalar = Dual6;
   virtual ~PointBodyComponent() = default;
   /// ADDS the force [N, inertial] on the body to f.
   virtual void add(const PointBodyLevel<double>& body, V3<double>& f) const = 0;
@@ -55,21 +61,8 @@ class PointBodyComponent {
 /// Wraps a functor F with `template <class S> void operator()(const PointBodyLevel<S>&, V3<S>& f)
 /// const` (adding to f) and `bool reads_depth() const`.
 template <class F>
-class TemplatedPointBodyComponent final : public PointBodyComponent {
- public:
-  explicit TemplatedPointBodyComponent(F f) : f_(std::move(f)) {}
-  void add(const PointBodyLevel<double>& body, V3<double>& f) const override { f_(body, f); }
-  void add(const PointBodyLevel<Dual6>& body, V3<Dual6>& f) const override { f_(body, f); }
-  bool reads_depth() const override { return f_.reads_depth(); }
-  const F& functor() const { return f_; }
-
- private:
-  F f_;
-};
-
-template <class F>
 std::unique_ptr<PointBodyComponent> make_point_body_component(F f) {
-  return std::make_unique<TemplatedPointBodyComponent<F>>(std::move(f));
+  return std::make_unique<TemplatedComponent<PointBodyComponent, F>>(std::move(f));
 }
 
 }  // namespace cablenet

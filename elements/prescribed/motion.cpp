@@ -286,20 +286,26 @@ std::unique_ptr<MotionLaw> parse_time_series(Params& p, const BuildContext& ctx)
 }  // namespace
 
 std::shared_ptr<const TaggedTables> motion_keys() {
-  auto t = std::make_shared<TaggedTables>();
-  t->name = "motion";
-  t->description =
-      "Motion law: constant_velocity, wave_path (model.md M21, eq. 37), time_series (CSV) or schedule (legs, "
-      "model.md M39)";
-  t->variants = {{"constant_velocity", constant_velocity_keys()},
-                 {"wave_path", wave_path_keys()},
-                 {"time_series", time_series_keys()},
-                 {"schedule", schedule_keys()}};
-  return t;
+  // Built once: the ship's table (the schema) and parse_motion (the reading) share it, and
+  // Params keep pointers into it.
+  static const std::shared_ptr<const TaggedTables> laws = [] {
+    auto t = std::make_shared<TaggedTables>();
+    t->name = "motion";
+    t->description =
+        "Motion law: constant_velocity, wave_path (model.md M21, eq. 37), time_series (CSV) or schedule "
+        "(legs, "
+        "model.md M39)";
+    t->variants = {{"constant_velocity", constant_velocity_keys()},
+                   {"wave_path", wave_path_keys()},
+                   {"time_series", time_series_keys()},
+                   {"schedule", schedule_keys()}};
+    return t;
+  }();
+  return laws;
 }
 
 std::unique_ptr<MotionLaw> parse_motion(Params& p, const BuildContext& ctx) {
-  static const std::shared_ptr<const TaggedTables> laws = motion_keys();  // Params keep pointers into it
+  const std::shared_ptr<const TaggedTables> laws = motion_keys();
   const std::size_t before = p.diagnostics().problems().size();
   const std::string type = p.choice("type", laws->names());
   // With a missing or unknown type, the other keys are not reported: the type problem says enough.

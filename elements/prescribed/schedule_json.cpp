@@ -141,17 +141,19 @@ std::shared_ptr<const KeyTable> schedule_leg_keys() {
 }
 
 std::shared_ptr<const KeyTable> schedule_keys() {
-  static const std::shared_ptr<const KeyTable> leg = schedule_leg_keys();  // Params keep a pointer to it
-  return make_table("motion_schedule",
-                    "A manoeuvre as a list of legs, each integrated in closed form (model.md M39; "
-                    "elements/prescribed/README.md)",
-                    {non_negative_key("speed", "m/s", "the speed at t = 0").required(),
-                     number_key("heading", "deg",
-                                "the heading at t = 0; 0 = +x, 90 = +y (clockwise seen from above, z down)")
-                         .defaults_to(0.0),
-                     array_key("legs", object_key("", leg, ""),
-                               "The legs in order; after the last one the ship runs straight on")
-                         .required()});
+  // Built once (motion_keys keeps it); Params of the legs keep a pointer into it.
+  static const std::shared_ptr<const KeyTable> table =
+      make_table("motion_schedule",
+                 "A manoeuvre as a list of legs, each integrated in closed form (model.md M39; "
+                 "elements/prescribed/README.md)",
+                 {non_negative_key("speed", "m/s", "the speed at t = 0").required(),
+                  number_key("heading", "deg",
+                             "the heading at t = 0; 0 = +x, 90 = +y (clockwise seen from above, z down)")
+                      .defaults_to(0.0),
+                  array_key("legs", object_key("", schedule_leg_keys(), ""),
+                            "The legs in order; after the last one the ship runs straight on")
+                      .required()});
+  return table;
 }
 
 // model.md M39. Builds contiguous legs: every gap before an explicit "start" is a straight

@@ -18,6 +18,7 @@
 
 #include "core/dual.hpp"
 #include "core/eval.hpp"
+#include "core/templated_component.hpp"
 
 namespace cablenet {
 
@@ -49,10 +50,15 @@ struct BodyLevel {
 };
 
 /// A force/moment model on a 6-DOF body. Implement it through make_body_component: the two
-/// overloads then cannot differ.
+/// overloads then cannot differ (core/templated_component.hpp).
 class BodyComponent {
  public:
   using Dual9 = Dual<kVehicleUnknowns>;
+  template <class S>
+  using Level = BodyLevel<S>;
+  template <class S>
+  using Out = S*;
+  using DualScalar = Dual9;
   virtual ~BodyComponent() = default;
   /// ADDS the generalized force (X, Y, Z) [N], (K, M, N) [N m] in the body frame to f.
   virtual void add(const BodyLevel<double>& body, double* f) const = 0;
@@ -65,21 +71,8 @@ class BodyComponent {
 /// Wraps a functor F with `template <class S> void operator()(const BodyLevel<S>&, S* f) const`
 /// (adding to f) and `bool reads_depth() const`.
 template <class F>
-class TemplatedBodyComponent final : public BodyComponent {
- public:
-  explicit TemplatedBodyComponent(F f) : f_(std::move(f)) {}
-  void add(const BodyLevel<double>& body, double* f) const override { f_(body, f); }
-  void add(const BodyLevel<Dual9>& body, Dual9* f) const override { f_(body, f); }
-  bool reads_depth() const override { return f_.reads_depth(); }
-  const F& functor() const { return f_; }
-
- private:
-  F f_;
-};
-
-template <class F>
 std::unique_ptr<BodyComponent> make_body_component(F f) {
-  return std::make_unique<TemplatedBodyComponent<F>>(std::move(f));
+  return std::make_unique<TemplatedComponent<BodyComponent, F>>(std::move(f));
 }
 
 /// A constant force and moment (the vehicle's JSON `control_forces`).

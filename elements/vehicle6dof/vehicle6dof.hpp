@@ -146,13 +146,6 @@ class Vehicle6Dof : public NodeElement {
   const std::vector<std::unique_ptr<BodyComponent>>& components() const { return components_; }
   /// True when a component reads the depth (the steady solve then iterates it).
   bool reads_depth() const override { return reads_depth_; }
-  /// The depth [m] the components see in steady mode, set by the steady solve; until then the
-  /// placed depth.
-  void assume_steady_depth(double z) override {
-    assumed_depth_ = z;
-    has_assumed_depth_ = true;
-  }
-  double steady_depth() const { return has_assumed_depth_ ? assumed_depth_ : position_.z(); }
   /// The depth of the body's origin at the new level of a transient step [m], the one accept()
   /// then places it at: tow point 0 integrated with the scheme's weights and its velocity
   /// [E]^T (V + omega x r_T) from the body's own unknowns (equal to the cable end's by the
@@ -234,8 +227,6 @@ class Vehicle6Dof : public NodeElement {
   ConstantForce constant_control_;                          ///< JSON `control_forces`, always applied
   std::vector<std::unique_ptr<BodyComponent>> components_;  ///< added by add_component
   bool reads_depth_ = false;                                ///< a component reads the depth
-  bool has_assumed_depth_ = false;
-  double assumed_depth_ = 0.0;  ///< steady mode's depth, set by the steady solve [m]
   Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d water_ = Eigen::Vector3d::Zero();  ///< the water's velocity here (M36) [m/s]
 

@@ -21,11 +21,9 @@ Json id_schema() {
 
 /// A type that declares no keys (registered without a table): any keys, described as such.
 std::shared_ptr<const KeyTable> undeclared(const std::string& name, const std::string& summary) {
-  auto t = make_table(
-      name, summary + " (the type declares no keys; any are accepted here, its factory checks them)", {});
-  auto open = std::make_shared<KeyTable>(*t);
-  open->schema = {{"additionalProperties", true}};
-  return open;
+  return make_table(name,
+                    summary + " (the type declares no keys; any are accepted here, its factory checks them)",
+                    {}, {{"additionalProperties", true}});
 }
 
 std::shared_ptr<const KeyTable> keys_of(const ElementRegistry& registry, const std::string& type,
