@@ -266,6 +266,10 @@ class NodeElement : public Element {
   /// equations then read the depth given by assume_steady_depth, which the steady solve
   /// iterates to the depth the body is placed at (docs/model.md 5.2, solver/steady_depth.hpp).
   virtual bool reads_depth() const { return false; }
+  /// The depth [m] such a body's controller aims at (a commanded depth), if it has one: the
+  /// first guess and the steady depth iteration start from it, where the controller is in its
+  /// linear range (docs/model.md 5.2).
+  virtual std::optional<double> steady_depth_hint() const { return std::nullopt; }
   /// Sets the depth [m] such a body's steady equations read.
   void assume_steady_depth(double z) { assumed_depth_ = z; }
   /// The depth [m] the steady equations read: the assumed one once set, else the placed one.

@@ -7,9 +7,18 @@
 //   template <class S> using Out = ...;     where it adds its force
 //   using DualScalar = Dual<N>;             the scalar of the Jacobian evaluation
 #include <memory>
+#include <optional>
 #include <utility>
 
 namespace cablenet {
+
+/// The first of a body's components' steady_depth_hint()s (NodeElement::steady_depth_hint).
+template <class Components>
+std::optional<double> first_depth_hint(const Components& components) {
+  for (const auto& c : components)
+    if (std::optional<double> hint = c->steady_depth_hint()) return hint;
+  return std::nullopt;
+}
 
 template <class Interface, class F>
 class TemplatedComponent final : public Interface {
@@ -25,6 +34,13 @@ class TemplatedComponent final : public Interface {
     f_(body, f);
   }
   bool reads_depth() const override { return f_.reads_depth(); }
+  /// F's `steady_depth_hint()` when it has one (a depth controller's commanded depth).
+  std::optional<double> steady_depth_hint() const override {
+    if constexpr (requires { f_.steady_depth_hint(); })
+      return f_.steady_depth_hint();
+    else
+      return std::nullopt;
+  }
 
  private:
   F f_;

@@ -84,10 +84,25 @@ class NetworkStatics {
     Eigen::VectorXd R;
     std::string why;
     if (!evaluate(X, R, &why)) {
-      report.converged = false;
-      report.failure = "at the first placement of the core nodes, " + why;
-      report.slack = slack_;
-      return report;
+      // Spans that cannot reach between the first placement (heads of a spread all behind the
+      // ship, a separation rope between them with no chord): place the core as taut strings
+      // under its loads instead (M41) and shoot the spans from there.
+      const std::string first_slack = slack_;
+      std::string why_taut;
+      bool placed = false;
+      if (core_nodes() > 0) {
+        slack_.clear();
+        X = taut_positions(X);
+        placed = evaluate(X, R, &why_taut);
+      }
+      if (!placed) {
+        report.converged = false;
+        report.failure =
+            "at the first placement of the core nodes, " + why +
+            (why_taut.empty() ? "" : "; placed again as taut strings under their loads, " + why_taut);
+        report.slack = first_slack.empty() ? slack_ : first_slack;
+        return report;
+      }
     }
     double merit = scaled_merit(R);
     for (int it = 0;; ++it) {
@@ -228,6 +243,56 @@ class NetworkStatics {
       const Eigen::Vector3d harmonic =
           ldlt.info() == Eigen::Success ? Eigen::Vector3d(H.row(k).transpose()) : root;
       X.segment<3>(3 * k) = model_.nodes[i]->position() + (harmonic - root);
+    }
+    return X;
+  }
+
+  /// The core as strings of 0.98 of their cables' lengths, taut under each core node's load
+  /// (M41): dynamic relaxation from X0 (explicit pseudo-time steps with masses that keep them
+  /// stable and damping that removes the motion), which needs no Jacobian and passes through
+  /// slack strings, so it starts from any placement, coincident nodes included.
+  Eigen::VectorXd taut_positions(const Eigen::VectorXd& X0) const {
+    constexpr double kRestFraction = 0.98;  ///< a cable's chord is shorter than it: drag bows it
+    constexpr double kStretch = 0.01;  ///< a string stretches this part of its length under the largest load
+    constexpr double kTolerance = 1e-6;  ///< largest imbalance / largest load at which it stops
+    constexpr int kMaxSteps = 200000;
+    constexpr double kDamping = 0.9;  ///< of the velocity kept per step
+    const int m = core_nodes();
+    const double load = *std::max_element(scale_.begin(), scale_.end());
+    std::vector<double> stiffness;
+    Eigen::VectorXd mass = Eigen::VectorXd::Zero(m);
+    for (const CoreCable& c : cables_) {
+      const double L = model_.links[c.link].cable->length();
+      stiffness.push_back(load / (kStretch * L));
+      for (int i : {c.start, c.end})
+        if (core_index_[i] >= 0) mass[core_index_[i]] += 2.0 * stiffness.back();  // stable at unit steps
+    }
+    Eigen::VectorXd X = X0, V = Eigen::VectorXd::Zero(3 * m), F(3 * m);
+    // A string between coincident ends has no direction: nudge each node off the others.
+    for (int k = 0; k < m; ++k) X[3 * k + 1] += 1e-3 * (k + 1);
+    for (int step = 0; step < kMaxSteps; ++step) {
+      for (int k = 0; k < m; ++k) {
+        const int i = core_[k];
+        F.segment<3>(3 * k) =
+            model_.nodes[i]->steady_external_force(through_water(velocity(i), X[3 * k + 2])) +
+            pendant_pull_[i];
+      }
+      for (std::size_t n = 0; n < cables_.size(); ++n) {
+        const CoreCable& c = cables_[n];
+        const CableLink& link = model_.links[c.link];
+        const Eigen::Vector3d chord =
+            attachment(X, c.end, link.end_port) - attachment(X, c.start, link.start_port);
+        const double length = chord.norm();
+        const double rest = kRestFraction * link.cable->length();
+        if (!(length > rest)) continue;
+        const Eigen::Vector3d pull = stiffness[n] * (length - rest) / length * chord;
+        if (core_index_[c.start] >= 0) F.segment<3>(3 * core_index_[c.start]) += pull;
+        if (core_index_[c.end] >= 0) F.segment<3>(3 * core_index_[c.end]) -= pull;
+      }
+      if (F.cwiseAbs().maxCoeff() < kTolerance * load) break;
+      for (int k = 0; k < m; ++k)
+        V.segment<3>(3 * k) = kDamping * V.segment<3>(3 * k) + F.segment<3>(3 * k) / mass[k];
+      X += V;
     }
     return X;
   }

@@ -60,6 +60,18 @@ void NewtonSolver::assemble(const TimeLevels& time, const Eigen::VectorXd& x, co
   add_since(timers_.assemble, t0);
 }
 
+bool NewtonSolver::factor_at(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old) {
+  assemble(time, x, x_old, true);
+  factor_valid_ = building("the KLU factorisation of the Jacobian",
+                           [&] { return klu_.factor(assembler_->values().data(), true); });
+  factor_time_ = time;
+  return factor_valid_;
+}
+
+bool NewtonSolver::solve_factored(Eigen::VectorXd& b) {
+  return factor_valid_ && klu_.solve(b.data()) && b.allFinite();
+}
+
 bool NewtonSolver::restore(const Memory& m) {
   const bool ok = klu_.restore(m.klu);
   factor_valid_ = ok && m.factor_valid;

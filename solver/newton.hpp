@@ -49,6 +49,12 @@ class NewtonSolver {
   /// Scaled max residual at x (assembles without the Jacobian); worst row in *row.
   double scaled_residual(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                          int* row = nullptr);
+  /// Assembles and factorises the Jacobian at x, kept for the next solve's reuse (the steady
+  /// depth iteration's linearisation, docs/model.md 5.2); false when it is singular. The
+  /// assembler then holds the residual at x.
+  bool factor_at(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old);
+  /// Solves J y = b in place with the factorisation of factor_at; false when it fails.
+  bool solve_factored(Eigen::VectorXd& b);
   /// The factorisation kept for reuse and what it was computed for, so that a run resumed
   /// from a checkpoint takes the same iterations as the uninterrupted one.
   struct Memory {

@@ -81,6 +81,7 @@ SteadyReport Simulation::solve_steady() {
   SteadyReport report;
   const double t0 = time_;
   x_.setZero();
+  SteadyDepths assumed(*model_);  // before the guess, which reads the depths they assume
   report.statics = guess_steady_state(*model_, assembler_.dofs(), x_, t0);
   if (!report.statics.slack.empty())
     throw SolverError(
@@ -99,7 +100,7 @@ SteadyReport Simulation::solve_steady() {
   const TimeLevels pure{Mode::kSteady, t0, t0, 0.0, 1.0, 0.0};
   const bool sheared = model_->env.current.sheared();
   if (sheared) set_water_velocity(*model_, view(), 0.0, depths_);
-  SteadyDepths assumed(*model_);  // bodies that read their depth assume where the guess put them
+  assumed.start();  // bodies that read their depth without a hint assume where the guess put them
   double tau = settings_.steady.initial_pseudo_step;
   if (settings_.steady.method == "newton") {
     const NewtonResult r = newton_.solve(pure, x_, x_);
@@ -134,12 +135,11 @@ SteadyReport Simulation::solve_steady() {
         m << "steady state: the depth a body's forces read did not reach the depth the cables place it at "
              "after "
           << pass << " solves (largest gap " << mismatch << " m; " << assumed.describe()
-          << "). Tried: secant steps on each body's assumed depth from where the first guess placed it (the "
-             "first "
-          << DepthRoot::kFirstStep
-          << " of the gap), kept inside the bracket once the gap changed sign (Illinois). A depth controller "
-             "may have no steady depth within its deflection limit (check "
-             "the commanded depth can be reached) or change too abruptly with depth (check its gains).";
+          << "). Tried: Newton steps on the assumed depths of all " << assumed.bodies().size()
+          << " such bodies together from where the first guess placed them (the loop's slope from the "
+             "steady Jacobian), halving a step while the largest gap grew. A depth controller may have no "
+             "steady depth within its deflection limit (check the commanded depth can be reached) or change "
+             "too abruptly with depth (check its gains).";
       else
         m << "steady state in a sheared current: the depths of the shape did not settle after " << pass
           << " solves (last change " << change << " m). A current that changes fast with depth can push a "
@@ -147,7 +147,7 @@ SteadyReport Simulation::solve_steady() {
       throw SolverError(m.str());
     }
     ++report.depth_passes;
-    if (mismatch >= kAssumedDepthTolerance) assumed.update();
+    if (mismatch >= kAssumedDepthTolerance) assumed.update([&] { return depth_sensitivity(pure, assumed); });
     if (settings_.steady.method == "newton") {
       const NewtonResult r = newton_.solve(pure, x_, x_);
       report.newton_iterations += r.iterations;
@@ -181,6 +181,37 @@ void Simulation::polish_for_depths(SteadyReport& report, const TimeLevels& pure,
   const NewtonResult r = newton_.solve(pure, x_guess_, x_);
   report.newton_iterations += r.iterations;
   if (r.converged) x_ = x_guess_;
+}
+
+Eigen::MatrixXd Simulation::depth_sensitivity(const TimeLevels& pure, const SteadyDepths& depths) {
+  // A body's assumed depth enters only its own rows: at the converged state R(x, d) = 0, so
+  // dx/dd_j = -J^-1 dR/dd_j, and dD/dd_j is the placement's change along it (docs/model.md 5.2).
+  // Each column costs a residual, a triangular solve and a placement: no steady solve.
+  constexpr double kDepthStep = 1e-6;      ///< [m] per metre of depth, for dR/dd_j
+  constexpr double kPlacementStep = 1e-3;  ///< [m] of assumed depth the placement is moved by
+  const std::vector<NodeElement*>& bodies = depths.bodies();
+  const int n = static_cast<int>(bodies.size());
+  Eigen::MatrixXd slope = Eigen::MatrixXd::Zero(n, n);
+  // A singular Jacobian leaves the slope zero: the step is then the fixed point's.
+  if (!newton_.factor_at(pure, x_, x_)) return slope;
+  const Eigen::VectorXd r0 = assembler_.residual();
+  const Eigen::VectorXd z0 = depths.placed();
+  const StateView moved(assembler_.dofs().unknown_offsets(), x_guess_.data(), x_guess_.data());
+  Eigen::VectorXd dx;
+  for (int j = 0; j < n; ++j) {
+    const double d = bodies[j]->steady_depth();
+    const double h = kDepthStep * std::max(1.0, std::abs(d));
+    bodies[j]->assume_steady_depth(d + h);
+    assembler_.assemble(pure, x_, x_, false);
+    bodies[j]->assume_steady_depth(d);
+    dx = (r0 - assembler_.residual()) / h;
+    if (!newton_.solve_factored(dx)) continue;
+    x_guess_ = x_ + kPlacementStep * dx;
+    place_nodes(*model_, moved, pure.t_old);
+    slope.col(j) = (depths.placed() - z0) / kPlacementStep;
+  }
+  place_nodes(*model_, view(), pure.t_old);
+  return slope;
 }
 
 void Simulation::continue_pseudo_transient(SteadyReport& report, const TimeLevels& pure, double& tau,

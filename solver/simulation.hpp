@@ -91,6 +91,10 @@ class Simulation {
   /// With bodies that read their depth: one more Newton iteration on the converged steady state,
   /// so that their placed depth is exact to round-off, not to the tolerance (docs/model.md 5.2).
   void polish_for_depths(SteadyReport& report, const TimeLevels& pure, const SteadyDepths& assumed);
+  /// dD/dd of the bodies that read their depth at the converged steady state: the placed depths'
+  /// change per metre of each assumed depth (docs/model.md 5.2). Leaves the Jacobian at x_
+  /// factorised for the next solve and the nodes placed at x_.
+  Eigen::MatrixXd depth_sensitivity(const TimeLevels& pure, const SteadyDepths& depths);
   /// The retries of a failed step: halvings down to the floor (throws SolverError).
   void retry_halving(double dt, NewtonResult& result);
   void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old);

@@ -1,81 +1,98 @@
 #include "solver/steady_depth.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace cablenet {
 
-double DepthRoot::next(double g) {
-  const double d = d_;
-  if (g == 0.0) return d;
-  // The bracket: g falls with d for a depth-keeping controller, so g > 0 marks a depth above
-  // the root; a point replaces the end of its sign.
-  const int side = g > 0.0 ? 1 : -1;
-  if (side > 0) {
-    lo_ = d;
-    g_lo_ = g;
-    have_lo_ = true;
-  } else {
-    hi_ = d;
-    g_hi_ = g;
-    have_hi_ = true;
+const Eigen::VectorXd& DepthNewton::next(const Eigen::VectorXd& g,
+                                         const std::function<Eigen::MatrixXd()>& sensitivity) {
+  const double gap = g.size() ? g.cwiseAbs().maxCoeff() : 0.0;
+  // A trial whose gap grew is halved back towards the point it was taken from: the Newton
+  // step of a saturating controller overshoots where its gain is flat (docs/model.md 5.2).
+  if (have_base_ && !(gap < base_gap_) && halvings_ < kMaxHalvings) {
+    fraction_ *= 0.5;
+    ++halvings_;
+    ++halvings_total_;
+    d_ = base_ + fraction_ * step_;
+    return d_;
   }
-  double candidate = d + kFirstStep * g;
-  const bool secant_ok = have_prev_ && g != g_prev_ && d != d_prev_;
-  const double secant = secant_ok ? d - g * (d - d_prev_) / (g - g_prev_) : candidate;
-  if (have_lo_ && have_hi_) {
-    const double a = std::min(lo_, hi_), b = std::max(lo_, hi_);
-    if (secant_ok && secant > a && secant < b) {
-      candidate = secant;
-    } else {
-      // Illinois: the end kept twice in a row has its g halved, so the false position moves.
-      if (side == last_side_) {
-        if (side > 0)
-          g_hi_ *= 0.5;
-        else
-          g_lo_ *= 0.5;
-      }
-      candidate = (lo_ * g_hi_ - hi_ * g_lo_) / (g_hi_ - g_lo_);
-    }
-  } else if (secant_ok && (g - g_prev_) / (d - d_prev_) < 0.0) {
-    candidate = secant;  // towards the root while no sign change was seen yet
-  }
-  last_side_ = side;
-  d_prev_ = d;
-  g_prev_ = g;
-  have_prev_ = true;
-  d_ = candidate;
+  base_ = d_;
+  base_gap_ = gap;
+  have_base_ = true;
+  halvings_ = 0;
+  fraction_ = 1.0;
+  // (dD/dd - I) step = -g; a singular loop (D following d one for one) takes the fixed
+  // point's step instead.
+  const Eigen::MatrixXd slope = sensitivity() - Eigen::MatrixXd::Identity(g.size(), g.size());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(slope);
+  step_ = lu.solve(-g);
+  if (!step_.allFinite() || !(std::abs(lu.determinant()) > 0.0)) step_ = g;
+  const double largest = step_.cwiseAbs().maxCoeff();
+  if (largest > kMaxStep) step_ *= kMaxStep / largest;
+  d_ = base_ + step_;
   return d_;
 }
 
-SteadyDepths::SteadyDepths(Model& model) {
-  for (auto& n : model.nodes)
-    if (n->reads_depth()) {
-      bodies_.push_back(n.get());
-      roots_.emplace_back(n->position().z());
-      n->assume_steady_depth(n->position().z());
-    }
+namespace {
+
+Eigen::VectorXd placed_depths(const std::vector<NodeElement*>& bodies) {
+  Eigen::VectorXd z(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) z[i] = bodies[i]->position().z();
+  return z;
 }
+
+std::vector<NodeElement*> depth_readers(Model& model) {
+  std::vector<NodeElement*> bodies;
+  for (auto& n : model.nodes)
+    if (n->reads_depth()) bodies.push_back(n.get());
+  return bodies;
+}
+
+}  // namespace
+
+SteadyDepths::SteadyDepths(Model& model) : bodies_(depth_readers(model)) {
+  for (NodeElement* b : bodies_)
+    if (const std::optional<double> hint = b->steady_depth_hint()) b->assume_steady_depth(*hint);
+}
+
+void SteadyDepths::start() {
+  Eigen::VectorXd d(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    d[i] = bodies_[i]->steady_depth_hint().value_or(bodies_[i]->position().z());
+    bodies_[i]->assume_steady_depth(d[i]);
+  }
+  newton_ = DepthNewton(d);
+}
+
+Eigen::VectorXd SteadyDepths::placed() const { return placed_depths(bodies_); }
 
 double SteadyDepths::mismatch() const {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < bodies_.size(); ++i)
-    worst = std::max(worst, std::abs(bodies_[i]->position().z() - roots_[i].assumed()));
-  return worst;
+  return bodies_.empty() ? 0.0 : (placed() - newton_.assumed()).cwiseAbs().maxCoeff();
 }
 
-void SteadyDepths::update() {
-  // One root per body: the others' depths enter its g through the cables as they change.
-  for (std::size_t i = 0; i < bodies_.size(); ++i)
-    bodies_[i]->assume_steady_depth(roots_[i].next(bodies_[i]->position().z() - roots_[i].assumed()));
+void SteadyDepths::update(const std::function<Eigen::MatrixXd()>& sensitivity) {
+  const Eigen::VectorXd& d = newton_.next(placed() - newton_.assumed(), sensitivity);
+  for (std::size_t i = 0; i < bodies_.size(); ++i) bodies_[i]->assume_steady_depth(d[i]);
 }
 
 std::string SteadyDepths::describe() const {
+  // The worst few bodies: a spread has hundreds of birds.
+  constexpr std::size_t kNamed = 3;
+  const Eigen::VectorXd gap = (placed() - newton_.assumed()).cwiseAbs();
+  std::vector<std::size_t> order(bodies_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gap[a] > gap[b]; });
   std::ostringstream m;
-  for (std::size_t i = 0; i < bodies_.size(); ++i)
-    m << (i ? "; " : "") << "body '" << bodies_[i]->id() << "' (" << bodies_[i]->where() << "): assumed "
-      << roots_[i].assumed() << " m, placed " << bodies_[i]->position().z() << " m";
+  for (std::size_t k = 0; k < std::min(kNamed, order.size()); ++k) {
+    const std::size_t i = order[k];
+    m << (k ? "; " : "") << "body '" << bodies_[i]->id() << "' (" << bodies_[i]->where() << "): assumed "
+      << newton_.assumed()[i] << " m, placed " << bodies_[i]->position().z() << " m";
+  }
+  if (order.size() > kNamed) m << "; and " << order.size() - kNamed << " more bodies that read their depth";
   return m.str();
 }
 

@@ -1,11 +1,15 @@
 #pragma once
 // The steady depths of bodies whose forces read their own depth (NodeElement::reads_depth, a
-// depth-keeping fin; docs/model.md 5.2). A steady state has no time levels and the body's depth
-// is set by the cable shape, not by its own unknowns, so its steady equations read an assumed
-// depth d, and the steady solve iterates d to the depth D(d) the body is then placed at. The
-// plain fixed point d <- D(d) diverges where |dD/dd| > 1 (about 9 for a PD fin behind the
-// paper's 20 m secondary, over 100 for a stiff one): this is a safeguarded secant iteration on
-// g(d) = D(d) - d, one per body, instead.
+// depth-keeping fin, a bird; docs/model.md 5.2). A steady state has no time levels and a body's
+// depth is set by the cable shape, not by its own unknowns, so its steady equations read an
+// assumed depth d, and the steady solve iterates d to the depths D(d) the bodies are then placed
+// at. The plain fixed point d <- D(d) diverges where the loop slope exceeds 1 (about 53 for the
+// example towfish), and one secant iteration per body fails where bodies are coupled (the birds
+// of one streamer: each moves the depth of every bird behind it), so this is Newton's method on
+// g(d) = D(d) - d for all bodies at once, with the loop's Jacobian dD/dd from the steady solve's
+// own linearisation (Simulation::depth_sensitivity), and halved steps while the gap grows.
+#include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,44 +17,55 @@
 
 namespace cablenet {
 
-/// Root of one body's g(d) = D(d) - d: secant steps, kept inside the bracket once g has changed
-/// sign (regula falsi with the Illinois modification there), so a saturating controller, whose g
-/// is flat far from the root and steep near it, converges too.
-class DepthRoot {
+/// Newton's method with backtracking on g(d) = D(d) - d, d a vector of assumed depths; the
+/// caller evaluates D (a steady solve) between calls.
+class DepthNewton {
  public:
-  explicit DepthRoot(double d0) : d_(d0) {}
-  double assumed() const { return d_; }
-  /// The next assumed depth from g at the current one.
-  double next(double g);
+  explicit DepthNewton(Eigen::VectorXd d0) : d_(std::move(d0)) {}
+  const Eigen::VectorXd& assumed() const { return d_; }
+  /// The next assumed depths from the gap g at the current ones; `sensitivity()` returns dD/dd
+  /// there and is asked only when a new Newton step is taken (not while a step is halved).
+  const Eigen::VectorXd& next(const Eigen::VectorXd& g, const std::function<Eigen::MatrixXd()>& sensitivity);
+  int halvings() const { return halvings_total_; }
 
-  /// Without a sign change or a usable slope, the step is this fraction of g (the fixed point's
-  /// step, relaxed): a loop slope dD/dd down to -9 then does not overshoot the root.
-  static constexpr double kFirstStep = 0.1;
+  /// A Newton step moves no depth by more than this [m]: a first guess reading a saturated
+  /// controller may put the linearisation far from the root.
+  static constexpr double kMaxStep = 20.0;
+  /// Halvings of one step before it is taken whatever its gap (the pass limit then ends it).
+  static constexpr int kMaxHalvings = 8;
 
  private:
-  double d_;
-  bool have_prev_ = false;
-  double d_prev_ = 0.0, g_prev_ = 0.0;
-  bool have_lo_ = false, have_hi_ = false;  ///< lo: a depth with g > 0 (root deeper), hi: g < 0
-  double lo_ = 0.0, g_lo_ = 0.0, hi_ = 0.0, g_hi_ = 0.0;
-  int last_side_ = 0;  ///< +1: the last point replaced lo, -1: hi (Illinois)
+  Eigen::VectorXd d_;
+  bool have_base_ = false;
+  Eigen::VectorXd base_, step_;  ///< the last point a step was taken from, and that step
+  double base_gap_ = 0.0;        ///< max |g| there
+  double fraction_ = 1.0;        ///< of step_ in the current trial
+  int halvings_ = 0, halvings_total_ = 0;
 };
 
 class SteadyDepths {
  public:
-  /// Collects the bodies that read their depth and has each assume its placed depth.
+  /// Collects the bodies that read their depth; those with a steady_depth_hint() (a commanded
+  /// depth) assume it, so that the first guess reads their controllers in their linear range.
   explicit SteadyDepths(Model& model);
+  /// After the first guess: the others assume the depth it placed them at; the iteration
+  /// starts from these assumed depths.
+  void start();
   bool empty() const { return bodies_.empty(); }
+  const std::vector<NodeElement*>& bodies() const { return bodies_; }
+  /// The bodies' placed depths [m], in bodies() order.
+  Eigen::VectorXd placed() const;
   /// After a solve and placement: the largest |placed - assumed| [m] (0 without such bodies).
   double mismatch() const;
-  /// The next assumed depths, given to the bodies.
-  void update();
-  /// "body 'towfish' (/nodes/3): assumed 31.2 m, placed 29.8 m", for a failure message.
+  /// The next assumed depths, given to the bodies; `sensitivity` as for DepthNewton::next.
+  void update(const std::function<Eigen::MatrixXd()>& sensitivity);
+  /// "body 'towfish' (/nodes/3): assumed 31.2 m, placed 29.8 m" for the worst bodies, for a
+  /// failure message.
   std::string describe() const;
 
  private:
   std::vector<NodeElement*> bodies_;
-  std::vector<DepthRoot> roots_;
+  DepthNewton newton_{Eigen::VectorXd()};
 };
 
 }  // namespace cablenet

@@ -37,6 +37,10 @@ struct FoilLift {
   FoilDepthControl control;
 
   bool reads_depth() const { return controlled; }
+  /// The commanded depth: the law's linear range, where the steady iteration starts.
+  std::optional<double> steady_depth_hint() const {
+    return controlled ? std::optional<double>(control.commanded_depth) : std::nullopt;
+  }
 
   /// The angle of attack [rad] at this level: fixed, or the PD law (M40), whose tanh keeps the
   /// Jacobian continuous where a clamp would jump. Too deep or sinking: the angle rises, and

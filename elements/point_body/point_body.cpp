@@ -22,6 +22,8 @@ void PointBody::add_component(std::unique_ptr<PointBodyComponent> component) {
   components_.push_back(std::move(component));
 }
 
+std::optional<double> PointBody::steady_depth_hint() const { return first_depth_hint(components_); }
+
 Eigen::Vector3d PointBody::steady_external_force(const Eigen::Vector3d& U) const {
   static const TimeLevels kSteady{Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0};
   const V3<double> u{U.x(), U.y(), U.z()};

@@ -49,6 +49,8 @@ class PointBody : public NodeElement {
   const std::vector<std::unique_ptr<PointBodyComponent>>& components() const { return components_; }
   /// True when a component reads the depth (the steady solve then iterates it, model.md 5.2).
   bool reads_depth() const override { return reads_depth_; }
+  /// The first component's steady_depth_hint().
+  std::optional<double> steady_depth_hint() const override;
 
   /// "port a continuity" for each port a >= 1 (reads ports a and 0, plus a's closure path)
   /// and "force balance" (reads every port), scale max(1000 N, |W|).

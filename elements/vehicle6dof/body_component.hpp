@@ -14,6 +14,7 @@
 //   vehicle.add_component(cablenet::make_body_component(Thruster{50.0}));
 #include <array>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "core/dual.hpp"
@@ -66,6 +67,9 @@ class BodyComponent {
   /// True when the force depends on `depth`: the steady solve then iterates the depth the body
   /// assumes until it is the depth the body is placed at (solver/steady_depth.hpp).
   virtual bool reads_depth() const = 0;
+  /// The depth [m] a depth controller aims at, where the steady depth iteration starts
+  /// (NodeElement::steady_depth_hint); F's `steady_depth_hint()` if it has one.
+  virtual std::optional<double> steady_depth_hint() const = 0;
 };
 
 /// Wraps a functor F with `template <class S> void operator()(const BodyLevel<S>&, S* f) const`

@@ -200,6 +200,8 @@ std::array<double, Vehicle6Dof::kOldKey> Vehicle6Dof::old_key(const double* x, c
   return key;
 }
 
+std::optional<double> Vehicle6Dof::steady_depth_hint() const { return first_depth_hint(components_); }
+
 void Vehicle6Dof::add_component(std::unique_ptr<BodyComponent> component) {
   reads_depth_ = reads_depth_ || component->reads_depth();
   components_.push_back(std::move(component));

@@ -146,6 +146,8 @@ class Vehicle6Dof : public NodeElement {
   const std::vector<std::unique_ptr<BodyComponent>>& components() const { return components_; }
   /// True when a component reads the depth (the steady solve then iterates it).
   bool reads_depth() const override { return reads_depth_; }
+  /// The first component's steady_depth_hint().
+  std::optional<double> steady_depth_hint() const override;
   /// The depth of the body's origin at the new level of a transient step [m], the one accept()
   /// then places it at: tow point 0 integrated with the scheme's weights and its velocity
   /// [E]^T (V + omega x r_T) from the body's own unknowns (equal to the cable end's by the

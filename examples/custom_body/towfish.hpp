@@ -26,6 +26,8 @@ struct DepthKeepingFin {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< r_f, the fin's centre of pressure [m]
 
   bool reads_depth() const { return true; }
+  /// Where the steady depth iteration starts: the controller's linear range.
+  double steady_depth_hint() const { return commanded_depth; }
 
   /// delta = delta_max tanh((K_p (z - z_c) + K_d dz/dt) / delta_max) [rad]: the PD law with a
   /// smooth limit, so the Jacobian stays continuous where a clamp would jump. delta > 0 lifts

@@ -218,5 +218,6 @@ TEST_CASE("steady depth: a loop without a root stops with a SolverError naming t
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(sim.solve_steady(),
                     Contains("did not reach the depth the cables place it at after 50 solves") &&
-                        Contains("body 'vehicle' (/nodes/3): assumed") && Contains("Tried: secant steps"));
+                        Contains("body 'vehicle' (/nodes/3): assumed") &&
+                        Contains("Tried: Newton steps on the assumed depths"));
 }
