@@ -6,18 +6,29 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cablenet::binary {
 
-/// Little-endian encoding, independent of the host's byte order.
+/// Little-endian encoding, independent of the host's byte order. Collects the bytes in
+/// bytes(), or, given a sink, hands them on as it goes: in blocks of about kBlock bytes, and
+/// long vectors whole, straight from where they are (a checkpoint's factorisation matrices are
+/// tens of megabytes at 30 000 segments: collected, they would be held twice).
 class Encoder {
  public:
+  using Sink = std::function<void(std::string_view)>;
+  static constexpr std::size_t kBlock = 1 << 16;
+
+  Encoder() = default;
+  explicit Encoder(Sink sink) : sink_(std::move(sink)) {}
+
   void raw(std::uint64_t v, int bytes) {
     char b[8];
     for (int i = 0; i < bytes; ++i) b[i] = static_cast<char>((v >> (8 * i)) & 0xffu);
-    out_.append(b, static_cast<std::size_t>(bytes));
+    append(b, static_cast<std::size_t>(bytes));
   }
   void put(std::uint64_t v) { raw(v, 8); }
   void put(long v) { put(static_cast<std::uint64_t>(v)); }
@@ -30,29 +41,49 @@ class Encoder {
   }
   void put(const std::string& s) {
     put(static_cast<std::uint64_t>(s.size()));
-    out_ += s;
+    append(s.data(), s.size());
   }
-  void put(const std::vector<double>& v) {
-    put(static_cast<std::uint64_t>(v.size()));
-    if constexpr (std::endian::native == std::endian::little) {
-      // Long vectors (a checkpoint's factorisation values) are most of what is encoded: on a
-      // little-endian host their bytes are already the encoding, so they go in one piece.
-      out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
-    } else {
-      for (double d : v) put(d);
-    }
-  }
-  void put(const Eigen::VectorXd& v) {
-    put(static_cast<std::uint64_t>(v.size()));
-    for (Eigen::Index i = 0; i < v.size(); ++i) put(v[i]);
-  }
+  void put(const std::vector<double>& v) { put_reals(v.data(), v.size()); }
+  void put(const Eigen::VectorXd& v) { put_reals(v.data(), static_cast<std::size_t>(v.size())); }
   void put(const Eigen::Vector3d& v) {
     for (int i = 0; i < 3; ++i) put(v[i]);
   }
+  /// The bytes collected (without a sink), or those not yet handed to the sink.
   std::string& bytes() { return out_; }
+  /// Hands what is buffered to the sink (call it once the last value is put).
+  void flush() {
+    if (!sink_ || out_.empty()) return;
+    sink_(out_);
+    handed_ += out_.size();
+    out_.clear();
+  }
+  /// Bytes encoded so far.
+  std::uint64_t size() const { return handed_ + out_.size(); }
 
  private:
+  void append(const char* p, std::size_t n) {
+    if (sink_ && n >= kBlock) {
+      flush();
+      sink_(std::string_view(p, n));
+      handed_ += n;
+      return;
+    }
+    out_.append(p, n);
+    if (sink_ && out_.size() >= kBlock) flush();
+  }
+  void put_reals(const double* v, std::size_t n) {
+    put(static_cast<std::uint64_t>(n));
+    if constexpr (std::endian::native == std::endian::little) {
+      // Long vectors (a checkpoint's factorisation values) are most of what is encoded: on a
+      // little-endian host their bytes are already the encoding, so they go in one piece.
+      append(reinterpret_cast<const char*>(v), n * sizeof(double));
+    } else {
+      for (std::size_t i = 0; i < n; ++i) put(v[i]);
+    }
+  }
+  Sink sink_;
   std::string out_;
+  std::uint64_t handed_ = 0;  ///< bytes already given to the sink
 };
 
 struct Truncated {};

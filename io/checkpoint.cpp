@@ -1,10 +1,12 @@
 #include "io/checkpoint.hpp"
 
 #include <fstream>
-#include <sstream>
+#include <memory>
+#include <stdexcept>
 
 #include "core/diagnostics.hpp"
 #include "io/binary_codec.hpp"
+#include "io/output_file.hpp"
 #include "io/run_metadata.hpp"
 
 namespace cablenet {
@@ -41,9 +43,13 @@ void encode_sim(Encoder& e, const SimulationCheckpoint& s) {
   for (double v : {s.newton.factor_time.t_old, s.newton.factor_time.t_new, s.newton.factor_time.inv_dt,
                    s.newton.factor_time.w_new, s.newton.factor_time.w_old})
     e.put(v);
-  e.put(s.newton.klu.pivot_values);
-  e.put(s.newton.klu.values);
-  e.put(s.newton.klu.refactored);
+  // The values a refactorisation factorised, only when there was one (else they are the
+  // pivots' values: written once, half the file at 30 000 segments).
+  const KluSolver::Memory& klu = s.newton.klu;
+  const std::vector<double> none;
+  e.put(klu.pivot_values ? *klu.pivot_values : none);
+  e.put(klu.refactored);
+  e.put(klu.refactored && klu.values ? *klu.values : none);
   e.put(static_cast<std::uint64_t>(s.elements.size()));
   for (const auto& el : s.elements) {
     e.put(el.id);
@@ -75,10 +81,12 @@ SimulationCheckpoint decode_sim(Decoder& d) {
   for (double* v : {&s.newton.factor_time.t_old, &s.newton.factor_time.t_new, &s.newton.factor_time.inv_dt,
                     &s.newton.factor_time.w_new, &s.newton.factor_time.w_old})
     *v = d.f64();
-  s.newton.klu.pivot_values = d.reals();
-  s.newton.klu.values = d.reals();
-  s.newton.klu.refactored = d.boolean();
-  s.elements.resize(d.count(24));  // each has at least three counts
+  KluSolver::Memory& klu = s.newton.klu;
+  klu.pivot_values = std::make_shared<const std::vector<double>>(d.reals());
+  klu.refactored = d.boolean();
+  klu.values = klu.refactored ? std::make_shared<const std::vector<double>>(d.reals()) : klu.pivot_values;
+  if (!klu.refactored && d.count(8) != 0) throw Truncated{};  // values of no refactorisation
+  s.elements.resize(d.count(24));                             // each has at least three counts
   for (auto& el : s.elements) {
     el.id = d.str();
     el.type = d.str();
@@ -165,13 +173,10 @@ std::string checkpoint_settings(const RunSettings& s) {
   return j.dump();
 }
 
-std::string encode_checkpoint(const RunCheckpoint& c) {
-  // One buffer: the header (its length patched in at the end), the payload, the checksum;
-  // at 30 000 segments every copy of the payload is tens of megabytes.
-  Encoder p;
-  p.bytes().append(kMagic, sizeof kMagic);
-  p.raw(kCheckpointVersion, 4);
-  p.put(std::uint64_t{0});
+namespace {
+
+/// The payload: everything between the header and the checksum.
+void encode_payload(Encoder& p, const RunCheckpoint& c) {
   p.put(c.version);
   p.put(c.commit);
   p.put(c.topology_file);
@@ -189,10 +194,24 @@ std::string encode_checkpoint(const RunCheckpoint& c) {
   p.put(c.wall_seconds);
   encode_sim(p, c.sim);
   encode_results(p, c.results);
-  std::string& bytes = p.bytes();
-  const std::uint64_t length = bytes.size() - kHeader;
-  for (int i = 0; i < 8; ++i) bytes[kHeader - 8 + i] = static_cast<char>((length >> (8 * i)) & 0xffu);
-  bytes += fnv1a64_hex(std::string_view(bytes).substr(kHeader));
+}
+
+void encode_header(Encoder& e, std::uint64_t payload_length) {
+  for (char m : kMagic) e.raw(static_cast<unsigned char>(m), 1);
+  e.raw(kCheckpointVersion, 4);
+  e.put(payload_length);
+}
+
+}  // namespace
+
+std::string encode_checkpoint(const RunCheckpoint& c) {
+  Encoder payload;
+  encode_payload(payload, c);
+  Encoder e;
+  encode_header(e, payload.size());
+  std::string& bytes = e.bytes();
+  bytes += payload.bytes();
+  bytes += fnv1a64_hex(payload.bytes());
   return std::move(bytes);
 }
 
@@ -258,7 +277,26 @@ RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& lab
 }
 
 void write_checkpoint(const std::filesystem::path& file, const RunCheckpoint& c) {
-  write_file_atomically(file, encode_checkpoint(c));
+  // Streamed to the file: the encoding collected in memory first would be one more copy of
+  // the factorisation's matrices (docs/performance.md, "Memory at 30 000 segments"). The
+  // header announces the payload's length, so a first pass only counts it.
+  Encoder counter([](std::string_view) {});
+  encode_payload(counter, c);
+  const std::uint64_t length = counter.size();
+  write_file_atomically(file, [&](OutputFile& out) {
+    Encoder header([&](std::string_view b) { out.write(b); });
+    encode_header(header, length);
+    header.flush();
+    std::uint64_t hash = kFnv1a64Offset;
+    Encoder payload([&](std::string_view b) {
+      hash = fnv1a64(b, hash);
+      out.write(b);
+    });
+    encode_payload(payload, c);
+    payload.flush();
+    if (payload.size() != length) throw std::logic_error("a checkpoint's two encodings differ in length");
+    out.write(hex64(hash));
+  });
 }
 
 RunCheckpoint read_checkpoint(const std::filesystem::path& file) {
@@ -266,9 +304,14 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& file) {
   if (!in)
     throw InputError(file.string() +
                      ": missing; a run writes it every output.checkpoint_interval seconds of simulated time");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return decode_checkpoint(buf.str(), file.string());
+  // Read at its length into one string (a string stream would hold it twice more).
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::string bytes(size > 0 ? static_cast<std::size_t>(size) : 0u, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw InputError(file.string() + ": cannot be read; cannot resume from it");
+  return decode_checkpoint(bytes, file.string());
 }
 
 }  // namespace cablenet

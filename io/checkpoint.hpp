@@ -4,7 +4,7 @@
 // steps, with what identifies the run (run id, topology path and hash, data files' hashes,
 // effective settings, the hash of every results file up to its length).
 //
-// Format (version 7): the 8 bytes "CBLNCKPT", a little-endian uint32 format version, a
+// Format (version 8): the 8 bytes "CBLNCKPT", a little-endian uint32 format version, a
 // uint64 payload length, the payload, and the 16 hex digits of the payload's FNV-1a 64
 // (io/run_metadata: the standard 64-bit FNV-1a, offset basis 14695981039346656037). In the payload every
 // integer is a little-endian uint64, every real a little-endian IEEE-754 double (its bits, so values come
@@ -23,8 +23,10 @@ namespace cablenet {
 // versions 1 to 3 had one digit short of (a version-3 file is refused, naming both versions);
 // 5: the run's identity (run id, data files' and plug-ins' hashes) and each file's hash up to
 // its length; 6: each cable's angle frame (chosen after the first guess, docs/model.md 5.1)
-// and the --set overrides; 7: output.vtk as the run took it (--vtk) and the VTK snapshots' times
-inline constexpr std::uint32_t kCheckpointVersion = 7;
+// and the --set overrides; 7: output.vtk as the run took it (--vtk) and the VTK snapshots' times;
+// 8: the factorisation's refactorised values only when it was refactorised (before, the pivots'
+// values were written twice when it was not)
+inline constexpr std::uint32_t kCheckpointVersion = 8;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct RunCheckpoint {
@@ -51,11 +53,13 @@ struct RunCheckpoint {
 /// folder may be moved and resumed where it is).
 std::string checkpoint_settings(const RunSettings& s);
 
+/// The whole file's bytes (write_checkpoint writes the same bytes without holding them).
 std::string encode_checkpoint(const RunCheckpoint& c);
 /// Decodes and verifies; InputError "LABEL: ..." when truncated, corrupt or of another version.
 RunCheckpoint decode_checkpoint(const std::string& bytes, const std::string& label);
 
-/// Writes the file atomically (a reader sees the previous checkpoint or this one).
+/// Writes the file atomically (a reader sees the previous checkpoint or this one), streaming
+/// the encoding: it never holds more than a block of it besides the checkpoint itself.
 void write_checkpoint(const std::filesystem::path& file, const RunCheckpoint& c);
 /// Reads and verifies; InputError naming the file when it is missing, truncated or corrupt.
 RunCheckpoint read_checkpoint(const std::filesystem::path& file);

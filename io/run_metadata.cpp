@@ -90,14 +90,18 @@ void create_results_folder(const std::filesystem::path& folder) {
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
+  write_file_atomically(file, [&](OutputFile& out) { out.write(text); });
+}
+
+void write_file_atomically(const std::filesystem::path& file, const std::function<void(OutputFile&)>& write) {
   const std::string tmp = file.string() + ".tmp";
   try {
     OutputFile out(tmp, OutputFile::Mode::kTruncate);
-    out.write(text);
+    write(out);
     out.close();
     rename_output(tmp, file.string());
-  } catch (const OutputError&) {
-    // No FILE.tmp is left behind: the old FILE, if any, stays whole.
+  } catch (...) {
+    // No FILE.tmp is left behind (whatever stopped `write`): the old FILE, if any, stays whole.
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
     throw;

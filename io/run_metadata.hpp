@@ -3,6 +3,7 @@
 // atomic file write used for whole-file outputs.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "topologies/loader/topology.hpp"
 
 namespace cablenet {
+
+class OutputFile;
 
 /// A file a run depends on, identified by its content.
 struct HashedFile {
@@ -44,6 +47,9 @@ Json settings_json(const RunSettings& s);
 /// OutputError (io/output_error.hpp) when a write, the close or the rename fails; FILE.tmp is
 /// then removed.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+/// The same with the contents written by `write` into FILE.tmp as they are produced (a file
+/// too large to hold in memory twice).
+void write_file_atomically(const std::filesystem::path& file, const std::function<void(OutputFile&)>& write);
 /// fs::create_directories of a folder of the results, its failure an OutputError in words; a
 /// folder that is a symbolic link is refused (cablenet never writes through a link there).
 void create_results_folder(const std::filesystem::path& folder);

@@ -134,9 +134,9 @@ void RunDriver::checkpoint_now(long outer_step) {
   c.outer_step = outer_step;
   c.next_checkpoint = next_checkpoint_;
   c.wall_seconds = options_.earlier_wall + wall();
-  // The state, the factorisation's two matrices and their encoding: a checkpoint's peak memory.
-  c.sim = building("a checkpoint (the solver state and the factorisation's matrices)",
-                   [&] { return sim_.save_checkpoint(); });
+  // The state vectors are copied; the factorisation's matrices are shared with the solver, and
+  // the encoding is streamed into the file (docs/performance.md, "Memory at 30 000 segments").
+  c.sim = building("a checkpoint (a copy of the solver state)", [&] { return sim_.save_checkpoint(); });
   c.results = writer_->checkpoint();
   write_checkpoint(std::filesystem::path(writer_->directory()) / kCheckpointFile, c);
   on_disk_files_ = std::move(c.results.files);

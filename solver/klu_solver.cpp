@@ -9,6 +9,13 @@ namespace {
 // Below this reciprocal pivot growth the pivots chosen for an earlier matrix are no
 // longer trustworthy and KLU is asked to pivot afresh (SUNDIALS' KLU interface does the same).
 constexpr double kMinPivotGrowth = 1e-10;
+
+/// Puts the n values v into `held`: in place, unless another owner (a checkpoint's Memory,
+/// or the other matrix of the pair) still reads the matrix it holds.
+void keep(std::shared_ptr<std::vector<double>>& held, const double* v, std::size_t n) {
+  if (!held || held.use_count() > 1) held = std::make_shared<std::vector<double>>();
+  held->assign(v, v + n);
+}
 }  // namespace
 
 KluSolver::KluSolver() { klu_defaults(&common_); }
@@ -19,7 +26,9 @@ KluSolver::~KluSolver() {
 
 void KluSolver::forget_pivots() {
   lu_.clear();
-  memory_ = Memory{};
+  pivot_values_.reset();
+  values_.reset();
+  refactored_ = false;
 }
 
 void KluSolver::analyze(int n, const int* col_ptr, const int* row_index) {
@@ -38,8 +47,8 @@ bool KluSolver::factor(const double* values, bool check_growth) {
   const std::size_t nnz = static_cast<std::size_t>(col_ptr_[n_]);
   if (lu_.ready()) {
     if (lu_.refactor(values)) {
-      memory_.values.assign(values, values + nnz);
-      memory_.refactored = true;
+      keep(values_, values, nnz);
+      refactored_ = true;
       if (!check_growth || !pivots_suspect(values)) {
         ++refactorisations_;
         return true;
@@ -52,9 +61,9 @@ bool KluSolver::factor(const double* values, bool check_growth) {
     forget_pivots();
     return false;
   }
-  memory_.pivot_values.assign(values, values + nnz);
-  memory_.values = memory_.pivot_values;
-  memory_.refactored = false;
+  keep(pivot_values_, values, nnz);
+  values_ = pivot_values_;  // not refactored: one matrix, held twice
+  refactored_ = false;
   return true;
 }
 
@@ -71,21 +80,28 @@ bool KluSolver::pivot(const double* values) {
 
 bool KluSolver::restore(const Memory& m) {
   forget_pivots();
-  if (m.pivot_values.empty()) return true;
+  if (!m.pivot_values || m.pivot_values->empty()) return true;
+  const std::vector<double>& pivot_values = *m.pivot_values;
+  const std::vector<double>& values = m.refactored && m.values ? *m.values : pivot_values;
   const std::size_t nnz = static_cast<std::size_t>(col_ptr_[n_]);
-  if (m.pivot_values.size() != nnz || m.values.size() != nnz) return false;
+  if (pivot_values.size() != nnz || values.size() != nnz) return false;
   // The same calls as factor() made: pivots from pivot_values, factors of values.
-  if (!pivot(m.pivot_values.data()) ||
-      !lu_.refactor(m.refactored ? m.values.data() : m.pivot_values.data())) {
+  if (!pivot(pivot_values.data()) || !lu_.refactor(values.data())) {
     forget_pivots();
     return false;
   }
-  memory_ = m;
+  // Copies (the next factor() writes into them); the checkpoint's are freed after the restore.
+  keep(pivot_values_, pivot_values.data(), nnz);
+  if (m.refactored)
+    keep(values_, values.data(), nnz);
+  else
+    values_ = pivot_values_;
+  refactored_ = m.refactored;
   return true;
 }
 
 bool KluSolver::pivots_suspect(const double* values) const {
-  if (!lu_.ready() || !memory_.refactored) return false;
+  if (!lu_.ready() || !refactored_) return false;
   return !(lu_.reciprocal_pivot_growth(values) > kMinPivotGrowth);
 }
 

@@ -91,8 +91,7 @@ TEST_CASE("out of memory once the results are begun: summary.json says completed
   const auto r = measured_cablenet({"run", file, "--quiet"}, {"CABLENET_FAULT_ALLOC=a checkpoint"});
   INFO(r.output);
   CHECK(r.exit_code == 3);
-  const std::string what =
-      "out of memory while building a checkpoint (the solver state and the factorisation's matrices)";
+  const std::string what = "out of memory while building a checkpoint (a copy of the solver state)";
   CHECK(has(r.output, "cablenet: " + what));
   CHECK(has(r.output, "summary.json says \"completed\": false and why"));
   const auto summary = cablenet::testing::read_summary(out);

@@ -19,5 +19,6 @@ TEST_CASE("a checkpoint of format version 3 (the old hash) is refused naming bot
   CHECK(cablenet::decode_checkpoint(bytes, "new").version.empty());  // this version reads back
   bytes[8] = 3;                                                      // the uint32 after "CBLNCKPT"
   CHECK_THROWS_WITH(cablenet::decode_checkpoint(bytes, "old.bin"),
-                    Catch::Contains("old.bin: checkpoint format version 3, this cablenet reads version 7"));
+                    Catch::Contains("old.bin: checkpoint format version 3, this cablenet reads version " +
+                                    std::to_string(cablenet::kCheckpointVersion)));
 }

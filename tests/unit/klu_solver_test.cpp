@@ -58,3 +58,38 @@ TEST_CASE("KLU refactorisation: pivots gone bad are detected and replaced", "[un
   REQUIRE(klu.factor(kDominant, false));
   CHECK(klu.full_factorisations() == 3);
 }
+
+TEST_CASE("KLU memory: a Memory taken keeps its factorisation while the solver goes on", "[unit]") {
+  // A checkpoint shares the solver's matrices instead of copying them; the solver's next
+  // factorisations must not write into what the checkpoint holds.
+  const double b[] = {0.3, -0.7};
+  cablenet::KluSolver klu;
+  klu.analyze(2, kColPtr, kRowIndex);
+  REQUIRE(klu.factor(kDominant));
+  const cablenet::KluSolver::Memory full = klu.memory();
+  CHECK(full.values == full.pivot_values);  // not refactored: one matrix
+  const double refactored_values[] = {2.0, 1e-3, 2e-3, 1.5};
+  REQUIRE(klu.factor(refactored_values, false));
+  const cablenet::KluSolver::Memory kept = klu.memory();
+  double expected[] = {b[0], b[1]};
+  REQUIRE(klu.solve(expected));
+
+  // The solver goes on: a refactorisation (in place, were the matrix not shared) and fresh pivots.
+  const double later[] = {3.0, 5e-3, 4e-3, 2.5};
+  REQUIRE(klu.factor(later, false));
+  REQUIRE(klu.factor(kAntiDiagonal, true));
+  CHECK(klu.full_factorisations() == 2);
+  CHECK((*kept.values)[0] == 2.0);
+  CHECK((*kept.pivot_values)[0] == kDominant[0]);
+
+  cablenet::KluSolver restored;
+  restored.analyze(2, kColPtr, kRowIndex);
+  REQUIRE(restored.restore(kept));
+  double x[] = {b[0], b[1]};
+  REQUIRE(restored.solve(x));
+  CHECK(x[0] == expected[0]);  // bit for bit: the same factors
+  CHECK(x[1] == expected[1]);
+  // The restored solver's own next refactorisation does not write into the checkpoint's matrices.
+  REQUIRE(restored.factor(later, false));
+  CHECK((*kept.values)[0] == 2.0);
+}

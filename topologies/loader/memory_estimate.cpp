@@ -43,8 +43,10 @@ constexpr double kVectorsPerUnknown = 24.0;
 /// Per unknown beyond those vectors: column pointers, counts, offsets [bytes].
 constexpr double kIndexBytesPerUnknown = 12.0;
 /// Per Jacobian nonzero: row index (4), slot (4), value (8); the two value arrays the
-/// reused factorisation was computed from (KluSolver::Memory, 16), and while a checkpoint is
-/// written its copy of them and their encoding (32) [bytes].
+/// reused factorisation was computed from (KluSolver::Memory, 16); and 32 that a checkpoint's
+/// copy of them and its encoding took until it shared them and streamed its encoding
+/// (docs/performance.md, "Memory at 30 000 segments"), kept as margin: without it the estimate
+/// of the single tow at 30 000 segments (227 MB) falls below its measured peak (229 MB) [bytes].
 constexpr double kBytesPerNonzero = 64.0;
 /// Jacobian nonzeros of one cable segment: 6 rows x (6 + 6) unknowns (cable.cpp declare()).
 constexpr double kNonzerosPerSegment = 72.0;
