@@ -5,6 +5,8 @@
     /usr/bin/python3 scripts/plot_results.py RESULTS_DIR
 
 shapes.png   every cable's steady (t = 0) and snapshot shapes, side view x-z and plan view x-y
+plan.png     plan view x-y of the whole network at every snapshot, coloured by time (a spread
+             through a line change), to scale
 bodies.png   depth z and heave (z - mean z) of every non-prescribed node against time
 tensions.png tension at both ends of every cable against time
 newton.png   Newton iterations per time step
@@ -28,6 +30,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 SHAPE_COLUMNS = ("t [s]", "cable", "mesh_node", "x [m]", "y [m]", "z [m]")
 # The node types whose motion is given, not computed (elements/prescribed): no body to plot.
 PRESCRIBED_TYPES = {"ship", "anchor"}
+# Legends of more series than this cannot be read (and cost more than the plot).
+LEGEND_LIMIT = 24
 
 
 class NotResults(Exception):
@@ -78,7 +82,17 @@ def save(fig, figures, name, title, series):
         json.dump({"title": title, "series": series}, f)
 
 
-def plot_shapes(results, figures, title):
+def legend(ax, entries):
+    """A legend while it can be read; beyond LEGEND_LIMIT entries (a spread's hundreds of cables)
+    a note instead."""
+    if entries <= LEGEND_LIMIT:
+        ax.legend(fontsize="small")
+    else:
+        ax.text(0.01, 0.99, f"{entries} series: no legend", transform=ax.transAxes, va="top", fontsize="small")
+
+
+def read_snapshots(results):
+    """[(cable, t, count)] in file order and {(cable, t, count): (x, y, z)} from shapes.csv."""
     shapes = read_csv(os.path.join(results, "shapes.csv"), SHAPE_COLUMNS)
     # One snapshot is a (time, cable) run of rows starting at mesh node 0; the steady state may
     # be written twice at t = 0 (steady, then the first step's snapshot), kept apart by index.
@@ -93,6 +107,10 @@ def plot_shapes(results, figures, title):
             snapshots[current] = ([], [], [])
         for column, axis in zip(("x [m]", "y [m]", "z [m]"), snapshots[current]):
             axis.append(shapes[column][i])
+    return order, snapshots
+
+
+def plot_shapes(figures, title, order, snapshots):
     fig, (side, plan) = plt.subplots(1, 2, figsize=(12, 5))
     series = {}
     colours = {}
@@ -112,8 +130,30 @@ def plot_shapes(results, figures, title):
     plan.set_xlabel("x [m]")
     plan.set_ylabel("y [m]")
     plan.set_title("plan view")
-    side.legend(fontsize="small")
+    legend(side, len(colours))
     save(fig, figures, "shapes", title, series)
+
+
+def plot_plan(figures, title, order, snapshots):
+    """Every snapshot of the whole network in plan view, one colour per time, to scale."""
+    times = sorted({t for _, t, _ in order})
+    colour = plt.get_cmap("viridis")
+    fig, ax = plt.subplots(figsize=(10, 8))
+    series = {}
+    for cable, t, count in order:
+        x, y, _ = snapshots[(cable, t, count)]
+        steady = t == 0.0 and count == 0
+        shade = colour(times.index(t) / max(1, len(times) - 1))
+        ax.plot(x, y, color="black" if steady else shade, linewidth=1.2 if steady else 0.6)
+        series[f"{cable} t={t:g}s" + (f" #{count + 1}" if count else "")] = {"x": x, "y": y}
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"plan view, {len(times)} snapshots (black: steady; colour: time)")
+    if len(times) > 1:
+        bar = plt.cm.ScalarMappable(cmap=colour, norm=plt.Normalize(times[0], times[-1]))
+        fig.colorbar(bar, ax=ax, label="t [s]")
+    save(fig, figures, "plan", title, series)
 
 
 def plot_bodies(results, figures, title, bodies):
@@ -132,7 +172,7 @@ def plot_bodies(results, figures, title, bodies):
     heave.set_ylabel("heave z - mean z [m]")
     heave.set_xlabel("t [s]")
     if bodies:
-        depth.legend(fontsize="small")
+        legend(depth, len(bodies))
     else:
         depth.set_title("no computed (non-prescribed) node")
     save(fig, figures, "bodies", title, series)
@@ -151,7 +191,7 @@ def plot_tensions(results, figures, title, cables):
             series[f"{cable} {end}"] = {"x": columns["t [s]"], "y": y}
     ax.set_xlabel("t [s]")
     ax.set_ylabel("tension [N]")
-    ax.legend(fontsize="small")
+    legend(ax, 2 * len(cables))
     save(fig, figures, "tensions", title, series)
 
 
@@ -192,8 +232,10 @@ def main():
 
 def draw(results, figures, title, summary):
     """Every figure the folder has data for: the names drawn, and the skipped ones with why."""
-    plot_shapes(results, figures, title)
-    drawn, skipped = ["shapes.png"], {}
+    order, snapshots = read_snapshots(results)
+    plot_shapes(figures, title, order, snapshots)
+    plot_plan(figures, title, order, snapshots)
+    drawn, skipped = ["shapes.png", "plan.png"], {}
     solver = read_csv(os.path.join(results, "solver.csv"), ("t [s]", "newton_iterations"))
     time_figures = ("bodies.png", "tensions.png", "newton.png")
     if not solver.get("t [s]"):

@@ -77,6 +77,15 @@ void check_shapes(const fs::path& out) {
   CHECK(x == numbers(shapes.at("x [m]")));
   CHECK(y == numbers(shapes.at("y [m]")));
   CHECK(z == numbers(shapes.at("z [m]")));
+  // The plan view of the whole network draws the same snapshots' x and y.
+  std::vector<double> plan_x, plan_y;
+  const Ordered plan = read_sidecar(out / "figures/plan.json");
+  for (const auto& [name, s] : plan["series"].items()) {
+    for (double v : numbers(s["x"])) plan_x.push_back(v);
+    for (double v : numbers(s["y"])) plan_y.push_back(v);
+  }
+  CHECK(plan_x == x);
+  CHECK(plan_y == y);
 }
 
 void check_time_figures(const fs::path& out, const nlohmann::json& topology) {
@@ -131,7 +140,7 @@ TEST_CASE("cablenet plot draws every shipped topology's run from its own data", 
     const auto plot = run_cablenet("plot " + out.string());
     INFO(plot.output);  // python3-matplotlib missing shows here (scripts/install-deps.sh)
     REQUIRE(plot.exit_code == 0);
-    for (const char* figure : {"shapes", "bodies", "tensions", "newton"}) {
+    for (const char* figure : {"shapes", "plan", "bodies", "tensions", "newton"}) {
       CHECK(fs::file_size(out / "figures" / (std::string(figure) + ".png")) > 1000);
       CHECK(read_sidecar(out / "figures" / (std::string(figure) + ".json"))["title"] == topology["name"]);
     }
@@ -140,8 +149,9 @@ TEST_CASE("cablenet plot draws every shipped topology's run from its own data", 
   }
 }
 
-TEST_CASE("cablenet plot of a steady-only folder draws the shapes and says why the rest is missing",
-          "[cli]") {
+TEST_CASE(
+    "cablenet plot of a steady-only folder draws the shapes and the plan and says why the rest is missing",
+    "[cli]") {
   TempDir dir;
   const fs::path out = dir.path / "steady";
   REQUIRE(run_cablenet("steady " + source_path("examples/single_tow.json") + " --quiet --out " + out.string())
@@ -151,7 +161,7 @@ TEST_CASE("cablenet plot of a steady-only folder draws the shapes and says why t
   REQUIRE(plot.exit_code == 0);
   check_shapes(out);
   const Ordered index = read_sidecar(out / "figures/index.json");
-  CHECK(index["drawn"] == Ordered::array({"shapes.png"}));
+  CHECK(index["drawn"] == Ordered::array({"shapes.png", "plan.png"}));
   for (const char* figure : {"bodies", "tensions", "newton"}) {
     CHECK_FALSE(fs::exists(out / "figures" / (std::string(figure) + ".png")));
     CHECK(index["skipped"].contains(std::string(figure) + ".png"));

@@ -8,9 +8,15 @@
 
 namespace {
 
+/// The dense check costs O(unknowns^2) memory and O(unknowns) whole-model evaluations: the
+/// seismic spread (21 882 unknowns) would take minutes. Its elements' Jacobians are checked by
+/// their conformance tests (the foil as a paravane and as a bird, the junction, the cable).
+constexpr int kDenseCheckUnknowns = 5000;
+
 void check_at_steady_state(const std::string& file) {
   cablenet::testing::Run run(cablenet::testing::read_json_file(file), file);
   const cablenet::Model& model = *run.topology.model;
+  if (run.sim->state().size() > kDenseCheckUnknowns) return;
   cablenet::DenseEvaluator ev(model.blocks, model.elements());
   const Eigen::VectorXd x = run.sim->state();
   // A transient step from the steady state (old level = new level) and the steady equations.
