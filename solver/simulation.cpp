@@ -124,7 +124,7 @@ SteadyReport Simulation::solve_steady() {
   place_nodes(*model_, view(), t0);
   // A sheared current is read at the depths of the last placement (M36), and bodies that read
   // their depth see an assumed one (docs/model.md 5.2): solve again until the shape and the
-  // depths agree, the current by fixed point, the assumed depths by safeguarded secant steps.
+  // depths agree, the current by fixed point, the assumed depths by Newton steps on all of them (M42).
   for (int pass = 0; sheared || !assumed.empty(); ++pass) {
     const double change = sheared ? set_water_velocity(*model_, view(), 0.0, depths_) : 0.0;
     const double mismatch = assumed.mismatch();
@@ -174,7 +174,7 @@ void Simulation::polish_for_depths(SteadyReport& report, const TimeLevels& pure,
   // Newton tolerance (1e-8 of a 1000 N force scale) a bird 100 m behind the ship on a 2.4 kN
   // lead-in is placed to about 4e-7 m (1e-5 N times L/T), above the 1e-8 m the iteration on d
   // asks for, and a solve whose residual a small change of d leaves below the tolerance does not
-  // move at all; the secant steps then stall (docs/model.md 5.2). One more Newton
+  // move at all; the depth iteration then stalls (docs/model.md 5.2). One more Newton
   // iteration (quadratic there) places it to round-off. Nothing changes without such bodies.
   if (assumed.empty()) return;
   x_guess_ = x_;

@@ -135,7 +135,7 @@ TEST_CASE("towfish: the depth its fin reads is the depth it is placed at, steady
   fish.add_component(cablenet::make_body_component(DepthProbe{seen}));
   cablenet::Simulation sim(*topo.model, topo.settings.solver);
   const cablenet::SteadyReport report = sim.solve_steady();
-  // Steady: the secant steps on the assumed depth end within kAssumedDepthTolerance = 1e-8 m
+  // Steady: the Newton steps on the assumed depth end within kAssumedDepthTolerance = 1e-8 m
   // of the placed depth (solver/simulation.cpp).
   CHECK(std::abs(*seen - fish.position().z()) < 1e-8);
   std::printf("towfish steady: depth %.6f m (commanded %.3f m), %d depth passes, %d Newton iterations\n",
