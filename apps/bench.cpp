@@ -1,9 +1,11 @@
-// cablenet bench: the measurements of docs/performance.md. Two parts:
+// cablenet bench: the measurements of docs/performance.md. Three parts:
 //  - paper: the shipped two-part tow (and the same with more primary segments) run as a
 //    user runs it, through command_run itself (the file's settings, outputs to a temp
 //    folder), then an instrumented replica of its loop for the per-iteration split;
 //  - single: the single tow at growing segment counts, time per step, peak memory, and the
-//    fitted log-log slope of cost per step against unknowns.
+//    fitted log-log slope of cost per step against unknowns;
+//  - spread: the seismic spread (topologies/seismic_spread.json), as a user runs it and
+//    instrumented like the paper case, with its steady start timed apart from the steps.
 // Every case runs in its own forked child, so that its peak RSS (wait4 ru_maxrss) is its own.
 // Only optimised (Release) builds give meaningful figures; the header says which build ran.
 #include <unistd.h>
@@ -42,7 +44,7 @@ namespace cablenet {
 namespace {
 
 const char* kBenchHelp =
-    "usage: cablenet bench [--only paper|single] [--json FILE] [options]\n"
+    "usage: cablenet bench [--only paper|single|spread] [--json FILE] [options]\n"
     "\n"
     "paper part: the two-part tow as a user runs it, once per primary segment count: first\n"
     "'cablenet run FILE --out TMP --quiet' itself (the file's settings, outputs on): wall and CPU\n"
@@ -52,8 +54,14 @@ const char* kBenchHelp =
     "single part: the single tow at each segment count for a few steps after the steady start:\n"
     "time per step, peak memory (each size in its own process), and the fitted log-log slope of\n"
     "cost per step against unknowns over the sizes with at least --fit-from segments.\n"
+    "spread part: the seismic spread (12 streamers, paravanes, birds; 1 h straight, then a 180 deg\n"
+    "line change) as a user runs it: wall and CPU time, simulated/wall ratio, peak memory, steps,\n"
+    "iterations and factorisations per step; then the instrumented replica: the steady start's time,\n"
+    "time per step and per Newton iteration split into assembly, factorisation and solve.\n"
+    "With --only spread it runs the file's whole 7920 s (about 40 s wall per run, two runs); in the\n"
+    "default bench (all parts) only the first 600 s, unless --spread-duration says otherwise.\n"
     "\n"
-    "  --only PART            paper or single (default: both)\n"
+    "  --only PART            paper, single or spread (default: all three)\n"
     "  --json FILE            also write every figure to FILE (machine-readable)\n"
     "  --paper-file FILE      default topologies/two_part_tow.json of the source tree\n"
     "  --paper-segments LIST  primary segment counts (default 30,300,3000)\n"
@@ -67,8 +75,14 @@ const char* kBenchHelp =
     "  --paper-split on|off    also run the instrumented replica for the split (default on)\n"
     "  --single-outputs on|off write results for the single tow too (default off)\n"
     "  --fit-from N           smallest segment count in the slope fit (default 300)\n"
-    "  --dt S                 time step [s] for both parts (default: each file's, 0.3)\n"
+    "  --dt S                 time step [s] for every part (default: each file's, 0.3)\n"
     "  --jacobian reuse|exact override the files' simulation.newton.jacobian\n"
+    "  --spread-file FILE     default topologies/seismic_spread.json of the source tree (other\n"
+    "                         sizes: scripts/make_seismic_spread.py --streamers N)\n"
+    "  --spread-duration S    spread simulated time [s] (default: the file's with --only spread,\n"
+    "                         else 600)\n"
+    "  --spread-as-run on|off  also run the spread through 'cablenet run' (default on; off: only the\n"
+    "                         instrumented replica, as scripts/callgrind_slope.sh --spread does)\n"
     "  --repeat N             run each case N times, keep the fastest (noisy machines; default 1)\n"
     "  --no-fork              run the cases in this process (for valgrind; peak memory is then\n"
     "                         the process's high-water mark so far)\n";
@@ -76,7 +90,7 @@ const char* kBenchHelp =
 using namespace cablenet::bench;
 
 struct BenchOptions {
-  bool paper = true, single = true, fork = true;
+  bool paper = true, single = true, spread = true, fork = true;
   std::string json_file;
   std::string paper_file = std::string(CABLENET_SOURCE_DIR) + "/topologies/two_part_tow.json";
   std::vector<long> paper_segments{30, 300, 3000};
@@ -88,13 +102,16 @@ struct BenchOptions {
   bool paper_outputs = true, single_outputs = false;
   bool paper_split = true;  ///< also the instrumented replica of the paper case
   long fit_from = 300;
+  std::string spread_file = std::string(CABLENET_SOURCE_DIR) + "/topologies/seismic_spread.json";
+  double spread_duration = -1;  ///< [s]; < 0: the file's with --only spread, else kShortSpread
+  bool spread_as_run = true;
   double dt = -1;        ///< [s]; < 0: the file's
   std::string jacobian;  ///< "", "reuse" or "exact"
 };
 
 /// One measured run: which file, how it was changed, how long.
 struct CaseSpec {
-  std::string part;  ///< "paper" or "single"
+  std::string part;  ///< "paper", "single" or "spread"
   std::string file;
   long segments = 0;     ///< of the first cable ("primary"); 0: as in the file
   double duration = -1;  ///< [s]; < 0: the file's
@@ -133,9 +150,11 @@ BenchOptions parse_options(const std::vector<std::string>& args, bool* help) {
       return o;
     } else if (a == "--only") {
       const std::string v = value();
-      if (v != "paper" && v != "single") throw UsageError("--only expects paper or single, got '" + v + "'");
+      if (v != "paper" && v != "single" && v != "spread")
+        throw UsageError("--only expects paper, single or spread, got '" + v + "'");
       o.paper = v == "paper";
       o.single = v == "single";
+      o.spread = v == "spread";
     } else if (a == "--json") {
       o.json_file = value();
     } else if (a == "--paper-file") {
@@ -158,6 +177,12 @@ BenchOptions parse_options(const std::vector<std::string>& args, bool* help) {
       o.single_outputs = parse_on_off(a, value());
     } else if (a == "--fit-from") {
       o.fit_from = parse_count(a, value());
+    } else if (a == "--spread-file") {
+      o.spread_file = value();
+    } else if (a == "--spread-duration") {
+      o.spread_duration = positive();
+    } else if (a == "--spread-as-run") {
+      o.spread_as_run = parse_on_off(a, value());
     } else if (a == "--dt") {
       o.dt = positive();
     } else if (a == "--jacobian") {
@@ -244,8 +269,10 @@ void apply_overrides(RunSettings& rs, const CaseSpec& spec) {
 }
 
 /// The case's file with its first cable's segment count set to spec.segments; null when
-/// the file already has that count (or is not a topology: the loader reports why).
+/// the file already has that count, when spec.segments is 0 (as in the file), or when it is
+/// not a topology (the loader reports why).
 Json edited_topology(const CaseSpec& spec) {
+  if (spec.segments <= 0) return Json();
   std::ifstream in(spec.file);
   if (!in) throw UsageError("cannot open " + spec.file);
   std::stringstream buf;
@@ -338,7 +365,7 @@ struct Snapshot {
 
 /// The figures of a finished case; `before` was taken after the steady start.
 Json case_json(const CaseSpec& spec, const Topology& topo, const Simulation& sim, const Snapshot& before,
-               const Stopwatch& steps_sw) {
+               const Stopwatch& steps_sw, const Stopwatch& loop_sw) {
   const Snapshot after(sim);
   const double iters = static_cast<double>(after.iterations - before.iterations);
   const double steps = static_cast<double>(sim.stats().steps);
@@ -350,6 +377,10 @@ Json case_json(const CaseSpec& spec, const Topology& topo, const Simulation& sim
               {"segments", spec.segments},
               {"unknowns", sim.assembler().dofs().unknowns()},
               {"nonzeros", sim.assembler().pattern().nonzeros()},
+              // nnz(L + U): the off-diagonal factor entries and the off-diagonal blocks of the
+              // block triangular form, plus U's diagonal.
+              {"factor_nonzeros", sim.klu().factors().factor_nonzeros() + sim.assembler().dofs().unknowns()},
+              {"btf_blocks", sim.klu().factors().blocks()},
               {"settings", settings_json(topo.settings, spec)},
               {"steps", sim.stats().steps},
               {"retries", sim.stats().retries},
@@ -362,6 +393,8 @@ Json case_json(const CaseSpec& spec, const Topology& topo, const Simulation& sim
               {"stepping_cpu_seconds", steps_sw.cpu},
               {"us_per_step", per_step(1e6 * steps_sw.wall)},
               {"cpu_us_per_step", per_step(1e6 * steps_sw.cpu)},
+              // Steps and their outputs, not the summary at the end: what callgrind counts.
+              {"loop_us_per_step", per_step(1e6 * loop_sw.wall)},
               {"us_per_iteration", per_iter_us(steps_sw.wall)},
               {"assembly_us_per_iteration", per_iter_us(after.timers.assemble - before.timers.assemble)},
               {"factor_us_per_iteration", per_iter_us(after.timers.factor - before.timers.factor)},
@@ -372,7 +405,7 @@ Json case_json(const CaseSpec& spec, const Topology& topo, const Simulation& sim
 /// Runs one case the way command_run does (apps/commands.cpp): load, steady start,
 /// results writer, the run driver's steps each recorded, finish. Returns its figures.
 Json run_case(const CaseSpec& spec, const ElementRegistry& registry) {
-  Stopwatch total, load_sw, steady_sw, output_sw, steps_sw;
+  Stopwatch total, load_sw, steady_sw, output_sw, steps_sw, loop_sw;
   const TempFolder folder;  // made and removed outside the timed run
   const auto start = Clock::now();
   Json out;
@@ -400,14 +433,16 @@ Json run_case(const CaseSpec& spec, const ElementRegistry& registry) {
     hooks.around = [&](RunPhase phase, const std::function<void()>& f) {
       if (phase == RunPhase::kFinish) {
         CALLGRIND_STOP_INSTRUMENTATION;
+        output_sw.time(f);
+        return;
       }
-      (phase == RunPhase::kSolve ? steps_sw : output_sw).time(f);
+      loop_sw.time([&] { (phase == RunPhase::kSolve ? steps_sw : output_sw).time(f); });
     };
     RunDriver driver(topo, sim, writer.get(), RunOptions{"cablenet bench", false, false, 0.0, start}, hooks);
     CALLGRIND_START_INSTRUMENTATION;
     driver.run(0, sim.time());
     CALLGRIND_STOP_INSTRUMENTATION;
-    out = case_json(spec, topo, sim, before, steps_sw);
+    out = case_json(spec, topo, sim, before, steps_sw, loop_sw);
     out["steady"] = Json{{"wall_seconds", steady_sw.wall}, {"cpu_seconds", steady_sw.cpu}};
     out["steady"]["pseudo_steps"] = steady.pseudo_steps;
     out["steady"]["newton_iterations"] = steady.newton_iterations;
@@ -506,6 +541,29 @@ const std::vector<Column> kSingleColumns{{"segments", "%8.0f", "/segments"},
                                          {"steady s", "%8.3f", "/steady/wall_seconds"},
                                          {"peak MB", "%8.1f", "/peak_rss_mb"}};
 
+// Spread: the first columns are `cablenet run` itself (/as_run), the rest the replica.
+const std::vector<Column> kSpreadColumns{{"unknowns", "%8.0f", "/unknowns"},
+                                         {"nonzeros", "%9.0f", "/nonzeros"},
+                                         {"nnz(L+U)", "%9.0f", "/factor_nonzeros"},
+                                         {"steps", "%6.0f", "/as_run/steps"},
+                                         {"it/step", "%7.2f", "/as_run/iterations_per_step"},
+                                         {"jac/st", "%6.3f", "/as_run/jacobians_per_step"},
+                                         {"wall s", "%8.2f", "/as_run/wall_seconds"},
+                                         {"cpu s", "%8.2f", "/as_run/cpu_seconds"},
+                                         {"sim/wall", "%8.1f", "/as_run/simulated_per_wall"},
+                                         {"peak MB", "%7.1f", "/as_run/peak_rss_mb"},
+                                         {"| steady s", "%10.2f", "/steady/wall_seconds"},
+                                         {"us/step", "%8.0f", "/us_per_step"},
+                                         {"out cpu", "%8.2f", "/output/cpu_seconds"},
+                                         {"asm us/it", "%9.0f", "/assembly_us_per_iteration"},
+                                         {"fact us/it", "%10.0f", "/factor_us_per_iteration"},
+                                         {"solv us/it", "%10.0f", "/solve_us_per_iteration"}};
+
+/// The spread's simulated time in the default bench: enough for the steady start and the
+/// first minutes of the straight run, about a fifth of the whole case's wall time (most of it
+/// the steady start).
+constexpr double kShortSpread = 600.0;  // [s]
+
 void print_header(const std::vector<Column>& columns) {
   for (const Column& col : columns)
     std::printf(" %*s", std::atoi(col.format + 1), col.header);  // "%9.3f" -> 9
@@ -565,6 +623,20 @@ Json run_paper_case(const CaseSpec& spec, const BenchOptions& o, const ElementRe
   return c;
 }
 
+/// The spread: the instrumented replica (steady start, split), then `cablenet run` itself for
+/// the headline figures unless --spread-as-run off (under callgrind, where only the
+/// replica's steps are counted); the replica's own figures are in the JSON either way.
+Json run_spread_case(const CaseSpec& spec, const BenchOptions& o, const ElementRegistry& registry) {
+  Json c = run_one(spec, o, registry, run_case, "stepping_seconds");
+  if (c.contains("error") || !o.spread_as_run) return c;
+  Json as_run = run_one(spec, o, registry, run_as_user, "wall_seconds");
+  if (as_run.contains("error")) return as_run;
+  const double simulated = c["settings"]["duration"].get<double>();
+  as_run["simulated_per_wall"] = simulated / as_run["wall_seconds"].get<double>();
+  c["as_run"] = std::move(as_run);
+  return c;
+}
+
 /// Runs `base` once per segment count, printing each row as it finishes. The settings line
 /// comes from loading the unmodified file here (which also reports bad input, exit 2, once
 /// and before anything is timed).
@@ -581,8 +653,9 @@ Json run_part(const char* title, CaseSpec base, const std::vector<long>& sizes,
   Json cases = Json::array();
   for (long n : sizes) {
     base.segments = n;
-    Json c = base.part == "paper" ? run_paper_case(base, o, registry)
-                                  : run_one(base, o, registry, run_case, "stepping_seconds");
+    Json c = base.part == "paper"    ? run_paper_case(base, o, registry)
+             : base.part == "spread" ? run_spread_case(base, o, registry)
+                                     : run_one(base, o, registry, run_case, "stepping_seconds");
     c["segments"] = n;
     print_row(c, columns);
     if (c.contains("error")) {
@@ -633,6 +706,15 @@ int command_bench(const std::vector<std::string>& args, const ElementRegistry& r
           slope["segments_from"].get<long>(), slope["segments_to"].get<long>(), slope["wall"].get<double>(),
           slope["cpu"].get<double>());
     report["single"] = std::move(part);
+  }
+  if (o.spread) {
+    const bool only_spread = !o.paper && !o.single;
+    const double duration = o.spread_duration > 0 ? o.spread_duration : only_spread ? -1 : kShortSpread;
+    const CaseSpec base{"spread", o.spread_file, 0, duration, -1, o.dt, true, o.jacobian};
+    // One size (the file's, segments 0); other sizes are other files (callgrind_slope.sh --spread).
+    Json part =
+        run_part("seismic spread, as a user runs it", base, {0}, kSpreadColumns, o, registry, exit_code);
+    report["spread"] = std::move(part);
   }
   if (!o.json_file.empty()) {
     std::ofstream out(o.json_file);

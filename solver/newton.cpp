@@ -107,6 +107,10 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
   NewtonResult out;
   const double tol = settings_.tolerance;
   const double contraction = settings_.reuse_contraction;
+  // The stopping test: the scaled residual and the estimated error both below the tolerance.
+  const auto converged_at = [tol](const NewtonResult& r, double error) {
+    return r.residual < tol && error < tol;
+  };
   if (!settings_.reuse_jacobian || !factor_matches(time)) factor_valid_ = false;
   // `values_fresh`: the assembler holds the Jacobian at the current x, not yet factorised.
   bool values_fresh = !factor_valid_;
@@ -123,7 +127,7 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
       out.failure = "the residual is not finite";
       return out;
     }
-    if (out.residual < tol && error < tol) {
+    if (converged_at(out, error)) {
       out.converged = true;
       return out;
     }
@@ -177,7 +181,7 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
       out.update *= step;
       x = x_trial_;
       values_fresh = exact;
-      if (exact || !(out.residual < contraction * before)) {
+      if (exact || !(out.residual < contraction * before || converged_at(out, error))) {
         factor_valid_ = false;
         // A fresh Jacobian that contracts poorly may have been refactored on pivots gone
         // bad (the values are still the factorised ones): pivot afresh at the refresh.
@@ -192,9 +196,12 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     out.residual = residual_norm(&out.worst_row);
     values_fresh = false;
     // Also kept when it contracts more slowly but two more steps at this rate reach the
-    // tolerance: two residuals and solves cost less than a Jacobian and its factorisation.
+    // tolerance: two residuals and solves cost less than a Jacobian and its factorisation;
+    // and when this update already converged: a residual at the tolerance's floor says
+    // nothing about the Jacobian (a near-steady tow would otherwise refresh every step).
     const double rate = out.residual / before;
-    if (out.residual < contraction * before || (rate < 0.3 && out.residual * rate * rate < tol)) {
+    if (out.residual < contraction * before || (rate < 0.3 && out.residual * rate * rate < tol) ||
+        converged_at(out, error)) {
       x = x_trial_;
       continue;
     }

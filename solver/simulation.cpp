@@ -136,8 +136,9 @@ SteadyReport Simulation::solve_steady() {
              "after "
           << pass << " solves (largest gap " << mismatch << " m; " << assumed.describe()
           << "). Tried: Newton steps on the assumed depths of all " << assumed.bodies().size()
-          << " such bodies together from where the first guess placed them (the loop's slope from the "
-             "steady Jacobian), halving a step while the largest gap grew. A depth controller may have no "
+          << " such bodies together from their commanded depths (or where the first guess placed them), with "
+             "the loop's slope from the steady Jacobian, halving a step while the largest gap grew. A depth "
+             "controller may have no "
              "steady depth within its deflection limit (check the commanded depth can be reached) or change "
              "too abruptly with depth (check its gains).";
       else

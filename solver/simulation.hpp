@@ -75,6 +75,8 @@ class Simulation {
   /// KLU counts of the whole run (including the processes before a restored checkpoint).
   int klu_full_factorisations() const { return newton_.klu().full_factorisations() + klu_offset_[0]; }
   int klu_refactorisations() const { return newton_.klu().refactorisations() + klu_offset_[1]; }
+  /// The factorisation itself, for its fill and block structure (cablenet bench).
+  const KluSolver& klu() const { return newton_.klu(); }
   const NewtonTimers& newton_timers() const { return newton_.timers(); }
   void time_newton_phases(bool on) { newton_.time_phases(on); }
   int last_iterations() const { return last_iterations_; }

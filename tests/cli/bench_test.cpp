@@ -45,3 +45,32 @@ TEST_CASE("bench --only single --json reports the sizes it solved and the settin
   // The bigger problem needs more memory: a peak measured per size, not the first one copied.
   CHECK(cases[1]["peak_rss_kb"].get<double>() > cases[0]["peak_rss_kb"].get<double>());
 }
+
+TEST_CASE("bench --only spread --json reports the spread it solved and its factorisation's fill", "[cli]") {
+  TempDir dir;
+  const std::string json = (dir.path / "bench.json").string();
+  // Two steps of 1.5 s after the steady start, the replica only: the steady start is most of it.
+  const auto r = run_cablenet("bench --only spread --spread-duration 3 --spread-as-run off --json " + json);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK_FALSE(j.contains("paper"));
+  CHECK_FALSE(j.contains("single"));
+  REQUIRE(j.contains("spread"));
+  const nlohmann::json& cases = j["spread"]["cases"];
+  REQUIRE(cases.size() == 1);
+  const nlohmann::json& c = cases[0];
+  CHECK_FALSE(c.contains("as_run"));
+  CHECK(c["settings"]["duration"].get<double>() == 3.0);
+  CHECK(c["settings"]["dt"].get<double>() == 1.5);  // the file's
+  CHECK(c["steps"].get<long>() == 2);
+  CHECK(c["retries"].get<long>() == 0);
+  CHECK(c["iterations_per_step"].get<double>() >= 1.0);
+  // Without cancellation the pattern of L + U holds every entry of P A Q, and U's diagonal
+  // (counted once per unknown) is part of it: the fill cannot be below the matrix.
+  CHECK(c["factor_nonzeros"].get<long>() >= c["nonzeros"].get<long>());
+  CHECK(c["btf_blocks"].get<int>() >= 1);
+  CHECK(c["btf_blocks"].get<int>() <= c["unknowns"].get<int>());
+  CHECK(c["steady"]["wall_seconds"].get<double>() > 0.0);
+}
