@@ -16,7 +16,6 @@ const Eigen::VectorXd& DepthNewton::next(const Eigen::VectorXd& g,
   if (have_base_ && !(gap < base_gap_) && halvings_ < kMaxHalvings) {
     fraction_ *= 0.5;
     ++halvings_;
-    ++halvings_total_;
     d_ = base_ + fraction_ * step_;
     return d_;
   }

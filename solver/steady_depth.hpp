@@ -26,7 +26,6 @@ class DepthNewton {
   /// The next assumed depths from the gap g at the current ones; `sensitivity()` returns dD/dd
   /// there and is asked only when a new Newton step is taken (not while a step is halved).
   const Eigen::VectorXd& next(const Eigen::VectorXd& g, const std::function<Eigen::MatrixXd()>& sensitivity);
-  int halvings() const { return halvings_total_; }
 
   /// A Newton step moves no depth by more than this [m]: a first guess reading a saturated
   /// controller may put the linearisation far from the root.
@@ -40,7 +39,7 @@ class DepthNewton {
   Eigen::VectorXd base_, step_;  ///< the last point a step was taken from, and that step
   double base_gap_ = 0.0;        ///< max |g| there
   double fraction_ = 1.0;        ///< of step_ in the current trial
-  int halvings_ = 0, halvings_total_ = 0;
+  int halvings_ = 0;
 };
 
 class SteadyDepths {

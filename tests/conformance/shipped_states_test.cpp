@@ -14,9 +14,14 @@ namespace {
 constexpr int kDenseCheckUnknowns = 5000;
 
 void check_at_steady_state(const std::string& file) {
-  cablenet::testing::Run run(cablenet::testing::read_json_file(file), file);
+  const cablenet::Json j = cablenet::testing::read_json_file(file);
+  {  // counted before the steady solve, which is all this check would spend on a large model
+    cablenet::Topology topology = cablenet::testing::build(j, file);
+    if (cablenet::Simulation(*topology.model, topology.settings.solver).state().size() > kDenseCheckUnknowns)
+      return;
+  }
+  cablenet::testing::Run run(j, file);
   const cablenet::Model& model = *run.topology.model;
-  if (run.sim->state().size() > kDenseCheckUnknowns) return;
   cablenet::DenseEvaluator ev(model.blocks, model.elements());
   const Eigen::VectorXd x = run.sim->state();
   // A transient step from the steady state (old level = new level) and the steady equations.

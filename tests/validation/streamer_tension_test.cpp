@@ -19,9 +19,21 @@ constexpr double kRho = 1025.0, kSpeed = 2.5, kLength = 6000.0;
 constexpr double kTailDrag =
     0.5 * kRho * 1.0 * 0.5 * kSpeed * kSpeed;  // the tail buoy's Cd A = 1.0 x 0.5 m^2
 
+/// The spread's streamer cable type, read once.
+const Json& streamer_type() {
+  static const Json type =
+      cablenet::testing::read_json_file("topologies/seismic_spread.json")["cable_types"]["streamer"];
+  return type;
+}
+
+/// q = 1/2 rho pi d Ct V^2 [N/m], the tangential drag per metre of model.md M3 without stretch.
+double tangential_drag_per_metre() {
+  return 0.5 * kRho * M_PI * streamer_type()["diameter"].get<double>() *
+         streamer_type()["tangential_drag"].get<double>() * kSpeed * kSpeed;
+}
+
 Json streamer_tow(double axial_stiffness) {
-  const Json spread = cablenet::testing::read_json_file("topologies/seismic_spread.json");
-  Json streamer = spread["cable_types"]["streamer"];
+  Json streamer = streamer_type();
   streamer["axial_stiffness"] = axial_stiffness;
   return Json{{"name", "streamer_tension"},
               {"environment", {{"water_density", kRho}, {"gravity", 9.81}}},
@@ -45,10 +57,7 @@ Json streamer_tow(double axial_stiffness) {
 /// Largest |T_j - T(s_j)| / T(s_j) over the mesh nodes, against the exact line of M3 (stretched)
 /// or the inextensible one.
 double worst_error(Run& run, double ea, bool stretched) {
-  const Json spread = cablenet::testing::read_json_file("topologies/seismic_spread.json");
-  const double d = spread["cable_types"]["streamer"]["diameter"].get<double>();
-  const double ct = spread["cable_types"]["streamer"]["tangential_drag"].get<double>();
-  const double q = 0.5 * kRho * M_PI * d * ct * kSpeed * kSpeed;  // [N/m]
+  const double q = tangential_drag_per_metre();
   const double e = 1.0 / ea;
   const cablenet::CableBase& cable = run.cable("streamer");
   double s = 0.0, worst = 0.0;
@@ -68,8 +77,7 @@ TEST_CASE(
     "streamer tension: a straight streamer in line with the flow carries its tail buoy's drag plus "
     "1/2 rho pi d Ct V^2 per metre",
     "[validation]") {
-  const Json spread = cablenet::testing::read_json_file("topologies/seismic_spread.json");
-  const double shipped_ea = spread["cable_types"]["streamer"]["axial_stiffness"].get<double>();
+  const double shipped_ea = streamer_type()["axial_stiffness"].get<double>();
   // The shipped streamer against the exact line of M3: measured 1e-12 (the box scheme averages the
   // drag over each segment, exact for this all but linear load); the bound is 0.1%.
   Run shipped(streamer_tow(shipped_ea));
@@ -87,5 +95,5 @@ TEST_CASE(
   CHECK(line < 1e-3);
   // The head tension itself: the tail buoy's drag plus 6 km of tangential drag (18.1 kN).
   CHECK(stiff.tension("streamer", cablenet::CableEnd::kStart) ==
-        Approx(kTailDrag + 0.5 * kRho * M_PI * 0.05 * 0.006 * kSpeed * kSpeed * kLength).epsilon(1e-3));
+        Approx(kTailDrag + tangential_drag_per_metre() * kLength).epsilon(1e-3));
 }
