@@ -2,60 +2,94 @@
 """Compares the heave of nodes between two runs of the same case at different time steps
 (docs/performance.md, "Seismic spread": a bird's heave at dt 1 s against dt 0.25 s).
 
-    scripts/compare_heave.py COARSE_DIR FINE_DIR [--nodes bird_0_10,bird_11_10] [--from 3600]
-                             [--depth 8]
+    scripts/compare_heave.py COARSE_DIR FINE_DIR [--nodes bird_6_0,bird_8_0,bird_0_0]
+                             [--from 600] [--to 3600] [--depth 8]
 
-For each node, from COARSE_DIR/nodes/<id>.csv and FINE_DIR/nodes/<id>.csv:
-  excursion  max |z - depth| over t >= --from (the line change starts at 3600 s in
-             topologies/seismic_spread.json): how far the bird leaves its commanded depth;
-  amplitude  the summary's nodes.<id>."heave_amplitude [m]" (half the peak-to-peak of z over the
-             whole run after a linear trend is removed, docs/outputs.md).
+For each node, from COARSE_DIR/nodes/<id>.csv and FINE_DIR/nodes/<id>.csv, over the window
+--from <= t <= --to (default: the spread's straight hour after the heave's 60 s ramp and the
+first streamer waves have passed):
+  amplitude  the heave at the excitation frequency w of the run (summary.json
+             "wave_excitation_frequency [rad/s]": a schedule's heave, a wave path's encounter
+             frequency): sqrt(a^2 + b^2) of the least-squares fit z = a cos wt + b sin wt + c + d t;
+  excursion  max |z - depth|: how far the node leaves its commanded depth.
 Prints both for both runs and the coarse run's relative difference from the fine one.
 """
 import argparse
 import csv
 import json
+import math
 import os
 import sys
 
 
-def excursion(run_dir, node, t_from, depth):
-    path = os.path.join(run_dir, "nodes", node + ".csv")
-    worst, when = 0.0, float("nan")
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            t = float(row["t [s]"])
-            if t < t_from:
-                continue
-            dev = abs(float(row["z [m]"]) - depth)
-            if dev > worst:
-                worst, when = dev, t
-    return worst, when
+def depth_history(run_dir, node, t_from, t_to):
+    with open(os.path.join(run_dir, "nodes", node + ".csv"), newline="") as f:
+        rows = [(float(r["t [s]"]), float(r["z [m]"])) for r in csv.DictReader(f)]
+    return [(t, z) for t, z in rows if t_from <= t <= t_to]
 
 
-def amplitude(run_dir, node):
+def solve(a, b):
+    """Gaussian elimination with partial pivoting (a small dense system)."""
+    n = len(b)
+    m = [row[:] + [b[i]] for i, row in enumerate(a)]
+    for c in range(n):
+        p = max(range(c, n), key=lambda r: abs(m[r][c]))
+        m[c], m[p] = m[p], m[c]
+        for r in range(c + 1, n):
+            f = m[r][c] / m[c][c]
+            for k in range(c, n + 1):
+                m[r][k] -= f * m[c][k]
+    x = [0.0] * n
+    for r in range(n - 1, -1, -1):
+        x[r] = (m[r][n] - sum(m[r][k] * x[k] for k in range(r + 1, n))) / m[r][r]
+    return x
+
+
+def wave_amplitude(history, w):
+    """Least squares z = a cos wt + b sin wt + c + d (t - tm): returns sqrt(a^2 + b^2)."""
+    tm = sum(t for t, _ in history) / len(history)
+    basis = [[math.cos(w * t), math.sin(w * t), 1.0, t - tm] for t, _ in history]
+    normal = [[sum(r[i] * r[j] for r in basis) for j in range(4)] for i in range(4)]
+    rhs = [sum(r[i] * z for r, (_, z) in zip(basis, history)) for i in range(4)]
+    a, b, _, _ = solve(normal, rhs)
+    return math.hypot(a, b)
+
+
+def excitation_frequency(run_dir):
     with open(os.path.join(run_dir, "summary.json")) as f:
-        return json.load(f)["nodes"][node]["heave_amplitude [m]"]
+        return json.load(f).get("wave_excitation_frequency [rad/s]")
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("coarse")
     p.add_argument("fine")
-    p.add_argument("--nodes", default="bird_0_10,bird_11_10")
-    p.add_argument("--from", dest="t_from", type=float, default=3600.0, help="start of the window [s]")
+    p.add_argument("--nodes", default="bird_6_0,bird_8_0,bird_0_0")
+    p.add_argument("--from", dest="t_from", type=float, default=600.0, help="start of the window [s]")
+    p.add_argument("--to", dest="t_to", type=float, default=3600.0, help="end of the window [s]")
     p.add_argument("--depth", type=float, default=8.0, help="the commanded depth [m]")
     a = p.parse_args()
+    w = excitation_frequency(a.coarse)
+    if w is None or w != excitation_frequency(a.fine):
+        print("compare_heave.py: the runs need the same wave excitation frequency in summary.json "
+              "(a schedule with \"heave\", or a wave path)", file=sys.stderr)
+        return 2
+    print(f"# excitation {w:.6g} rad/s, window {a.t_from:g}-{a.t_to:g} s")
     print(f"{'node':>12} {'measure':>10} {'coarse [m]':>12} {'fine [m]':>12} {'difference':>10}")
     worst = 0.0
     for node in a.nodes.split(","):
-        (ec, tc), (ef, tf) = excursion(a.coarse, node, a.t_from, a.depth), excursion(a.fine, node, a.t_from, a.depth)
-        for name, c, f in (("excursion", ec, ef), ("amplitude", amplitude(a.coarse, node), amplitude(a.fine, node))):
+        hc, hf = (depth_history(d, node, a.t_from, a.t_to) for d in (a.coarse, a.fine))
+        if len(hc) < 8 or len(hf) < 8:
+            print(f"compare_heave.py: {node}: fewer than 8 levels in the window", file=sys.stderr)
+            return 2
+        for name, c, f in (("amplitude", wave_amplitude(hc, w), wave_amplitude(hf, w)),
+                           ("excursion", max(abs(z - a.depth) for _, z in hc),
+                            max(abs(z - a.depth) for _, z in hf))):
             rel = (c - f) / f if f else float("nan")
-            worst = max(worst, abs(rel))
+            if name == "amplitude":
+                worst = max(worst, abs(rel))
             print(f"{node:>12} {name:>10} {c:12.5g} {f:12.5g} {100 * rel:+9.2f}%")
-        print(f"{'':>12} {'at t [s]':>10} {tc:12.1f} {tf:12.1f}")
-    print(f"# largest relative difference: {100 * worst:.2f}%")
+    print(f"# largest relative difference of the amplitudes: {100 * worst:.2f}%")
     return 0
 
 

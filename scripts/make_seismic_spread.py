@@ -2,14 +2,17 @@
 """Writes a marine seismic spread topology (topologies/seismic_spread.json is its default output;
 docs/seismic-spread.md describes the layout and the choices behind each number).
 
-    scripts/make_seismic_spread.py [--streamers N] [--current VC] [--no-turn] [--duration S] OUT.json
+    scripts/make_seismic_spread.py [--streamers N] [--current VC] [--no-turn] [--duration S]
+                                   [--heave A,T] OUT.json
 
 A vessel heading +x tows N streamers (6 km, 25 m segments, neutrally buoyant, 50 mm), each on its
 own lead-in from the stern, their heads tied by 100 m separation ropes, the outer heads pulled
 out by two paravanes (foils with a vertical span) on spread ropes, each paravane on its own wide
 tow from the vessel; birds (in-line foils with a PD depth law) every 300 m hold 8 m; a tail buoy
 (a drogue) ends every streamer. The vessel runs straight for an hour, turns 180 deg to starboard
-on a 3 km radius and runs straight again; the current is across the tow, towards +y.
+on a 3 km radius and runs straight again; the current is across the tow, towards +y. With
+--heave A,T the vessel's stern heaves by A m at the encounter period T s (ramped in over 60 s;
+calm water by default).
 """
 import argparse
 import json
@@ -26,6 +29,10 @@ HEAD_SETBACK = 800.0  # [m] heads behind the stern, nominal (sets the lead-ins' 
 DEPTH = 8.0  # [m] the birds' commanded depth
 STRAIGHT = 3600.0  # [s] before the line change
 TURN_RADIUS = 3000.0  # [m]
+# The off-centring weight: 0.51 (the other shipped tows) damps the Nyquist mode too little for
+# the growing mode the inner heads show in the turn at dt = 0.25 s (docs/model.md section 8).
+ALPHA = 0.53
+HEAVE_RAMP = 60.0  # [s]
 
 
 def head_offsets(n):
@@ -69,12 +76,14 @@ def paravane(side):
     }
 
 
-def build(n, current, turn, duration):
-    nodes = [{"id": "vessel", "type": "ship", "position": [0.0, 0.0, 0.0],
-              "motion": {"type": "schedule", "speed": SPEED, "heading": 0.0,
-                         "legs": [{"type": "straight", "duration": STRAIGHT},
-                                  {"type": "turn", "radius": TURN_RADIUS, "angle": 180.0},
-                                  {"type": "straight"}] if turn else [{"type": "straight"}]}}]
+def build(n, current, turn, duration, heave=None):
+    motion = {"type": "schedule", "speed": SPEED, "heading": 0.0,
+              "legs": [{"type": "straight", "duration": STRAIGHT},
+                       {"type": "turn", "radius": TURN_RADIUS, "angle": 180.0},
+                       {"type": "straight"}] if turn else [{"type": "straight"}]}
+    if heave:
+        motion["heave"] = {"amplitude": heave[0], "period": heave[1], "ramp_time": HEAVE_RAMP}
+    nodes = [{"id": "vessel", "type": "ship", "position": [0.0, 0.0, 0.0], "motion": motion}]
     cables = []
     sections = int(round(STREAMER_LENGTH / BIRD_SPACING))
     per_section = int(round(BIRD_SPACING / SEGMENT))
@@ -133,7 +142,7 @@ def build(n, current, turn, duration):
         "cable_types": cable_types(),
         "nodes": nodes,
         "cables": cables,
-        "simulation": {"duration": duration, "dt": 1.5, "alpha": 0.51},
+        "simulation": {"duration": duration, "dt": 1.5, "alpha": ALPHA},
         "output": {"directory": "results/seismic_spread", "shape_interval": 300.0},
     }
 
@@ -145,8 +154,17 @@ def main():
     p.add_argument("--current", type=float, default=0.5, help="cross-current towards +y [m/s]; 0 for none")
     p.add_argument("--no-turn", action="store_true")
     p.add_argument("--duration", type=float)
+    p.add_argument("--heave", help="A,T: the stern's heave amplitude [m] and encounter period [s]")
     a = p.parse_args()
-    spread = build(a.streamers, a.current, not a.no_turn, a.duration)
+    heave = None
+    if a.heave:
+        try:
+            heave = [float(v) for v in a.heave.split(",")]
+        except ValueError:
+            heave = []
+        if len(heave) != 2 or not heave[0] >= 0.0 or not heave[1] > 0.0:
+            p.error("--heave expects A,T: an amplitude >= 0 [m] and a period > 0 [s], e.g. 1,10")
+    spread = build(a.streamers, a.current, not a.no_turn, a.duration, heave)
     with open(a.out, "w") as f:
         f.write(dumps(spread))
 

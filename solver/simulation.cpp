@@ -11,6 +11,7 @@
 #include "solver/simulation_checkpoint.hpp"
 #include "solver/steady_depth.hpp"
 #include "solver/steady_start.hpp"
+#include "solver/step_oscillation.hpp"
 #include "solver/water_velocity.hpp"
 
 namespace cablenet {
@@ -20,7 +21,7 @@ Simulation::Simulation(Model& model, SolverSettings settings)
   building("the solver's state vectors", [&] {
     const int n = assembler_.dofs().unknowns();
     x_ = Eigen::VectorXd::Zero(n);
-    x_old_ = x_prev_ = x_guess_ = x_;
+    x_old_ = x_prev_ = x_prev2_ = x_prev3_ = x_guess_ = x_;
   });
 }
 
@@ -166,6 +167,7 @@ SteadyReport Simulation::solve_steady() {
     throw SolverError("no steady state under water: " + above + ".");
   x_old_ = x_prev_ = x_;
   have_prev_ = false;
+  levels_known_ = 1;
   return report;
 }
 
@@ -282,8 +284,11 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
            " there is no regularisation), so the run stops at the last taut step.";
       throw SolverError(m.str());
     }
+  x_prev3_.swap(x_prev2_);
+  x_prev2_.swap(x_prev_);
   x_prev_ = x_;
   x_ = x_guess_;
+  levels_known_ = std::min(levels_known_ + 1, 4);
   accept_all(tl, x_prev_);
   time_ = tl.t_new;
   last_dt_ = dt;
@@ -300,12 +305,13 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
 void Simulation::step(double dt) {
   NewtonResult result;
   if (try_step(dt, result)) return;
+  const std::string history = oscillation_report();  // before the sub-steps move the levels
   // If every halving fails (or a sub-step finds the cable slack), the sub-steps already
   // taken are rolled back, so the run ends at the last full step, the one its outputs
   // recorded; the retries stay counted.
   const SimulationCheckpoint start = save_checkpoint();
   try {
-    retry_halving(dt, result);
+    retry_halving(dt, result, history);
   } catch (const SolverError&) {
     const long retries = stats_.retries;
     restore_checkpoint(start);
@@ -314,7 +320,22 @@ void Simulation::step(double dt) {
   }
 }
 
-void Simulation::retry_halving(double dt, NewtonResult& result) {
+std::string Simulation::oscillation_report() const {
+  if (levels_known_ < 4) return "";
+  const DofMap& dofs = assembler_.dofs();
+  const std::optional<StepOscillation> o =
+      step_oscillation({&x_, &x_prev_, &x_prev2_, &x_prev3_}, dofs.unknown_scales());
+  if (!o) return "";
+  std::ostringstream m;
+  m << " Before it, " << dofs.describe_unknown(model_->blocks, o->unknown)
+    << " alternated from step to step by +-" << o->alternating << " about a change of " << o->drift
+    << " per step: the scheme's Nyquist mode, which "
+    << "alpha = " << settings_.alpha << " damps too little at dt = " << last_dt_
+    << " s (docs/model.md section 8); a larger simulation.alpha (0.53 to 0.55) or a longer dt damps it.";
+  return m.str();
+}
+
+void Simulation::retry_halving(double dt, NewtonResult& result, const std::string& history) {
   // Halve the step down to dt / 2^max_step_halvings, then resume at the requested dt.
   std::vector<double> tried{dt};
   const double t_start = time_;
@@ -342,7 +363,7 @@ void Simulation::retry_halving(double dt, NewtonResult& result) {
     m << " (not finite)";
   m << ". Tried dt =";
   for (double d : tried) m << ' ' << d;
-  m << " s with up to " << settings_.newton.max_iterations << " Newton iterations each.";
+  m << " s with up to " << settings_.newton.max_iterations << " Newton iterations each." << history;
   throw SolverError(m.str());
 }
 

@@ -81,6 +81,10 @@ class Simulation {
   void time_newton_phases(bool on) { newton_.time_phases(on); }
   int last_iterations() const { return last_iterations_; }
   double last_residual() const { return last_residual_; }
+  /// A sentence on the step-to-step oscillation of the last four accepted levels, if they
+  /// show one (solver/step_oscillation.hpp; a failed step's message ends with it); empty
+  /// otherwise.
+  std::string oscillation_report() const;
   /// "cable 'primary' segment 12, normal momentum": the equation at a global row.
   std::string describe_row(int row) const { return assembler_.dofs().describe_equation(model_->blocks, row); }
 
@@ -97,8 +101,9 @@ class Simulation {
   /// change per metre of each assumed depth (docs/model.md 5.2). Leaves the Jacobian at x_
   /// factorised for the next solve and the nodes placed at x_.
   Eigen::MatrixXd depth_sensitivity(const TimeLevels& pure, const SteadyDepths& depths);
-  /// The retries of a failed step: halvings down to the floor (throws SolverError).
-  void retry_halving(double dt, NewtonResult& result);
+  /// The retries of a failed step: halvings down to the floor (throws SolverError, its
+  /// message ending with `history`: what the last levels before the failure showed).
+  void retry_halving(double dt, NewtonResult& result, const std::string& history);
   void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old);
   TimeLevels transient(double t_old, double dt) const;
 
@@ -107,8 +112,10 @@ class Simulation {
   Assembler assembler_;
   NewtonSolver newton_;
   Eigen::VectorXd x_, x_old_, x_prev_, x_guess_;
+  Eigen::VectorXd x_prev2_, x_prev3_;  ///< the levels before x_prev_, for oscillation_report()
   double time_ = 0.0, last_dt_ = 0.0;
   bool have_prev_ = false;
+  int levels_known_ = 0;  ///< of x_, x_prev_, x_prev2_, x_prev3_: how many are consecutive accepted levels
   SolverStats stats_;
   int last_iterations_ = 0;
   double last_residual_ = 0.0;

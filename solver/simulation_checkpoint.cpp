@@ -86,6 +86,7 @@ void Simulation::restore_checkpoint(const SimulationCheckpoint& c) {
   time_ = c.time;
   last_dt_ = c.last_dt;
   have_prev_ = c.have_prev;
+  levels_known_ = c.have_prev ? 2 : 1;  // the level before x_prev_ is not checkpointed
   stats_ = c.stats;
   last_iterations_ = c.last_iterations;
   last_residual_ = c.last_residual;

@@ -24,15 +24,15 @@ double encounter_frequency(double speed, double wave_period, Sea sea, double gra
 
 // ---------------------------------------------------------------- wave path (eq. 37)
 
-double WavePathMotion::ramp(double t) const {
-  if (p_.ramp_time <= 0.0 || t >= p_.ramp_time) return 1.0;
+double smooth_ramp(double t, double ramp_time) {
+  if (ramp_time <= 0.0 || t >= ramp_time) return 1.0;
   if (t <= 0.0) return 0.0;
-  return 0.5 * (1.0 - std::cos(kPi * t / p_.ramp_time));
+  return 0.5 * (1.0 - std::cos(kPi * t / ramp_time));
 }
 
-double WavePathMotion::ramp_rate(double t) const {
-  if (p_.ramp_time <= 0.0 || t >= p_.ramp_time || t <= 0.0) return 0.0;
-  return 0.5 * kPi / p_.ramp_time * std::sin(kPi * t / p_.ramp_time);
+double smooth_ramp_rate(double t, double ramp_time) {
+  if (ramp_time <= 0.0 || t >= ramp_time || t <= 0.0) return 0.0;
+  return 0.5 * kPi / ramp_time * std::sin(kPi * t / ramp_time);
 }
 
 std::optional<double> WavePathMotion::excitation_frequency() const {

@@ -68,6 +68,11 @@ class ConstantVelocityMotion : public MotionLaw {
   Eigen::Vector3d velocity_;  ///< U [m/s, inertial]
 };
 
+/// The C1 start of a wave motion (model.md M21): rho(t) = 0.5 (1 - cos(pi t / ramp_time)) for
+/// 0 <= t < ramp_time, 0 before, 1 after (1 throughout when ramp_time <= 0), and d rho/dt [1/s].
+double smooth_ramp(double t, double ramp_time);
+double smooth_ramp_rate(double t, double ramp_time);
+
 enum class Sea { kHead, kFollowing };
 
 /// Encounter frequency omega_e [rad/s] of a ship at speed V0 [m/s] in deep-water waves of
@@ -107,8 +112,8 @@ class WavePathMotion : public MotionLaw {
   std::optional<double> excitation_frequency() const override;
   const WavePathParams& params() const { return p_; }
   /// The ramp rho(t) and its derivative [1/s].
-  double ramp(double t) const;
-  double ramp_rate(double t) const;
+  double ramp(double t) const { return smooth_ramp(t, p_.ramp_time); }
+  double ramp_rate(double t) const { return smooth_ramp_rate(t, p_.ramp_time); }
 
  private:
   WavePathParams p_;

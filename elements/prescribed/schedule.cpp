@@ -45,6 +45,34 @@ Eigen::Vector3d ScheduleLeg::position(double t) const {
                                   r * (std::cos(heading) - std::cos(psi)), 0.0);
 }
 
+// model.md M39a.
+double ScheduleHeave::frequency() const { return 2.0 * kPi / period; }
+
+double ScheduleHeave::position(double t) const {
+  if (amplitude == 0.0) return 0.0;
+  return smooth_ramp(t, ramp_time) * amplitude * std::cos(frequency() * t + phase);
+}
+
+double ScheduleHeave::velocity(double t) const {
+  if (amplitude == 0.0) return 0.0;
+  const double w = frequency(), angle = w * t + phase;
+  return amplitude *
+         (smooth_ramp_rate(t, ramp_time) * std::cos(angle) - smooth_ramp(t, ramp_time) * w * std::sin(angle));
+}
+
+Eigen::Vector3d ScheduleMotion::position(double t) const {
+  return leg(t).position(t) + Eigen::Vector3d(0.0, 0.0, heave_.position(t));
+}
+
+Eigen::Vector3d ScheduleMotion::velocity(double t) const {
+  return leg(t).velocity(t) + Eigen::Vector3d(0.0, 0.0, heave_.velocity(t));
+}
+
+std::optional<double> ScheduleMotion::excitation_frequency() const {
+  if (heave_.amplitude == 0.0) return std::nullopt;
+  return heave_.frequency();
+}
+
 const ScheduleLeg& ScheduleMotion::leg(double t) const {
   // The last leg starting at or before t; the first one extended backwards before that.
   const auto it = std::upper_bound(legs_.begin(), legs_.end(), t,

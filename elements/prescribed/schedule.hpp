@@ -1,7 +1,7 @@
 #pragma once
 // The "schedule" motion law: a ship manoeuvre as a list of legs (straight runs, turns,
 // speed changes), each integrated in closed form so that r(t) and dr/dt agree exactly
-// (docs/model.md M39). Horizontal only: the tow point keeps its depth.
+// (docs/model.md M39), with an optional regular heave of the tow point in a swell (M39a).
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -33,16 +33,32 @@ struct ScheduleLeg {
   double speed_at(double t) const;
 };
 
-/// r(t): the leg containing t (the first leg, extended backwards, before it starts).
-/// Legs are contiguous: every gap the user left between legs is a straight leg.
+/// The tow point's heave in a regular swell met at the encounter period `period` (model.md
+/// M39a): zeta(t) = rho(t) a cos(2 pi t / period + phase) along k, rho the C1 ramp of M21.
+struct ScheduleHeave {
+  double amplitude = 0.0;  ///< a [m]; 0 = no heave
+  double period = 0.0;     ///< [s], > 0 when amplitude != 0
+  double phase = 0.0;      ///< [rad]
+  double ramp_time = 0.0;  ///< [s]; 0 = no ramp
+  double frequency() const;
+  double position(double t) const;
+  double velocity(double t) const;
+};
+
+/// r(t): the leg containing t (the first leg, extended backwards, before it starts), plus the
+/// heave. Legs are contiguous: every gap the user left between legs is a straight leg.
 class ScheduleMotion : public MotionLaw {
  public:
   /// `legs` non-empty, contiguous (each leg's start is the previous one's end), the last
   /// one straight and open-ended.
-  explicit ScheduleMotion(std::vector<ScheduleLeg> legs) : legs_(std::move(legs)) {}
-  Eigen::Vector3d position(double t) const override { return leg(t).position(t); }
-  Eigen::Vector3d velocity(double t) const override { return leg(t).velocity(t); }
+  explicit ScheduleMotion(std::vector<ScheduleLeg> legs, ScheduleHeave heave = {})
+      : legs_(std::move(legs)), heave_(heave) {}
+  Eigen::Vector3d position(double t) const override;
+  Eigen::Vector3d velocity(double t) const override;
   std::string_view name() const override { return "schedule"; }
+  /// The heave's angular frequency, when the schedule has one (the summary fits every body's
+  /// heave at it, docs/outputs.md).
+  std::optional<double> excitation_frequency() const override;
   const std::vector<ScheduleLeg>& legs() const { return legs_; }
   /// The track, one entry per leg: kind, start/end time, start position, heading, speed.
   Json describe(const Eigen::Vector3d& base) const override;
@@ -50,6 +66,7 @@ class ScheduleMotion : public MotionLaw {
  private:
   const ScheduleLeg& leg(double t) const;
   std::vector<ScheduleLeg> legs_;
+  ScheduleHeave heave_;
 };
 
 /// Reads a "schedule" motion object (keys: docs/topology-format.md); nullptr on problems,

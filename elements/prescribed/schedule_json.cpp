@@ -140,6 +140,18 @@ std::shared_ptr<const KeyTable> schedule_leg_keys() {
       by_type);
 }
 
+std::shared_ptr<const KeyTable> schedule_heave_keys() {
+  return make_table(
+      "schedule_heave",
+      "The tow point's heave in a regular swell, zeta = rho(t) a cos(2 pi t / period + phase), down "
+      "positive (model.md M39a)",
+      {non_negative_key("amplitude", "m", "a, the heave amplitude").required(),
+       positive_key("period", "s", "the encounter period of the swell").required(),
+       number_key("phase", "deg", "the phase at t = 0").defaults_to(0.0),
+       non_negative_key("ramp_time", "s", "the heave starts smoothly over this time (0: no ramp)")
+           .defaults_to(0.0)});
+}
+
 std::shared_ptr<const KeyTable> schedule_keys() {
   // Built once (motion_keys keeps it); Params of the legs keep a pointer into it.
   static const std::shared_ptr<const KeyTable> table =
@@ -152,7 +164,9 @@ std::shared_ptr<const KeyTable> schedule_keys() {
                       .defaults_to(0.0),
                   array_key("legs", object_key("", schedule_leg_keys(), ""),
                             "The legs in order; after the last one the ship runs straight on")
-                      .required()});
+                      .required(),
+                  object_key("heave", schedule_heave_keys(),
+                             "A regular heave of the tow point along the track (none by default)")});
   return table;
 }
 
@@ -223,6 +237,15 @@ std::unique_ptr<MotionLaw> parse_schedule(Params& p) {
     legs.push_back(l);
     if (!open_straight) s = state_at(l, l.end);
   }
+  ScheduleHeave heave;
+  if (p.has("heave")) {
+    Params h = p.sub("heave");
+    heave.amplitude = h.get<double>("amplitude");
+    heave.period = h.get<double>("period");
+    heave.phase = h.get<double>("phase") * kDegree;
+    heave.ramp_time = h.get<double>("ramp_time");
+    h.finish();
+  }
   p.finish();
   if (diag.problems().size() != before) return nullptr;
   // The ship runs straight on after the last leg.
@@ -234,7 +257,7 @@ std::unique_ptr<MotionLaw> parse_schedule(Params& p) {
   std::vector<ScheduleLeg> kept;
   for (const ScheduleLeg& l : legs)
     if (l.end > l.start) kept.push_back(l);
-  return std::make_unique<ScheduleMotion>(std::move(kept));
+  return std::make_unique<ScheduleMotion>(std::move(kept), heave);
 }
 
 }  // namespace cablenet

@@ -162,4 +162,53 @@ TEST_CASE("schedule: bad legs are reported at their pointers", "[unit]") {
           .empty());
 }
 
+TEST_CASE("schedule: a heave rides on the track, ramped in, at its own frequency", "[unit]") {
+  Json j = kManoeuvre;
+  j["heave"] = {{"amplitude", 1.5}, {"period", 10.0}, {"phase", 30.0}, {"ramp_time", 40.0}};
+  Diagnostics diag;
+  auto law = schedule_from(j, diag);
+  REQUIRE(diag.ok());
+  auto flat = schedule_from(kManoeuvre, diag);
+  REQUIRE(diag.ok());
+  const double w = 2.0 * kPi / 10.0;
+  REQUIRE(law->excitation_frequency().has_value());
+  CHECK(*law->excitation_frequency() == Approx(w).epsilon(1e-15));
+  CHECK_FALSE(flat->excitation_frequency().has_value());
+  // The horizontal track is the schedule's; the vertical offset is M39a exactly, zero before
+  // the ramp starts and the full swell after it.
+  double worst_track = 0.0, worst_heave = 0.0, worst_rate = 0.0;
+  const double h = 1e-4;  // central differences: truncation a w^3 h^2/6 ~ 6e-10 m/s
+  for (double t = -5.0; t < 600.0; t += 0.37) {
+    const Eigen::Vector3d r = law->position(t), r0 = flat->position(t);
+    worst_track = std::max(worst_track, (r - r0).head<2>().norm());
+    const double rho = t <= 0.0 ? 0.0 : t >= 40.0 ? 1.0 : 0.5 * (1.0 - std::cos(kPi * t / 40.0));
+    worst_heave = std::max(worst_heave, std::abs(r.z() - rho * 1.5 * std::cos(w * t + kPi / 6.0)));
+    const Eigen::Vector3d fd = (law->position(t + h) - law->position(t - h)) / (2.0 * h);
+    worst_rate = std::max(worst_rate, (fd - law->velocity(t)).norm());
+  }
+  CHECK(worst_track == 0.0);
+  CHECK(worst_heave < 1e-14);
+  CHECK(worst_rate < 1e-8);
+  // The ramp is C1: no jump of the velocity where it starts or ends.
+  for (double tb : {0.0, 40.0}) CHECK((law->velocity(tb + 1e-9) - law->velocity(tb - 1e-9)).norm() < 1e-6);
+}
+
+TEST_CASE("schedule: a bad heave is reported at its pointer", "[unit]") {
+  const auto problems = [](const Json& heave) {
+    Json j = kManoeuvre;
+    j["heave"] = heave;
+    Diagnostics diag;
+    schedule_from(j, diag);
+    return all(diag);
+  };
+  CHECK_THAT(problems({{"amplitude", 1.0}}), Catch::Contains("/nodes/0/motion/heave/period"));
+  CHECK_THAT(problems({{"amplitude", 1.0}, {"period", 0.0}}),
+             Catch::Contains("/nodes/0/motion/heave/period"));
+  CHECK_THAT(problems({{"amplitude", -1.0}, {"period", 8.0}}),
+             Catch::Contains("/nodes/0/motion/heave/amplitude"));
+  CHECK_THAT(problems({{"amplitude", 1.0}, {"period", 8.0}, {"height", 2.0}}),
+             Catch::Contains("heave/height: unknown key"));
+  CHECK_THAT(problems(3.0), Catch::Contains("/nodes/0/motion/heave"));
+}
+
 }  // namespace cablenet

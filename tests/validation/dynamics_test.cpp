@@ -96,6 +96,7 @@ struct StepResponse {
   double final_depth = 0.0;     ///< depressor depth at the end [m]
   double min_tension = 1e300;   ///< smallest tension anywhere at any step [N]
   bool finite = true;           ///< state and positions finite at every step
+  std::string oscillation;      ///< the simulation's oscillation report after the last step
 };
 
 /// Steps the single tow (still water, velocity series in `csv`) with weight alpha.
@@ -111,6 +112,7 @@ StepResponse speed_step(const std::string& csv, double alpha, double dt, int ste
       r.min_tension = std::min(r.min_tension, run.sim->view().cur(b)[kTension]);
   }
   r.final_depth = run.node("depressor").position().z();
+  r.oscillation = run.sim->oscillation_report();
   return r;
 }
 
@@ -151,6 +153,10 @@ TEST_CASE("Speed step at dt = 20 s: bounded with alpha = 0.5, settles with alpha
     // several per cent of the change), so there is something to bound.
     CHECK(first > 0.01 * change);
     CHECK(last <= first);
+    // What a failing step would add to its message: the ringing, named (solver/step_oscillation.hpp).
+    INFO(r.oscillation);
+    CHECK_THAT(r.oscillation,
+               Catch::Contains("alternated from step to step") && Catch::Contains("alpha = 0.5 "));
   }
 
   SECTION("alpha = 0.55: the ringing decays and the tow reaches the new steady state") {
@@ -174,6 +180,9 @@ TEST_CASE("Speed step at dt = 20 s: bounded with alpha = 0.5, settles with alpha
     constexpr double kTensionTolerance = 1e-8;  // relative
     CHECK(std::abs(r.final_depth - depth_3) < kDepthTolerance);
     CHECK(std::abs(r.tension.back() - tension_3) < kTensionTolerance * tension_3);
+    // Damped: nothing alternates any more.
+    INFO(r.oscillation);
+    CHECK(r.oscillation.empty());
   }
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/params.hpp"
+#include "elements/cable/cable.hpp"
 #include "elements/prescribed/motion.hpp"
 #include "elements/prescribed/prescribed_node.hpp"
 #include "elements/prescribed/schedule.hpp"
@@ -127,4 +128,44 @@ TEST_CASE("towed array turn from a velocity table: every position gap stays at t
     INFO(id << ": largest gap " << gap << " m from the table, " << reference[id] << " m from the schedule");
     CHECK(gap.get<double>() <= 1.5 * reference[id].get<double>() + 1e-8);
   }
+}
+
+TEST_CASE("towed array turn in a swell: the tow point's track is on its heave (M39a) at every level",
+          "[validation]") {
+  // The shipped turn with the schedule's heave: 0.5 m at 12 s, ramped in over 24 s, at dt = 2 s
+  // (omega dt = 1.05). The ship's cable end velocity is an unknown, imposed through M6; its
+  // trapezoidal track is on the path only if the heave's velocity is the exact derivative of its
+  // position (a velocity off by 1% would put the track 1% of the heave off, a phase error of
+  // the schedule's heave would show at once).
+  Json topo = cablenet::testing::read_json_file("topologies/towed_array_turn.json");
+  const double amplitude = 0.5, period = 12.0;
+  topo["nodes"][0]["motion"]["heave"] = {{"amplitude", amplitude}, {"period", period}, {"ramp_time", 24.0}};
+  Run run(topo);
+  const auto& ship = dynamic_cast<const cablenet::PrescribedNode&>(run.node("ship"));
+  const cablenet::CableBase* lead_in = nullptr;
+  for (const auto& link : run.topology.model->links)
+    if (link.cable->id() == "lead_in") lead_in = link.cable;
+  REQUIRE(lead_in);
+  const auto end_velocity = [&] {
+    const double* y = run.sim->view().cur(lead_in->node_blocks().front());
+    const cablenet::CableFrame<double> f = cablenet::cable_frame(y[cablenet::kTheta], y[cablenet::kPhi]);
+    return Eigen::Vector3d(
+        lead_in->angle_frame() *
+        cablenet::to_eigen(cablenet::from_local(f, y[cablenet::kVt], y[cablenet::kVn], y[cablenet::kVb])));
+  };
+  const double dt = run.topology.settings.dt, alpha = run.topology.settings.solver.alpha;
+  double track = ship.base().z() + ship.motion().position(0.0).z(), worst = 0.0, highest = 0.0;
+  Eigen::Vector3d v_old = end_velocity();
+  for (int n = 1; n * dt <= 300.0; ++n) {
+    run.sim->step(dt);
+    const Eigen::Vector3d v_new = end_velocity();
+    track += dt * (alpha * v_new.z() + (1.0 - alpha) * v_old.z());  // M6
+    v_old = v_new;
+    const double zeta = ship.base().z() + ship.motion().position(n * dt).z();
+    worst = std::max(worst, std::abs(track - zeta));
+    highest = std::max(highest, std::abs(zeta - ship.base().z()));
+  }
+  INFO("the tow point's track: largest distance from its heave " << worst << " m");
+  CHECK(highest == Approx(amplitude).epsilon(0.01));  // the swell was there
+  CHECK(worst < 1e-9 * amplitude);
 }
