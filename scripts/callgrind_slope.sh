@@ -13,7 +13,8 @@
 # written by scripts/make_seismic_spread.py (--no-turn, 300 s; outputs on, as the file sets),
 # STEPS steps each (default 40 here) under callgrind, and the wall time per step of the same
 # loop without valgrind (`cablenet bench --only spread`, the file's 200 steps, fastest of 3);
-# both slopes are fitted against the number of streamers, and printed against unknowns too.
+# both slopes are fitted against the number of streamers, and printed against unknowns too,
+# with the fill nnz(L+U)/nnz(A) after the counted steps and after the timed run.
 #
 # usage: scripts/callgrind_slope.sh [BUILD_DIR] [--segments 300,3000,30000] [--steps 10]
 #                                   [--json FILE] [--jacobian reuse|exact]
@@ -21,7 +22,7 @@
 #   BUILD_DIR  a Release build with the cablenet binary (default: build)
 #   --json     also write the counts machine-readably (scripts/plot_bench.py --callgrind)
 # Prints one line per size and the slope. Takes about two minutes on a 2-core machine
-# (--spread: about five).
+# (--spread: about seven, eleven at a load of 3).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build"
@@ -87,7 +88,7 @@ w = json.load(open(sys.argv[2]))["spread"]["cases"][0]
 print("\t".join(str(v) for v in (
     sys.argv[4], c["unknowns"], c["nonzeros"], c["steps"], round(c["newton_iterations"]), c["jacobians"],
     sys.argv[3], w["steps"], w["iterations_per_step"], w["loop_us_per_step"], w["us_per_step"],
-    w["steady"]["wall_seconds"])))
+    w["steady"]["wall_seconds"], c["factor_nonzeros"], w["factor_nonzeros"])))
 EOF
   done
   /usr/bin/python3 - "$results" "$json" "$("$bin" --version)" "$steps" <<'EOF'
@@ -101,18 +102,21 @@ cases = []
 print(f"# seismic spread, no turn: callgrind instructions of {sys.argv[4]} steps after the steady start, "
       f"and wall time per step over 300 s, fastest of 3 ({sys.argv[3]})")
 print(f"{'streamers':>9} {'unknowns':>9} {'nonzeros':>9} {'iters':>6} {'jac':>5} {'instr/step':>12} "
-      f"{'instr/st/unk':>12} {'wall it/st':>10} {'wall us/st':>10} {'solve us/st':>11} {'steady s':>8}")
-for n, unk, nnz, steps, its, jac, ir, wsteps, wits, wloop, wsolve, steady in rows:
+      f"{'instr/st/unk':>12} {'wall it/st':>10} {'wall us/st':>10} {'solve us/st':>11} {'steady s':>8} "
+      f"{'fill 40':>7} {'fill end':>8}")
+for n, unk, nnz, steps, its, jac, ir, wsteps, wits, wloop, wsolve, steady, lu, wlu in rows:
     c = {"streamers": int(n), "unknowns": int(unk), "nonzeros": int(nnz), "steps": int(steps),
          "newton_iterations": int(its), "jacobians": int(jac), "instructions": int(ir),
          "instructions_per_step": int(ir) / int(steps), "wall_steps": int(wsteps),
          "wall_iterations_per_step": float(wits), "wall_us_per_step": float(wloop),
-         "wall_solve_us_per_step": float(wsolve), "steady_wall_seconds": float(steady)}
+         "wall_solve_us_per_step": float(wsolve), "steady_wall_seconds": float(steady),
+         "factor_nonzeros": int(lu), "wall_factor_nonzeros": int(wlu)}
     cases.append(c)
     print(f"{c['streamers']:9d} {c['unknowns']:9d} {c['nonzeros']:9d} {c['newton_iterations']:6d} {c['jacobians']:5d} "
           f"{c['instructions_per_step']:12.4g} {c['instructions_per_step'] / c['unknowns']:12.0f} "
           f"{c['wall_iterations_per_step']:10.2f} {c['wall_us_per_step']:10.0f} {c['wall_solve_us_per_step']:11.0f} "
-          f"{c['steady_wall_seconds']:8.2f}")
+          f"{c['steady_wall_seconds']:8.2f} {c['factor_nonzeros'] / c['nonzeros']:7.2f} "
+          f"{c['wall_factor_nonzeros'] / c['nonzeros']:8.2f}")
 fit = {}
 if len(cases) >= 2:
     for against in ("streamers", "unknowns"):

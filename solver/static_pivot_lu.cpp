@@ -24,7 +24,7 @@ void filter_columns(int n, const std::vector<int>& start, const std::vector<int>
 
 }  // namespace
 
-void StaticPivotLu::clear() { ready_ = false; }
+void StaticPivotLu::clear() { *this = StaticPivotLu(); }
 
 bool StaticPivotLu::build(int n, const int* col_ptr, const int* row_index, klu_symbolic* symbolic,
                           klu_numeric** numeric, klu_common* common) {

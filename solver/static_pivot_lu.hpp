@@ -23,6 +23,8 @@ class StaticPivotLu {
   bool build(int n, const int* col_ptr, const int* row_index, klu_symbolic* symbolic, klu_numeric** numeric,
              klu_common* common);
   bool ready() const { return ready_; }
+  /// Drops the factors and frees their storage, so that the next KLU factorisation (fresh
+  /// pivots) does not coexist with them (peak memory: 3 MB at 18 000 unknowns).
   void clear();
 
   /// Factorises the matrix with values Ax (the pattern given to build()) on the fixed pivots;

@@ -62,6 +62,8 @@ TEST_CASE("every --resume fuzz seed ends in a resumed run or a clean refusal", "
                ", this cablenet reads version " + std::to_string(cablenet::kCheckpointVersion)}},
       {"truncated.bin", {2, "truncated or damaged"}},
       // libFuzzer's first finding: a re-sealed damaged string threw from the summary's JSON writer
+      // (reduced to the edit that finds it, in the topology's file name: the finding's other three
+      // edits fell in the solver's state, whose length changes with the factorisation it holds)
       {"resealed_invalid_utf8_text.bin", {2, "a text in it is not valid UTF-8 (damaged)"}},
       // The other files: each is tied to the checkpoint by its hash and length there.
       {"tracks_byte.bin", {2, "checkpoint-tracks.bin: does not hold the 5 samples the checkpoint recorded"}},
