@@ -58,7 +58,7 @@ const char* kBenchHelp =
     "line change) as a user runs it: wall and CPU time, simulated/wall ratio, peak memory, steps,\n"
     "iterations and factorisations per step; then the instrumented replica: the steady start's time,\n"
     "time per step and per Newton iteration split into assembly, factorisation and solve.\n"
-    "With --only spread it runs the file's whole 7920 s (about 40 s wall per run, two runs); in the\n"
+    "With --only spread it runs the file's whole 7920 s (about 20 s wall per run, two runs); in the\n"
     "default bench (all parts) only the first 600 s, unless --spread-duration says otherwise.\n"
     "\n"
     "  --only PART            paper, single or spread (default: all three)\n"

@@ -21,6 +21,8 @@ import math
 import os
 import sys
 
+import numpy as np
+
 
 def depth_history(run_dir, node, t_from, t_to):
     with open(os.path.join(run_dir, "nodes", node + ".csv"), newline="") as f:
@@ -28,30 +30,11 @@ def depth_history(run_dir, node, t_from, t_to):
     return [(t, z) for t, z in rows if t_from <= t <= t_to]
 
 
-def solve(a, b):
-    """Gaussian elimination with partial pivoting (a small dense system)."""
-    n = len(b)
-    m = [row[:] + [b[i]] for i, row in enumerate(a)]
-    for c in range(n):
-        p = max(range(c, n), key=lambda r: abs(m[r][c]))
-        m[c], m[p] = m[p], m[c]
-        for r in range(c + 1, n):
-            f = m[r][c] / m[c][c]
-            for k in range(c, n + 1):
-                m[r][k] -= f * m[c][k]
-    x = [0.0] * n
-    for r in range(n - 1, -1, -1):
-        x[r] = (m[r][n] - sum(m[r][k] * x[k] for k in range(r + 1, n))) / m[r][r]
-    return x
-
-
 def wave_amplitude(history, w):
     """Least squares z = a cos wt + b sin wt + c + d (t - tm): returns sqrt(a^2 + b^2)."""
-    tm = sum(t for t, _ in history) / len(history)
-    basis = [[math.cos(w * t), math.sin(w * t), 1.0, t - tm] for t, _ in history]
-    normal = [[sum(r[i] * r[j] for r in basis) for j in range(4)] for i in range(4)]
-    rhs = [sum(r[i] * z for r, (_, z) in zip(basis, history)) for i in range(4)]
-    a, b, _, _ = solve(normal, rhs)
+    t, z = np.array(history).T
+    basis = np.column_stack([np.cos(w * t), np.sin(w * t), np.ones_like(t), t - t.mean()])
+    a, b, _, _ = np.linalg.lstsq(basis, z, rcond=None)[0]
     return math.hypot(a, b)
 
 

@@ -62,7 +62,7 @@ void NewtonSolver::assemble(const TimeLevels& time, const Eigen::VectorXd& x, co
 
 bool NewtonSolver::factor_at(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old) {
   assemble(time, x, x_old, true);
-  if (time.mode != factor_time_.mode) klu_.forget_pivots();  // as in solve()
+  forget_pivots_of_other_mode(time);
   factor_valid_ = building("the KLU factorisation of the Jacobian",
                            [&] { return klu_.factor(assembler_->values().data(), true); });
   factor_time_ = time;
@@ -85,6 +85,13 @@ bool NewtonSolver::factor_matches(const TimeLevels& time) const {
   // only slowly, which the contraction test watches.
   return factor_valid_ && time.mode == factor_time_.mode && time.inv_dt == factor_time_.inv_dt &&
          time.w_new == factor_time_.w_new;
+}
+
+void NewtonSolver::forget_pivots_of_other_mode(const TimeLevels& time) {
+  // Pivots chosen for the other mode's Jacobian can fill this one's factors to several times
+  // what its own do (the seismic spread: 2.99 against 1.19 nnz(A), docs/performance.md): pivot
+  // afresh once per change of mode.
+  if (time.mode != factor_time_.mode) klu_.forget_pivots();
 }
 
 double NewtonSolver::line_search(const TimeLevels& time, const Eigen::VectorXd& x,
@@ -113,10 +120,7 @@ NewtonResult NewtonSolver::solve(const TimeLevels& time, Eigen::VectorXd& x, con
     return r.residual < tol && error < tol;
   };
   if (!settings_.reuse_jacobian || !factor_matches(time)) factor_valid_ = false;
-  // The pivots KLU chose for the other mode's Jacobian (the steady one has no mass terms) can
-  // fill this one's factors to several times what its own do (the seismic spread: 2.99 against
-  // 1.19 nnz(A), docs/performance.md), and the growth check cannot see fill: pivot afresh once.
-  if (time.mode != factor_time_.mode) klu_.forget_pivots();
+  forget_pivots_of_other_mode(time);
   // `values_fresh`: the assembler holds the Jacobian at the current x, not yet factorised.
   bool values_fresh = !factor_valid_;
   assemble(time, x, x_old, values_fresh);

@@ -80,6 +80,9 @@ class NewtonSolver {
   void assemble(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,
                 bool jacobian);
   bool factor_matches(const TimeLevels& time) const;
+  /// Before a factorisation for `time`: drops the pivots chosen for the other mode's Jacobian
+  /// (the steady one has no mass terms), whose fill the pivot growth check cannot see.
+  void forget_pivots_of_other_mode(const TimeLevels& time);
   /// Exact-Newton step from x along dx_, halving while the residual grows badly; leaves
   /// the trial point in x_trial_ and the residual there in the assembler.
   double line_search(const TimeLevels& time, const Eigen::VectorXd& x, const Eigen::VectorXd& x_old,

@@ -3,6 +3,7 @@
 // secondary cable's exactly zero cross-flow and the vehicle's zero rates.
 #include <catch2/catch.hpp>
 
+#include "solver/assembler.hpp"
 #include "solver/jacobian_check.hpp"
 #include "tests/support/fixtures.hpp"
 
@@ -16,9 +17,8 @@ constexpr int kDenseCheckUnknowns = 5000;
 void check_at_steady_state(const std::string& file) {
   const cablenet::Json j = cablenet::testing::read_json_file(file);
   {  // counted before the steady solve, which is all this check would spend on a large model
-    cablenet::Topology topology = cablenet::testing::build(j, file);
-    if (cablenet::Simulation(*topology.model, topology.settings.solver).state().size() > kDenseCheckUnknowns)
-      return;
+    const cablenet::Topology topology = cablenet::testing::build(j, file);
+    if (cablenet::Assembler(*topology.model).dofs().unknowns() > kDenseCheckUnknowns) return;
   }
   cablenet::testing::Run run(j, file);
   const cablenet::Model& model = *run.topology.model;

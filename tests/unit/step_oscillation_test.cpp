@@ -52,8 +52,20 @@ TEST_CASE("step oscillation: the alternating unknown and its amplitude", "[unit]
   }
   SECTION("a chatter below the floor, or smaller than the drift, is not reported") {
     CHECK_FALSE(step_oscillation(history(a, 0.001, Eigen::Vector4d(0.0, 0.0, 1e-8, 0.0)).view(), scales));
-    // Unknown 0 drifts by 0.2 per step (w dt = 0.2 of a = 1) and wiggles by 0.01.
-    CHECK_FALSE(step_oscillation(history(a, 0.2, Eigen::Vector4d(0.01, 0.0, 0.0, 0.0), 5).view(), scales));
+    // Up 1, down 0.2, up 1: the changes alternate in sign, but the wiggle (third difference / 8
+    // = 0.3) is smaller than the drift ((x_n + x_n-1 - x_n-2 - x_n-3) / 4 = 0.4): not reported.
+    // Up 1, down 0.6, up 1: wiggle 0.4, drift 0.2: reported.
+    const auto steps = [](double down) {
+      History h;
+      for (Eigen::VectorXd& level : h.levels) level = Eigen::Vector4d::Zero();
+      h.levels[2][0] = 1.0, h.levels[1][0] = 1.0 - down, h.levels[0][0] = 2.0 - down;
+      return h;
+    };
+    CHECK_FALSE(step_oscillation(steps(0.2).view(), scales));
+    const auto reported = step_oscillation(steps(0.6).view(), scales);
+    REQUIRE(reported.has_value());
+    CHECK(reported->alternating == Approx(0.4));
+    CHECK(reported->drift == Approx(0.2));
   }
 }
 
