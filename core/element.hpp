@@ -164,9 +164,17 @@ class CableBase : public Element {
   /// Writes every node's unknowns for the span steady_span found (its start_force).
   virtual void write_span(const Eigen::Vector3d& /*start_force*/, const Eigen::Vector3d& /*U*/,
                           double /*start_depth*/, double* /*x*/, const std::vector<int>& /*offsets*/) const {}
-  /// The water's velocity at every mesh node, start to end [m/s, inertial], held until the
-  /// next call (docs/model.md M36: the solver sets it from the nodes' depths).
-  virtual void set_water_velocity(const std::vector<Eigen::Vector3d>& /*per_node*/) {}
+  /// The water at every mesh node, start to end, for the coming step (its velocity and
+  /// acceleration at both levels, inertial), held until the next call (docs/model.md M36, M44:
+  /// the solver sets it from the nodes' predicted positions).
+  virtual void set_water(const std::vector<WaterLevels>& /*per_node*/) {}
+  /// A current's velocity at every mesh node (the same at both levels, no acceleration).
+  void set_water_velocity(const std::vector<Eigen::Vector3d>& per_node) {
+    std::vector<WaterLevels> w;
+    w.reserve(per_node.size());
+    for (const Eigen::Vector3d& u : per_node) w.push_back(WaterLevels::steady(u));
+    set_water(w);
+  }
   /// [C]: the frame the cable measures its angles in (docs/model.md M11). The ports bound to
   /// its ends carry a copy (Model::refresh_port_frames).
   virtual Eigen::Matrix3d angle_frame() const { return Eigen::Matrix3d::Identity(); }
@@ -259,9 +267,12 @@ class NodeElement : public Element {
   virtual std::vector<std::string> extra_columns() const { return {}; }
   virtual void extra_values(const StateView& /*state*/, std::vector<double>& /*out*/) const {}
 
-  /// The water's velocity at the node [m/s, inertial], held until the next call (docs/model.md
-  /// M36); drag and hydrodynamics read the velocity relative to it.
-  virtual void set_water_velocity(const Eigen::Vector3d& /*u*/) {}
+  /// The water at the node for the coming step (velocity and acceleration at both levels,
+  /// inertial), held until the next call (docs/model.md M36, M44); drag and hydrodynamics read
+  /// the velocity relative to it.
+  virtual void set_water(const WaterLevels& /*water*/) {}
+  /// A current's velocity at the node (the same at both levels, no acceleration).
+  void set_water_velocity(const Eigen::Vector3d& u) { set_water(WaterLevels::steady(u)); }
   /// True for a body whose forces read its own depth (a depth-keeping fin): its steady
   /// equations then read the depth given by assume_steady_depth, which the steady solve
   /// iterates to the depth the body is placed at (docs/model.md 5.2, solver/steady_depth.hpp).

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "core/waves.hpp"
 
 namespace cablenet {
 
@@ -51,11 +52,44 @@ struct Current {
   }
 };
 
+/// The water at one point through one time step (docs/model.md M36, M44): its velocity at the
+/// old and the new level, and its acceleration at a fixed point dU/dt at both (zero in a
+/// current, which is constant in time). Inertial frame [m/s, m/s^2].
+struct WaterLevels {
+  Eigen::Vector3d velocity_old = Eigen::Vector3d::Zero(), velocity_new = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration_old = Eigen::Vector3d::Zero(), acceleration_new = Eigen::Vector3d::Zero();
+  /// A current: the same velocity at both levels, no acceleration.
+  static WaterLevels steady(const Eigen::Vector3d& u) {
+    return {u, u, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  }
+};
+
 /// The water the system moves in. Inertial frame: k (z) points down (model.md M11).
 struct Environment {
   double water_density = 1025.0;  ///< rho [kg/m^3]
   double gravity = 9.81;          ///< g [m/s^2]
   Current current;                ///< the water's velocity (none: still water)
+  Waves waves;                    ///< the water's wave motion (none: calm)
+
+  /// Neither current nor waves: elements may skip the relative velocity.
+  bool still() const { return current.still() && waves.calm(); }
+  /// The water's velocity depends on where the nodes are, so the solver reads it at
+  /// predicted positions every step (M36).
+  bool moving_water() const { return current.sheared() || !waves.calm(); }
+  /// The water at inertial position r for a step from t_old to t_new: the current (M34) plus
+  /// the waves' velocity and acceleration at each level (M44).
+  WaterLevels water_at(const Eigen::Vector3d& r, double t_old, double t_new) const {
+    WaterLevels w = WaterLevels::steady(current.at_depth(r.z()));
+    if (waves.calm()) return w;
+    Eigen::Vector3d u, a;
+    waves.kinematics(r, t_old, u, a);
+    w.velocity_old += u;
+    w.acceleration_old = a;
+    waves.kinematics(r, t_new, u, a);
+    w.velocity_new += u;
+    w.acceleration_new = a;
+    return w;
+  }
 };
 
 }  // namespace cablenet

@@ -3,14 +3,16 @@
 (docs/performance.md, "Seismic spread": a bird's heave at dt 1 s against dt 0.25 s).
 
     scripts/compare_heave.py COARSE_DIR FINE_DIR [--nodes bird_6_0,bird_8_0,bird_0_0]
-                             [--from 600] [--to 3600] [--depth 8]
+                             [--from 600] [--to 3600] [--depth 8] [--frequency W]
 
 For each node, from COARSE_DIR/nodes/<id>.csv and FINE_DIR/nodes/<id>.csv, over the window
 --from <= t <= --to (default: the spread's straight hour after the heave's 60 s ramp and the
 first streamer waves have passed):
   amplitude  the heave at the excitation frequency w of the run (summary.json
              "wave_excitation_frequency [rad/s]": a schedule's heave, a wave path's encounter
-             frequency): sqrt(a^2 + b^2) of the least-squares fit z = a cos wt + b sin wt + c + d t;
+             frequency; --frequency W gives it, e.g. the encounter frequency of a swell in the
+             water, w + k V for a head sea): sqrt(a^2 + b^2) of the least-squares fit
+             z = a cos wt + b sin wt + c + d t;
   excursion  max |z - depth|: how far the node leaves its commanded depth.
 Prints both for both runs and the coarse run's relative difference from the fine one.
 """
@@ -51,11 +53,12 @@ def main():
     p.add_argument("--from", dest="t_from", type=float, default=600.0, help="start of the window [s]")
     p.add_argument("--to", dest="t_to", type=float, default=3600.0, help="end of the window [s]")
     p.add_argument("--depth", type=float, default=8.0, help="the commanded depth [m]")
+    p.add_argument("--frequency", type=float, help="the excitation frequency [rad/s] (default: summary.json's)")
     a = p.parse_args()
-    w = excitation_frequency(a.coarse)
-    if w is None or w != excitation_frequency(a.fine):
+    w = a.frequency if a.frequency else excitation_frequency(a.coarse)
+    if w is None or (not a.frequency and w != excitation_frequency(a.fine)):
         print("compare_heave.py: the runs need the same wave excitation frequency in summary.json "
-              "(a schedule with \"heave\", or a wave path)", file=sys.stderr)
+              "(a schedule with \"heave\", or a wave path), or --frequency", file=sys.stderr)
         return 2
     print(f"# excitation {w:.6g} rad/s, window {a.t_from:g}-{a.t_to:g} s")
     print(f"{'node':>12} {'measure':>10} {'coarse [m]':>12} {'fine [m]':>12} {'difference':>10}")

@@ -3,7 +3,7 @@
 docs/seismic-spread.md describes the layout and the choices behind each number).
 
     scripts/make_seismic_spread.py [--streamers N] [--current VC] [--no-turn] [--duration S]
-                                   [--heave A,T] OUT.json
+                                   [--heave A,T] [--waves A,T[,DIR]] OUT.json
 
 A vessel heading +x tows N streamers (6 km, 25 m segments, neutrally buoyant, 50 mm), each on its
 own lead-in from the stern, their heads tied by 100 m separation ropes, the outer heads pulled
@@ -12,7 +12,9 @@ tow from the vessel; birds (in-line foils with a PD depth law) every 300 m hold 
 (a drogue) ends every streamer. The vessel runs straight for an hour, turns 180 deg to starboard
 on a 3 km radius and runs straight again; the current is across the tow, towards +y. With
 --heave A,T the vessel's stern heaves by A m at the encounter period T s (ramped in over 60 s;
-calm water by default).
+calm water by default); with --waves A,T[,DIR] the water itself moves in a regular deep-water swell
+of amplitude A m and period T s travelling towards DIR deg (default 180: against the tow's first
+heading, a head sea), ramped in over 60 s.
 """
 import argparse
 import json
@@ -76,7 +78,7 @@ def paravane(side):
     }
 
 
-def build(n, current, turn, duration, heave=None):
+def build(n, current, turn, duration, heave=None, waves=None):
     motion = {"type": "schedule", "speed": SPEED, "heading": 0.0,
               "legs": [{"type": "straight", "duration": STRAIGHT},
                        {"type": "turn", "radius": TURN_RADIUS, "angle": 180.0},
@@ -125,6 +127,9 @@ def build(n, current, turn, duration, heave=None):
     env = {"water_density": 1025.0, "gravity": 9.81}
     if current:
         env["current"] = {"velocity": [0.0, current, 0.0]}
+    if waves:
+        env["waves"] = {"components": [{"amplitude": waves[0], "period": waves[1], "direction": waves[2]}],
+                        "ramp_time": HEAVE_RAMP}
     if duration is None:
         # About 2.2 h: the hour straight, the turn (3770 s) and 550 s straight after it.
         duration = 7920.0 if turn else 600.0
@@ -155,7 +160,18 @@ def main():
     p.add_argument("--no-turn", action="store_true")
     p.add_argument("--duration", type=float)
     p.add_argument("--heave", help="A,T: the stern's heave amplitude [m] and encounter period [s]")
+    p.add_argument("--waves", help="A,T[,DIR]: a swell's amplitude [m], period [s] and direction [deg, default 180]")
     a = p.parse_args()
+    waves = None
+    if a.waves:
+        try:
+            waves = [float(v) for v in a.waves.split(",")]
+        except ValueError:
+            waves = []
+        if len(waves) == 2:
+            waves.append(180.0)
+        if len(waves) != 3 or not waves[0] >= 0.0 or not waves[1] > 0.0:
+            p.error("--waves expects A,T[,DIR]: an amplitude >= 0 [m], a period > 0 [s], a direction [deg]")
     heave = None
     if a.heave:
         try:
@@ -164,7 +180,7 @@ def main():
             heave = []
         if len(heave) != 2 or not heave[0] >= 0.0 or not heave[1] > 0.0:
             p.error("--heave expects A,T: an amplitude >= 0 [m] and a period > 0 [s], e.g. 1,10")
-    spread = build(a.streamers, a.current, not a.no_turn, a.duration, heave)
+    spread = build(a.streamers, a.current, not a.no_turn, a.duration, heave, waves)
     with open(a.out, "w") as f:
         f.write(dumps(spread))
 

@@ -5,10 +5,15 @@
 
 namespace cablenet {
 
-double set_water_velocity(Model& model, const StateView& state, double lead, std::vector<double>& depths) {
-  const Current& current = model.env.current;
+double set_water(Model& model, const StateView& state, const WaterStep& step, std::vector<double>& depths) {
+  const Environment& env = model.env;
+  auto water_at = [&](const Eigen::Vector3d& r) {
+    return step.waves ? env.water_at(r, step.t_old, step.t_new)
+                      : WaterLevels::steady(env.current.at_depth(r.z()));
+  };
   std::vector<double> z;
-  std::vector<Eigen::Vector3d> positions, water;
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<WaterLevels> water;
   std::vector<double> tensions;
   for (const CableLink& link : model.links) {
     link.cable->shape(state, link.start->port_position(link.start_port), positions, tensions);
@@ -16,16 +21,18 @@ double set_water_velocity(Model& model, const StateView& state, double lead, std
     const CablePort port = link.cable->port(CableEnd::kStart);  // its angle frame [C]
     water.resize(blocks.size());
     for (std::size_t k = 0; k < blocks.size(); ++k) {
-      const double vz = lead != 0.0 ? port_velocity(port, state.cur(blocks[k])).z : 0.0;
-      z.push_back(positions[k].z() + lead * vz);
-      water[k] = current.at_depth(z.back());
+      Eigen::Vector3d r = positions[k];
+      if (step.lead != 0.0) r += step.lead * to_eigen(port_velocity(port, state.cur(blocks[k])));
+      z.push_back(r.z());
+      water[k] = water_at(r);
     }
-    link.cable->set_water_velocity(water);
+    link.cable->set_water(water);
   }
   for (const auto& node : model.nodes) {
-    const double vz = lead != 0.0 && !node->ports().empty() ? node->velocity(state).z() : 0.0;
-    z.push_back(node->position().z() + lead * vz);
-    node->set_water_velocity(current.at_depth(z.back()));
+    Eigen::Vector3d r = node->position();
+    if (step.lead != 0.0 && !node->ports().empty()) r += step.lead * node->velocity(state);
+    z.push_back(r.z());
+    node->set_water(water_at(r));
   }
   double change = depths.size() == z.size() ? 0.0 : std::numeric_limits<double>::infinity();
   if (depths.size() == z.size())

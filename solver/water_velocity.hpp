@@ -1,7 +1,7 @@
 #pragma once
-// The water's velocity at every cable mesh node and body, from where they are (docs/model.md
-// M36): node positions are not Newton unknowns, so a sheared current is read at depths the
-// solver predicts from the last accepted level and holds through a step.
+// The water at every cable mesh node and body, from where they are (docs/model.md M36, M44):
+// node positions are not Newton unknowns, so a sheared current and the waves are read at
+// positions the solver predicts from the last accepted level and holds through a step.
 #include <vector>
 
 #include "core/model.hpp"
@@ -9,11 +9,19 @@
 
 namespace cablenet {
 
-/// Sets every element's water velocity (CableBase / NodeElement::set_water_velocity) to the
-/// current at the depth z + lead * dz/dt of each mesh node and body, positions rebuilt along
-/// the forest's cables from the placed nodes (M5), velocities from `state` (M36). `depths`
-/// receives those depths (cables' mesh nodes, then nodes); returns the largest change from
-/// the depths it held on entry (infinity when its size differs).
-double set_water_velocity(Model& model, const StateView& state, double lead, std::vector<double>& depths);
+/// The step (or the steady solve) the water is set for.
+struct WaterStep {
+  double lead = 0.0;   ///< positions are read at r + lead dr/dt (alpha dt in a step; 0 steady) [s]
+  double t_old = 0.0;  ///< [s]
+  double t_new = 0.0;  ///< [s]
+  bool waves = false;  ///< false: the current alone (the steady start is in calm water)
+};
+
+/// Sets every element's water (CableBase / NodeElement::set_water) to the current and, when
+/// `step.waves`, the waves at the positions r + lead dr/dt of each mesh node and body, positions
+/// rebuilt along the forest's cables from the placed nodes (M5), velocities from `state` (M36).
+/// `depths` receives those positions' depths (cables' mesh nodes, then nodes); returns the
+/// largest change from the depths it held on entry (infinity when its size differs).
+double set_water(Model& model, const StateView& state, const WaterStep& step, std::vector<double>& depths);
 
 }  // namespace cablenet

@@ -19,17 +19,20 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// Per-cable constants of the residual kernels (plain doubles, model.md section 2.1, M13, M14).
 struct Coefficients {
-  double m = 0.0;   ///< mass per length [kg/m]
-  double m1 = 0.0;  ///< m + rho A [kg/m]
-  double e = 0.0;   ///< 1/EA [1/N]
-  double w = 0.0;   ///< submerged weight per length [N/m]
-  double ct = 0.0;  ///< 1/2 rho pi d Ct [kg/m^2]
-  double cn = 0.0;  ///< 1/2 rho d Cn [kg/m^2]
-  V3<double> k_c;   ///< inertial down (+k) in the angle frame: [C]^T (0,0,1)
+  double m = 0.0;      ///< mass per length [kg/m]
+  double m1 = 0.0;     ///< m + rho A [kg/m]
+  double e = 0.0;      ///< 1/EA [1/N]
+  double w = 0.0;      ///< submerged weight per length [N/m]
+  double m_net = 0.0;  ///< m - rho A [kg/m]: the mass the water's acceleration leaves over (M45)
+  double ct = 0.0;     ///< 1/2 rho pi d Ct [kg/m^2]
+  double cn = 0.0;     ///< 1/2 rho d Cn [kg/m^2]
+  V3<double> k_c;      ///< inertial down (+k) in the angle frame: [C]^T (0,0,1)
   bool paper_tdot = false;
   bool normal_acc = false;
-  bool still = true;  ///< no current: the velocity through the water is (vt, vn, vb) itself
+  bool still = true;  ///< no current, no waves: the velocity through the water is (vt, vn, vb) itself
 };
+
+using NodeWater = CableNodeWater;
 
 /// What the segment rows need from one node's unknowns y (model.md M14).
 template <class S>
@@ -41,9 +44,9 @@ struct NodeTerms {
   S vr[3];          ///< velocity relative to the water in (t, n, b) (model.md M34) [m/s]
 };
 
-/// `water`: the water's velocity at the node in the angle frame ([C]^T U_c, model.md M34, M36).
+/// `water`: the water at the node at this level, in the angle frame (model.md M34, M36, M44).
 template <class S>
-NodeTerms<S> node_terms(const Coefficients& c, const S* y, const V3<double>& water) {
+NodeTerms<S> node_terms(const Coefficients& c, const S* y, const NodeWater& water) {
   using std::sqrt;
   NodeTerms<S> out;
   out.f = cable_frame(y[kTheta], y[kPhi]);
@@ -53,19 +56,23 @@ NodeTerms<S> node_terms(const Coefficients& c, const S* y, const V3<double>& wat
   if (c.still) {
     for (int i = 0; i < 3; ++i) out.vr[i] = y[kVt + i];
   } else {
-    out.vr[0] = y[kVt] - dot(out.f.t, water);
-    out.vr[1] = y[kVn] - dot(out.f.n, water);
-    out.vr[2] = y[kVb] - dot(out.f.b, water);
+    out.vr[0] = y[kVt] - dot(out.f.t, water.velocity);
+    out.vr[1] = y[kVn] - dot(out.f.n, water.velocity);
+    out.vr[2] = y[kVb] - dot(out.f.b, water.velocity);
   }
   const S stretch = 1.0 + c.e * y[kTension];
   out.g = stretch * out.f.t;
   // Drag of model.md M3 with the zero-safe functions of model.md M16; the weight's
-  // local components use k_c so that a rotated angle frame is handled (model.md M11).
+  // local components use k_c so that a rotated angle frame is handled (model.md M11). In
+  // waves the inertia rows read the relative velocity, so they carry m dU/dt where the
+  // pressure field pushes rho A dU/dt: `load` = -w k_c + (m - rho A) dU/dt, minus the force
+  // per length, is the submerged weight in the effective gravity g k - dU/dt (model.md M45).
+  const V3<double> load = c.still ? (-c.w) * c.k_c : (-c.w) * c.k_c + c.m_net * water.acceleration;
   const S sq = sqrt(stretch);
   const S un = hypot_safe(out.vr[1], out.vr[2]);
-  out.q[0] = -c.w * dot(out.f.t, c.k_c) + c.ct * signed_square(out.vr[0]) * sq;
-  out.q[1] = -c.w * dot(out.f.b, c.k_c) + c.cn * out.vr[2] * un * sq;
-  out.q[2] = -c.w * dot(out.f.n, c.k_c) + c.cn * out.vr[1] * un * sq;
+  out.q[0] = dot(out.f.t, load) + c.ct * signed_square(out.vr[0]) * sq;
+  out.q[1] = dot(out.f.b, load) + c.cn * out.vr[2] * un * sq;
+  out.q[2] = dot(out.f.n, load) + c.cn * out.vr[1] * un * sq;
   return out;
 }
 
@@ -118,15 +125,15 @@ struct OldNode {
 }  // namespace
 
 /// A node's old-level terms (frame, drag, weight), keyed on its six old unknowns.
-/// The key also holds the water's velocity at the node, which a sheared current changes from
-/// step to step (model.md M36).
-struct Cable::OldCache : OldLevelCache<kCableUnknowns + 3, NodeTerms<double>> {};
+/// The key also holds the water's velocity and acceleration at the node's old level, which a
+/// sheared current or the waves change from step to step (model.md M36, M44).
+struct Cable::OldCache : OldLevelCache<kCableUnknowns + 6, NodeTerms<double>> {};
 
 namespace {
 
 /// Fills `out` (every field: the slot is reused from node to node).
 template <class S>
-void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, const V3<double>& water,
+void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, const NodeWater& water,
                        const OldNode& old, NodeContribution<S>& out) {
   const NodeTerms<S> t = node_terms(c, y, water);
   out.tension = y[kTension];
@@ -256,6 +263,7 @@ Coefficients make_coefficients(const CableProperties& p, const CableOptions& o, 
   c.m1 = p.mass_per_length + rho * area;
   c.e = 1.0 / p.axial_stiffness;
   c.w = w;
+  c.m_net = p.mass_per_length - rho * area;
   c.ct = 0.5 * rho * kPi * p.diameter * p.tangential_drag;
   c.cn = 0.5 * rho * p.diameter * p.normal_drag;
   const Eigen::Matrix3d& C = o.angle_frame;
@@ -291,7 +299,8 @@ Cable::Cable(std::string id, std::string where, CableProperties props, std::vect
       segment_lengths_(std::move(segment_lengths)),
       rho_(env.water_density),
       g_(env.gravity),
-      current_(env.current) {
+      current_(env.current),
+      still_(env.still()) {
   const std::string who = "cable '" + this->id() + "': ";
   if (!(props_.mass_per_length > 0.0) || !(props_.diameter > 0.0) || !(props_.axial_stiffness > 0.0) ||
       !(props_.tangential_drag >= 0.0) || !(props_.normal_drag >= 0.0))
@@ -336,15 +345,23 @@ void Cable::declare(BlockRegistry& blocks) {
   set_water_velocity(std::vector<Eigen::Vector3d>(nodes_.size(), current_.at_depth(0.0)));
 }
 
-void Cable::set_water_velocity(const std::vector<Eigen::Vector3d>& inertial) {
-  water_.resize(inertial.size());
-  for (std::size_t k = 0; k < inertial.size(); ++k)
-    water_[k] = make_v3<double>(opts_.angle_frame.transpose() * inertial[k]);
+void Cable::set_water(const std::vector<WaterLevels>& inertial) {
+  water_old_.resize(inertial.size());
+  water_new_.resize(inertial.size());
+  const Eigen::Matrix3d Ct = opts_.angle_frame.transpose();
+  for (std::size_t k = 0; k < inertial.size(); ++k) {
+    const WaterLevels& w = inertial[k];
+    water_old_[k] = {make_v3<double>(Ct * w.velocity_old), make_v3<double>(Ct * w.acceleration_old)};
+    water_new_[k] = {make_v3<double>(Ct * w.velocity_new), make_v3<double>(Ct * w.acceleration_new)};
+  }
 }
 
 void Cable::set_angle_frame(const Eigen::Matrix3d& frame) {
   const Eigen::Matrix3d old_to_new = frame.transpose() * opts_.angle_frame;
-  for (V3<double>& u : water_) u = make_v3<double>(old_to_new * to_eigen(u));
+  for (auto* level : {&water_old_, &water_new_})
+    for (NodeWater& w : *level)
+      w = {make_v3<double>(old_to_new * to_eigen(w.velocity)),
+           make_v3<double>(old_to_new * to_eigen(w.acceleration))};
   opts_.angle_frame = frame;
   old_cache_.assign(old_cache_.size(), OldCache{});
 }
@@ -352,18 +369,22 @@ void Cable::set_angle_frame(const Eigen::Matrix3d& frame) {
 void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   // One pass along the cable with a two-node window: each node's contribution is
   // computed once and shared by the segments on either side of it.
-  const Coefficients c = make_coefficients(props_, opts_, rho_, w_, current_.still());
+  const Coefficients c = make_coefficients(props_, opts_, rho_, w_, still_);
   const TimeLevels& tl = ctx.time;
   const bool need_old = tl.w_old != 0.0 || tl.inv_dt != 0.0;
   auto old_node = [&](int k) {
     OldNode o;
     if (need_old) {
       o.y = ctx.state.old(nodes_[k]);
-      std::array<double, kCableUnknowns + 3> key;
+      std::array<double, kCableUnknowns + 6> key;
       std::copy(o.y, o.y + kCableUnknowns, key.begin());
-      for (int i = 0; i < 3; ++i) key[kCableUnknowns + i] = water_[k][i];
+      const NodeWater& water = water_old_[k];
+      for (int i = 0; i < 3; ++i) {
+        key[kCableUnknowns + i] = water.velocity[i];
+        key[kCableUnknowns + 3 + i] = water.acceleration[i];
+      }
       o.terms = &old_cache_[k].get(key.data(),
-                                   [&](NodeTerms<double>& terms) { terms = node_terms(c, o.y, water_[k]); });
+                                   [&](NodeTerms<double>& terms) { terms = node_terms(c, o.y, water); });
     }
     return o;
   };
@@ -372,11 +393,11 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   OldNode old[2] = {old_node(0), {}};
   if (!sink.wants_jacobian()) {
     NodeContribution<double> node[2];
-    node_contribution(c, tl, ctx.state.cur(nodes_[0]), water_[0], old[0], node[0]);
+    node_contribution(c, tl, ctx.state.cur(nodes_[0]), water_new_[0], old[0], node[0]);
     for (int j = 0; j < segments(); ++j) {
       const int a = j & 1, b = a ^ 1;
       old[b] = old_node(j + 1);
-      node_contribution(c, tl, ctx.state.cur(nodes_[j + 1]), water_[j + 1], old[b], node[b]);
+      node_contribution(c, tl, ctx.state.cur(nodes_[j + 1]), water_new_[j + 1], old[b], node[b]);
       double r[kCableUnknowns];
       segment_residual(tl, segment_lengths_[j], node[a], node[b], old[a], old[b], r);
       add_rows(ctx, sink, segment_eqs_[j], r);
@@ -387,7 +408,7 @@ void Cable::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
     const double* v = ctx.state.cur(nodes_[k]);
     NodeDual y[kCableUnknowns];
     for (int i = 0; i < kCableUnknowns; ++i) y[i] = NodeDual::variable(v[i], i);
-    node_contribution(c, tl, y, water_[k], o, out);
+    node_contribution(c, tl, y, water_new_[k], o, out);
   };
   NodeContribution<NodeDual> node[2];
   contribution(0, old[0], node[0]);

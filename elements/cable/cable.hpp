@@ -47,6 +47,13 @@ struct CableOptions {
 /// is the identity for pole = +k. `pole` must be nonzero.
 Eigen::Matrix3d angle_frame_from_pole(const Eigen::Vector3d& pole);
 
+/// The water at a mesh node at one time level, in the cable's angle frame ([C]^T U, [C]^T dU/dt;
+/// model.md M34, M36, M44).
+struct CableNodeWater {
+  V3<double> velocity;
+  V3<double> acceleration;
+};
+
 class Cable final : public CableBase {
  public:
   /// Throws std::invalid_argument for non-physical properties (m, d, EA <= 0, Ct or
@@ -79,7 +86,7 @@ class Cable final : public CableBase {
   void write_span(const Eigen::Vector3d& start_force, const Eigen::Vector3d& U, double start_depth, double* x,
                   const std::vector<int>& offsets) const override;
   /// The water's velocity at every mesh node [m/s, inertial] (model.md M36).
-  void set_water_velocity(const std::vector<Eigen::Vector3d>& inertial) override;
+  void set_water(const std::vector<WaterLevels>& inertial) override;
   /// The water's velocity field the cable was built in (docs/model.md M34).
   const Current& current() const { return current_; }
   /// Slack check over every mesh node (cable_slack.cpp, docs/reliability.md).
@@ -136,11 +143,13 @@ class Cable final : public CableBase {
   CableOptions opts_;
   std::vector<double> segment_lengths_;
   double length_ = 0.0;
-  double rho_ = 0.0;               ///< water density [kg/m^3]
-  double g_ = 0.0;                 ///< gravity [m/s^2]
-  Current current_;                ///< the water's velocity (model.md M34)
-  std::vector<V3<double>> water_;  ///< per mesh node: the water's velocity there, angle frame (M36)
-  double w_ = 0.0;                 ///< submerged weight per length [N/m]
+  double rho_ = 0.0;   ///< water density [kg/m^3]
+  double g_ = 0.0;     ///< gravity [m/s^2]
+  Current current_;    ///< the water's velocity (model.md M34)
+  bool still_ = true;  ///< neither current nor waves (model.md M34, M44)
+  /// Per mesh node: the water there at the old and the new level, angle frame (M36, M44).
+  std::vector<CableNodeWater> water_old_, water_new_;
+  double w_ = 0.0;  ///< submerged weight per length [N/m]
   std::vector<UnknownBlock> nodes_;
   std::vector<EquationBlock> segment_eqs_;
   struct OldCache;  // cable.cpp: one node's old-level terms, reused while the old level stays

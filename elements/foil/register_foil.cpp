@@ -163,6 +163,7 @@ std::unique_ptr<NodeElement> make_foil(const std::string& id, Params& p, const B
   parse_angle(p, lift);
   PointBodyParams b;
   b.water_density = env.water_density;
+  b.gravity = env.gravity;
   b.drag_area = p.get<double>("drag_coefficient") * area;
   b.mass = p.get<double>("mass");
   b.added_mass = p.get<double>("added_mass");

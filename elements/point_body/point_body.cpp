@@ -17,6 +17,10 @@ PointBody::PointBody(std::string id, std::string where, std::string type, const 
       max_ports_(max_ports),
       drag_factor_(0.5 * params.water_density * params.drag_area) {}
 
+double PointBody::water_inertia() const {
+  return std::max(0.0, params_.mass - params_.weight_in_water / params_.gravity) + params_.added_mass;
+}
+
 void PointBody::add_component(std::unique_ptr<PointBodyComponent> component) {
   reads_depth_ = reads_depth_ || component->reads_depth();
   components_.push_back(std::move(component));
@@ -80,6 +84,12 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
   // The old level's velocity, for the new level's depth (the one accept() places the body at).
   const V3<double> v0_old = port_velocity(ports[0], ctx.state.old(ports[0].node));
   const double z_old = position_.z();
+  const V3<double> water_old = make_v3<double>(water_.velocity_old);
+  const V3<double> water_new = make_v3<double>(water_.velocity_new);
+  // The water's acceleration pushes the displaced water's mass and the added mass (model.md
+  // M45): a known force at each level.
+  const double pushed = tl.steady() ? 0.0 : water_inertia();
+  const Eigen::Vector3d push = pushed * (wn * water_.acceleration_new + wo * water_.acceleration_old);
 
   // Each port's pull is its own 6-wide kernel; the body terms ride on port 0's.
   for (std::size_t a = 0; a < ports.size(); ++a) {
@@ -92,10 +102,11 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
       c = -wo * to_eigen(port_pull(p, y_old));
       if (body) {
         const V3<double> v_old = port_velocity(p, y_old);
-        const PointBodyLevel<double> old{v_old, v_old - water_, z_old, v_old.z, tl.t_old, false, &tl};
+        const PointBodyLevel<double> old{v_old, v_old - water_old, z_old, v_old.z, tl.t_old, false, &tl};
         c -= m_rate * to_eigen(v_old) + wo * to_eigen(level_force(old));
       }
     }
+    if (body) c -= push;
     add_autodiff<kCableUnknowns>(ctx, sink, force_eq_, {p.node}, [&](const auto* y, auto* r) {
       using S = std::decay_t<decltype(y[0])>;
       V3<S> res = (-wn) * port_pull(p, y);
@@ -105,7 +116,7 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
         // trapezoidal position update of accept() (model.md M5), exact in V_0,new.
         const S depth =
             tl.steady() ? S(steady_depth()) : z_old + tl.dt() * (tl.w_new * v.z + tl.w_old * v0_old.z);
-        const PointBodyLevel<S> now{v, v - water_, depth, v.z, tl.t_new, true, &tl};
+        const PointBodyLevel<S> now{v, v - water_new, depth, v.z, tl.t_new, true, &tl};
         // Drag and lift on the velocity through the water (model.md M34), inertia on V itself.
         res = res + m_rate * v - wn * level_force(now);
       }

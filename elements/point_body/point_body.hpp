@@ -24,6 +24,7 @@ struct PointBodyParams {
   double weight_in_water = 0.0;   ///< W, net downward force (+k) [N]; negative = buoyant
   double drag_area = 0.0;         ///< CdA [m^2]: drag = -1/2 rho CdA |V| V
   double water_density = 1025.0;  ///< rho [kg/m^3]
+  double gravity = 9.81;          ///< g [m/s^2]: the displaced water's mass is m - W/g
 };
 
 class PointBody : public NodeElement {
@@ -58,13 +59,16 @@ class PointBody : public NodeElement {
   /// Velocity continuity V_a(new) - V_0(new) = 0 (model.md M7; steady closure instead when
   /// the port has one) and the force balance (model.md M7, M23, section 1):
   ///   (m + ma) (V_0(new) - V_0(old)) / dt - [w_new f(new) + w_old f(old)] = 0,
-  ///   f = sum_a port_pull(a) + W k - 1/2 rho CdA |V_0| V_0,
+  ///   f = sum_a port_pull(a) + W k - 1/2 rho CdA |V_r| V_r + (rho Vol + ma) dU/dt,  V_r = V_0 - U,
   /// or -f(new) = 0 when m + ma = 0 (algebraic, model.md section 1).
   void evaluate(const EvalContext& ctx, ResidualSink& sink) const override;
 
-  void set_water_velocity(const Eigen::Vector3d& u) override { water_ = {u.x(), u.y(), u.z()}; }
-  /// The water's velocity at the body, as last set (model.md M36) [m/s].
-  const V3<double>& water_velocity() const { return water_; }
+  void set_water(const WaterLevels& water) override { water_ = water; }
+  /// The water's velocity at the body at the new level, as last set (model.md M36) [m/s].
+  V3<double> water_velocity() const { return make_v3<double>(water_.velocity_new); }
+  /// rho Vol + ma: the mass the water's acceleration pushes, the displaced water's m - W/g
+  /// (never below 0) and the added mass (model.md M45) [kg].
+  double water_inertia() const;
 
   EquationBlock force_equation() const { return force_eq_; }
   /// Continuity block of port a >= 1 (valid after declare()).
@@ -93,7 +97,7 @@ class PointBody : public NodeElement {
   PointBodyParams params_;
   int min_ports_, max_ports_;
   double drag_factor_;  ///< 1/2 rho CdA [kg/m]
-  V3<double> water_{};  ///< the water's velocity at the body (model.md M36) [m/s]
+  WaterLevels water_;   ///< the water at the body through the step (model.md M36, M44)
   EquationBlock force_eq_;
   std::vector<EquationBlock> continuity_eqs_;  ///< ports 1..k-1
   std::vector<std::unique_ptr<PointBodyComponent>> components_;

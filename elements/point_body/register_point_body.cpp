@@ -63,6 +63,7 @@ std::unique_ptr<NodeElement> make_ball_depressor(const std::string& id, Params& 
   const double default_mass = w0 / env.gravity + env.water_density * volume;
   PointBodyParams b;
   b.water_density = env.water_density;
+  b.gravity = env.gravity;
   b.weight_in_water = w0;
   b.drag_area = cdd * kPi * diameter * diameter / 4.0;
   b.added_mass = c1 * env.water_density * volume;
@@ -83,6 +84,7 @@ std::unique_ptr<NodeElement> make_ball_depressor(const std::string& id, Params& 
 std::unique_ptr<NodeElement> make_junction(const std::string& id, Params& p, const BuildContext& ctx) {
   PointBodyParams b;
   b.water_density = env_of(ctx).water_density;
+  b.gravity = env_of(ctx).gravity;
   b.mass = p.get<double>("mass");
   b.added_mass = p.get<double>("added_mass");
   b.weight_in_water = p.get<double>("weight_in_water");
@@ -95,6 +97,7 @@ std::unique_ptr<NodeElement> make_junction(const std::string& id, Params& p, con
 std::unique_ptr<NodeElement> make_drogue(const std::string& id, Params& p, const BuildContext& ctx) {
   PointBodyParams b;
   b.water_density = env_of(ctx).water_density;
+  b.gravity = env_of(ctx).gravity;
   const double cd = p.get<double>("drag_coefficient");
   const double area = p.get<double>("area");
   b.drag_area = cd * area;

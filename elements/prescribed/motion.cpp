@@ -24,17 +24,6 @@ double encounter_frequency(double speed, double wave_period, Sea sea, double gra
 
 // ---------------------------------------------------------------- wave path (eq. 37)
 
-double smooth_ramp(double t, double ramp_time) {
-  if (ramp_time <= 0.0 || t >= ramp_time) return 1.0;
-  if (t <= 0.0) return 0.0;
-  return 0.5 * (1.0 - std::cos(kPi * t / ramp_time));
-}
-
-double smooth_ramp_rate(double t, double ramp_time) {
-  if (ramp_time <= 0.0 || t >= ramp_time || t <= 0.0) return 0.0;
-  return 0.5 * kPi / ramp_time * std::sin(kPi * t / ramp_time);
-}
-
 std::optional<double> WavePathMotion::excitation_frequency() const {
   const bool waves = p_.wave_amplitude != 0.0 && (p_.surge_ratio != 0.0 || p_.heave_ratio != 0.0);
   if (!waves || !(p_.encounter_frequency > 0.0)) return std::nullopt;

@@ -12,6 +12,7 @@
 #include "core/diagnostics.hpp"
 #include "core/params.hpp"
 #include "core/registry.hpp"
+#include "core/smooth_ramp.hpp"
 
 namespace cablenet {
 
@@ -67,11 +68,6 @@ class ConstantVelocityMotion : public MotionLaw {
  private:
   Eigen::Vector3d velocity_;  ///< U [m/s, inertial]
 };
-
-/// The C1 start of a wave motion (model.md M21): rho(t) = 0.5 (1 - cos(pi t / ramp_time)) for
-/// 0 <= t < ramp_time, 0 before, 1 after (1 throughout when ramp_time <= 0), and d rho/dt [1/s].
-double smooth_ramp(double t, double ramp_time);
-double smooth_ramp_rate(double t, double ramp_time);
 
 enum class Sea { kHead, kFollowing };
 

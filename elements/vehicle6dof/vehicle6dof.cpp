@@ -65,6 +65,7 @@ VehicleParams VehicleParams::defaults(double length, double diameter, const Envi
   p.length = length;
   p.diameter = diameter;
   p.water_density = rho;
+  p.gravity = g;
   p.mass = rho * vol;
   p.weight = p.mass * g;
   p.buoyancy = rho * g * vol;
@@ -196,7 +197,8 @@ std::array<double, Vehicle6Dof::kOldKey> Vehicle6Dof::old_key(const double* x, c
   double* rest = key.data() + kVehicleUnknowns + kCableUnknowns;
   rest[0] = t;
   rest[1] = depth;
-  std::copy(water_.data(), water_.data() + 3, rest + 2);
+  std::copy(water_.velocity_old.data(), water_.velocity_old.data() + 3, rest + 2);
+  std::copy(water_.acceleration_old.data(), water_.acceleration_old.data() + 3, rest + 5);
   return key;
 }
 
@@ -218,7 +220,7 @@ void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) 
   const TimeLevels& tl = ctx.time;
   const double* x_abs_old = ctx.state.old(state_);
   double old[kVehicleUnknowns];
-  through_water(x_abs_old, old);
+  through_water(x_abs_old, water_.velocity_old, old);
   const bool has_components = !components_.empty();
   const double depth_old = tl.steady() ? steady_depth() : position_.z();
   const std::array<double, 6>& phi_old =
@@ -229,17 +231,25 @@ void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) 
                             body_forces(BodyLevel<double>{x_abs_old, old, depth_old, rate, tl.t_old, false,
                                                           x_abs_old, depth_old, &tl},
                                         f.data());
+                            double push[6];
+                            water_push(x_abs_old, water_.acceleration_old, push);
+                            for (int i = 0; i < 6; ++i) f[i] += push[i];
                           })
           : kNoForce;
   add_autodiff<kVehicleUnknowns>(ctx, sink, dynamics_, {state_}, [&](const auto* x_abs, auto* r) {
     using S = std::decay_t<decltype(x_abs[0])>;
     S x[kVehicleUnknowns];
-    through_water(x_abs, x);
+    through_water(x_abs, water_.velocity_new, x);
     S phi[6];
     // Depth and its rate cost trigonometry in Dual<9>: only a body with components pays.
     const S depth = has_components ? level_depth(x_abs, x_abs_old, tl) : S(0.0);
     const S rate = has_components ? depth_rate(x_abs) : S(0.0);
     body_forces(BodyLevel<S>{x_abs, x, depth, rate, tl.t_new, true, x_abs_old, depth_old, &tl}, phi);
+    if (!tl.steady()) {
+      S push[6];
+      water_push(x_abs, water_.acceleration_new, push);
+      for (int i = 0; i < 6; ++i) phi[i] += push[i];
+    }
     for (int i = 0; i < 6; ++i) {
       S acc(0.0);
       if (tl.inv_dt != 0.0) {

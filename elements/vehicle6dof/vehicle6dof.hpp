@@ -46,6 +46,7 @@ struct VehicleParams {
   double length = 2.0;          ///< L [m]; the quadrature runs over x in [-L/2, L/2]
   double diameter = 0.3;        ///< Dv [m]
   double water_density = 1025;  ///< rho [kg/m^3] used by the cross-flow drag
+  double gravity = 9.81;        ///< g [m/s^2]: the displaced water's mass is B/g (model.md M45)
   double mass = 0.0;            ///< m [kg] (rigid body, without added mass)
   double weight = 0.0;          ///< W [N], acts at the centre of gravity
   double buoyancy = 0.0;        ///< B [N], acts at the centre of buoyancy
@@ -193,12 +194,17 @@ class Vehicle6Dof : public NodeElement {
   /// Euler-angle rates K(nu, Theta) of model.md M28 [rad/s].
   template <class S>
   static void euler_rates(const S* x, S* k);
-  /// The water's velocity at the vehicle (model.md M36) [m/s, inertial].
-  void set_water_velocity(const Eigen::Vector3d& u) override { water_ = u; }
+  /// The water at the vehicle through the step (model.md M36, M44) [inertial].
+  void set_water(const WaterLevels& water) override { water_ = water; }
   /// The 9 unknowns with (u, v, w) replaced by the velocity through the water,
-  /// (u, v, w) - [E] U_c (model.md M35); a copy of x in still water.
+  /// (u, v, w) - [E] U (model.md M35), U the water's velocity at x's level; a copy of x in
+  /// still water.
   template <class S>
-  void through_water(const S* x, S* out) const;
+  void through_water(const S* x, const Eigen::Vector3d& water, S* out) const;
+  /// What the water's acceleration a (inertial) does to the vehicle beyond the relative form's
+  /// M_tot (a, 0) (model.md M45): (B/g - m) [E] a at the centre, (B/g r_B - m r_G) x [E] a.
+  template <class S>
+  void water_push(const S* x, const Eigen::Vector3d& a, S* out) const;
 
  private:
   template <class S>
@@ -212,7 +218,7 @@ class Vehicle6Dof : public NodeElement {
   /// An old-level generalized force (6 values), keyed on the vehicle's old unknowns, the
   /// old unknowns of a cable end, the old time, the old depth and the water's velocity
   /// (core/old_level_cache.hpp).
-  static constexpr std::size_t kOldKey = std::size_t(kVehicleUnknowns) + std::size_t(kCableUnknowns) + 5;
+  static constexpr std::size_t kOldKey = std::size_t(kVehicleUnknowns) + std::size_t(kCableUnknowns) + 8;
   using OldForces = OldLevelCache<kOldKey, std::array<double, 6>>;
   /// The key: the vehicle's old unknowns x, a cable end's old unknowns y (null: zeros), t, depth
   /// and the water's velocity.
@@ -230,7 +236,7 @@ class Vehicle6Dof : public NodeElement {
   std::vector<std::unique_ptr<BodyComponent>> components_;  ///< added by add_component
   bool reads_depth_ = false;                                ///< a component reads the depth
   Eigen::Vector3d angles_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d water_ = Eigen::Vector3d::Zero();  ///< the water's velocity here (M36) [m/s]
+  WaterLevels water_;  ///< the water here through the step (M36, M44)
 
   UnknownBlock state_;
   std::vector<EquationBlock> coupling_;
@@ -387,13 +393,31 @@ void Vehicle6Dof::tow_wrench(int i, const S* x, const S* y, S* f) const {
 }
 
 template <class S>
-void Vehicle6Dof::through_water(const S* x, S* out) const {
+void Vehicle6Dof::through_water(const S* x, const Eigen::Vector3d& water, S* out) const {
   for (int i = 0; i < kVehicleUnknowns; ++i) out[i] = x[i];
-  if (water_ == Eigen::Vector3d::Zero()) return;
-  const V3<S> wb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(water_));
+  if (water == Eigen::Vector3d::Zero()) return;
+  const V3<S> wb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(water));
   out[kU] = x[kU] - wb.x;
   out[kV] = x[kV] - wb.y;
   out[kW] = x[kW] - wb.z;
+}
+
+template <class S>
+void Vehicle6Dof::water_push(const S* x, const Eigen::Vector3d& a, S* out) const {
+  for (int i = 0; i < 6; ++i) out[i] = S(0.0);
+  if (a == Eigen::Vector3d::Zero()) return;
+  const V3<S> ab = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(a));
+  const double displaced = params_.buoyancy / params_.gravity;
+  const double net = displaced - params_.mass;
+  const Eigen::Vector3d arm =
+      displaced * params_.centre_of_buoyancy - params_.mass * params_.centre_of_gravity;
+  const V3<S> moment = cross(make_v3<double>(arm), ab);
+  out[0] = net * ab.x;
+  out[1] = net * ab.y;
+  out[2] = net * ab.z;
+  out[3] = moment.x;
+  out[4] = moment.y;
+  out[5] = moment.z;
 }
 
 template <class S>

@@ -45,8 +45,9 @@ struct Rig {
   std::unique_ptr<ChordProbe> probe;
   std::unique_ptr<DenseEvaluator> ev;
 
-  explicit Rig(CableOptions opts, bool with_probe = false, Current current = {}) {
+  explicit Rig(CableOptions opts, bool with_probe = false, Current current = {}, Waves waves = {}) {
     env.current = std::move(current);
+    env.waves = std::move(waves);
     cable = std::make_unique<Cable>("c", "/cables/0", paper_cable(),
                                     std::vector<double>{70.0, 130.0, 40.0, 210.0, 100.0}, env, opts);
     cable->declare(blocks);
@@ -132,15 +133,17 @@ void check_state(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x,
 }
 
 /// The states of the brief for one option set, in all three evaluation modes.
-/// In a current, mesh node k reads the water at depth 25 k m (docs/model.md M36: a constant
-/// of the evaluation per node, different from node to node in a sheared current).
-void check_all_states(const CableOptions& opts, const std::string& label, const Current& current = {}) {
-  Rig rig(opts, false, current);
-  if (!current.still()) {
-    std::vector<Eigen::Vector3d> water;
+/// In a current or waves, mesh node k reads the water at (40 k, -15 k, 25 k) m (docs/model.md
+/// M36: a constant of the evaluation per node, different from node to node; in waves different
+/// at the two levels, with an acceleration, M44).
+void check_all_states(const CableOptions& opts, const std::string& label, const Current& current = {},
+                      const Waves& waves = {}) {
+  Rig rig(opts, false, current, waves);
+  if (!rig.env.still()) {
+    std::vector<WaterLevels> water;
     for (std::size_t k = 0; k < rig.cable->node_blocks().size(); ++k)
-      water.push_back(current.at_depth(25.0 * k));
-    rig.cable->set_water_velocity(water);
+      water.push_back(rig.env.water_at(Eigen::Vector3d(40.0 * k, -15.0 * k, 25.0 * k), 0.0, 0.3));
+    rig.cable->set_water(water);
   }
   std::mt19937 rng(12345);
   std::vector<std::pair<std::string, std::pair<Eigen::VectorXd, Eigen::VectorXd>>> cases;
@@ -218,6 +221,16 @@ TEST_CASE("cable Jacobian: in a uniform and in a sheared current (model.md M34)"
   o.angle_frame = angle_frame_from_pole({0.3, -1.0, 0.2});
   o.normal_acceleration_added_mass = true;
   check_all_states(o, "sheared current, oblique pole, normal acceleration", sheared);
+}
+
+TEST_CASE("cable Jacobian: in waves and a current (model.md M44, M45)", "[conformance]") {
+  Waves sea;
+  sea.components = {{2.0, 9.0, 0.5, 0.3}, {0.7, 5.0, 2.0, 1.0}};
+  sea.ramp_time = 0.0;
+  check_all_states(CableOptions{}, "waves", {}, sea);
+  CableOptions o;
+  o.angle_frame = angle_frame_from_pole({0.3, -1.0, 0.2});
+  check_all_states(o, "waves in a uniform current, oblique pole", Current::uniform({1.2, -0.7, 0.1}), sea);
 }
 
 TEST_CASE("cable Jacobian: off-centred weights (alpha = 0.55)", "[conformance]") {

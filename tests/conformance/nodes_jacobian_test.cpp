@@ -256,6 +256,13 @@ TEST_CASE("point bodies: autodiff Jacobian matches central differences", "[confo
     rig.node->set_water_velocity(Eigen::Vector3d(-0.3, 0.8, 0.0));
     check_all_levels(rig, 10);
   }
+  // In waves the water differs between the levels and accelerates (M44, M45): still constants
+  // of the evaluation.
+  SECTION("junction with a lumped body in waves") {
+    Rig rig(kLumpedJunction, {CableEnd::kEnd, CableEnd::kStart});
+    rig.node->set_water({{-0.3, 0.8, 0.0}, {0.4, -0.2, 0.3}, {0.2, 0.1, -0.5}, {-0.6, 0.3, 0.2}});
+    check_all_levels(rig, 11);
+  }
 }
 
 TEST_CASE("point body declares the equations the port count requires", "[conformance]") {

@@ -201,15 +201,19 @@ TEST_CASE("vehicle6dof Jacobian at random states, transient and steady", "[confo
   std::mt19937 gen(7);
   // Variant 4: the inertial added-mass form on the offset vehicle. Variants 5 and 6: the
   // default and the offset vehicle (Munk terms) in a current: (u, v, w) - [E] U_c at the
-  // unknown attitude (docs/model.md M35).
-  for (int variant = 0; variant < 7; ++variant) {
+  // unknown attitude (docs/model.md M35). Variant 7: the offset vehicle, made buoyant, in
+  // waves: the water differs between the levels and accelerates (M44, M45).
+  for (int variant = 0; variant < 8; ++variant) {
     VehicleParams p = variant == 0 || variant == 5
                           ? VehicleParams::defaults(2.0, 0.3, Environment{})
                           : offset_params(variant == 2 || variant == 3 || variant == 6);
     if (variant == 4) p.added_mass_form = AddedMassForm::kInertial;
+    if (variant == 7) p.buoyancy = 1.3 * p.weight;
     const CableEnd end = variant == 3 ? CableEnd::kStart : CableEnd::kEnd;
     Rig rig(p, end, variant == 3 ? tilted_frame() : Eigen::Matrix3d::Identity());
-    if (variant >= 5) rig.vehicle.set_water_velocity(Eigen::Vector3d(0.7, -0.5, 0.2));
+    if (variant == 5 || variant == 6) rig.vehicle.set_water_velocity(Eigen::Vector3d(0.7, -0.5, 0.2));
+    if (variant == 7)
+      rig.vehicle.set_water({{0.7, -0.5, 0.2}, {-0.4, 0.3, 0.6}, {0.3, 0.2, -0.4}, {-0.5, 0.1, 0.2}});
     for (int trial = 0; trial < 3; ++trial) {
       Eigen::VectorXd x = Eigen::VectorXd::Zero(rig.n()), xo = x;
       randomize(rig, x, gen);

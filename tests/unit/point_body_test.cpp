@@ -186,6 +186,45 @@ TEST_CASE("point body with mass: trapezoidal momentum update", "[unit]") {
   CHECK((rig.residual(kSteady, x, x_old).segment<3>(3) + f_new).norm() < 1e-9);
 }
 
+// In waves (docs/model.md M45) the water's acceleration a pushes the displaced water's mass and
+// the added mass: (m + ma) dV/dt = pull + W k + (rho Vol + ma) a (+ drag on V - U). A neutrally
+// buoyant sphere (m = rho Vol) without a pull therefore accelerates exactly with the water, and
+// a heavy one by (rho Vol + ma)/(m + ma) of it; the residual vanishes at those velocities.
+TEST_CASE("sphere in an accelerating sea: the Morison inertia force", "[unit]") {
+  const double dt = 0.4, wn = 0.55, wo = 0.45;
+  const Eigen::Vector3d a_old(0.3, -0.1, 0.4), a_new(0.5, 0.2, 0.1);  // the water's dU/dt [m/s^2]
+  const Eigen::Vector3d U_old(1.0, -0.5, 0.2);
+  const Eigen::Vector3d U_new = U_old + dt * (wn * a_new + wo * a_old);  // the water's velocity
+  const double volume = 3.14159265358979323846 * 0.85 * 0.85 * 0.85 / 6.0, rho = 1025.0;
+  for (const double W : {0.0, 19620.0}) {
+    Diagnostics diag;
+    auto ball = build(
+        {{"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", W}, {"drag_coefficient", 0.0}},
+        diag);
+    REQUIRE(diag.ok());
+    ball->set_water({U_old, U_new, a_old, a_new});
+    Rig rig(std::move(ball), {CableEnd::kEnd}, {Eigen::Matrix3d::Identity()});
+    const double m = W / 9.81 + rho * volume, ma = 0.5 * rho * volume;
+    // The cable end's pull, different at the two levels.
+    const Eigen::Vector3d pull_old(-20.0, 5.0, -W - 30.0), pull_new(-26.0, 4.0, -W - 38.0);
+    const Eigen::Vector3d Wk(0.0, 0.0, W);
+    const Eigen::Vector3d push_old = (rho * volume + ma) * a_old, push_new = (rho * volume + ma) * a_new;
+    const Eigen::Vector3d V_new =
+        U_old + dt * (wn * (pull_new + Wk + push_new) + wo * (pull_old + Wk + push_old)) / (m + ma);
+    Eigen::VectorXd x(6), x_old(6);
+    x << end_state(pull_new, V_new, rig.body->ports()[0]);
+    x_old << end_state(pull_old, U_old, rig.body->ports()[0]);
+    const TimeLevels tl{Mode::kTransient, 5.0, 5.0 + dt, 1.0 / dt, wn, wo};
+    INFO("weight in water " << W << " N");
+    CHECK(rig.residual(tl, x, x_old).norm() < 1e-9 * (m + ma));
+    if (W == 0.0) {
+      // Neutral: apart from the pull's share it moves exactly as the water does.
+      const Eigen::Vector3d pull_share = dt * (wn * pull_new + wo * pull_old) / (m + ma);
+      CHECK((V_new - pull_share - U_new).norm() < 1e-12);
+    }
+  }
+}
+
 TEST_CASE("drogue: drag balances the tail tension", "[unit]") {
   Diagnostics diag;
   auto d = build({{"type", "drogue"}, {"drag_coefficient", 1.2}, {"area", 0.5}}, diag);

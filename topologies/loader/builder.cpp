@@ -9,6 +9,7 @@
 #include "core/network.hpp"
 #include "topologies/loader/memory_estimate.hpp"
 #include "topologies/loader/read_current.hpp"
+#include "topologies/loader/read_waves.hpp"
 #include "topologies/loader/safe_id.hpp"
 #include "topologies/loader/steady_feasibility.hpp"
 #include "topologies/loader/topology_keys.hpp"
@@ -23,6 +24,7 @@ Environment read_environment(Params& root) {
   env.water_density = p.get<double>("water_density");
   env.gravity = p.get<double>("gravity");
   if (p.has("current")) env.current = read_current(p);
+  if (p.has("waves")) env.waves = read_waves(p, env.gravity);
   p.finish();
   return env;
 }

@@ -2,6 +2,7 @@
 
 #include "solver/run_settings.hpp"
 #include "solver/simulation.hpp"
+#include "topologies/loader/read_waves.hpp"
 
 namespace cablenet {
 
@@ -111,7 +112,9 @@ std::shared_ptr<const KeyTable> make_environment_keys() {
                     {positive_key("water_density", "kg/m^3", "rho").defaults_to(d.water_density),
                      positive_key("gravity", "m/s^2", "g, along +z (down)").defaults_to(d.gravity),
                      object_key("current", current_keys(),
-                                "The water's velocity, constant in time (docs/model.md M34); default none")});
+                                "The water's velocity, constant in time (docs/model.md M34); default none"),
+                     object_key("waves", waves_keys(),
+                                "The water's wave motion (docs/model.md M44); default none (calm)")});
 }
 
 std::shared_ptr<const KeyTable> make_cable_type_keys() {
@@ -165,9 +168,9 @@ const KeyTable& topology_keys() {
                    "before the elements are built (docs/extending.md). A plug-in is code that runs with your "
                    "rights")
              .with_schema({{"minItems", nullptr}}),
-         object_key(
-             "environment", share(environment_keys()),
-             "Water density and gravity (defaults 1025 kg/m^3, 9.81 m/s^2), and the current (default none)"),
+         object_key("environment", share(environment_keys()),
+                    "Water density and gravity (defaults 1025 kg/m^3, 9.81 m/s^2), the current and the waves "
+                    "(default none)"),
          map_key("cable_types", object_key("", share(cable_type_keys()), ""),
                  "Named cable types (at least one); cables refer to them by name")
              .required(),

@@ -1,0 +1,87 @@
+// Validation of the water's wave motion (docs/model.md M44, M45): a tow at constant speed in a
+// regular head sea, where the waves move the water and nothing moves the ship, converges at
+// second order in dt with the water read at the positions predicted for each step (M36).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <utility>
+
+#include "tests/support/fixtures.hpp"
+
+namespace {
+
+using cablenet::Json;
+using cablenet::testing::Run;
+
+/// A ship at 3 m/s (towards -x) towing 300 m of steel cable to a 2 t ball depressor, in a
+/// regular 2 m, 8 s sea travelling towards +x (a head sea; k = 0.063 1/m, so the cable's
+/// upper half moves with the water), ramped in over one period.
+Json tow_in_waves(double dt, double amplitude = 2.0) {
+  return {{"environment",
+           {{"waves",
+             {{"components", {{{"amplitude", amplitude}, {"period", 8.0}, {"direction", 0.0}}}},
+              {"ramp_time", 8.0}}}}},
+          {"cable_types",
+           {{"steel",
+             {{"mass_per_length", 2.7},
+              {"diameter", 0.02},
+              {"tangential_drag", 0.02},
+              {"normal_drag", 2.0},
+              {"axial_stiffness", 2.0e7}}}}},
+          {"nodes",
+           {{{"id", "ship"},
+             {"type", "ship"},
+             {"motion", {{"type", "constant_velocity"}, {"velocity", {-3.0, 0.0, 0.0}}}}},
+            {{"id", "ball"}, {"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", 19620.0}}}},
+          {"cables",
+           {{{"id", "tow"},
+             {"cable_type", "steel"},
+             {"from", "ship"},
+             {"to", "ball"},
+             {"length", 300.0},
+             {"segments", 30}}}},
+          {"simulation",
+           {{"duration", 30.0},
+            {"dt", dt},
+            {"alpha", 0.5},
+            {"newton", {{"tolerance", 1e-12}, {"jacobian", "exact"}}}}}};
+}
+
+/// The ball's and the cable's middle mesh node's positions at t = 30 s.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> positions_at_30s(double dt, double amplitude = 2.0) {
+  Run run(tow_in_waves(dt, amplitude), "tow in waves");
+  const int n = static_cast<int>(std::lround(30.0 / dt));
+  for (int k = 0; k < n; ++k) run.sim->step(dt);
+  return {run.node("ball").position(), run.shape("tow")[15]};
+}
+
+}  // namespace
+
+TEST_CASE("waves: a tow in a regular head sea is second order in dt (model.md M44)", "[validation]") {
+  // Position errors against dt = 0.025 s (measured: ball 2.9e-5 m at dt 0.2 s, 6.7e-6 m at 0.1 s;
+  // orders 2.10 and 2.10, mid-cable 2.06 and 1.97).
+  const auto ref = positions_at_30s(0.025);
+  double prev_ball = 0.0, prev_mid = 0.0;
+  for (double dt : {0.4, 0.2, 0.1}) {
+    const auto r = positions_at_30s(dt);
+    const double e_ball = (r.first - ref.first).norm(), e_mid = (r.second - ref.second).norm();
+    INFO("dt " << dt << ": ball position error " << e_ball << " m, mid-cable " << e_mid << " m");
+    if (prev_ball > 0.0) {
+      const double order_ball = std::log2(prev_ball / e_ball), order_mid = std::log2(prev_mid / e_mid);
+      INFO("observed order: ball " << order_ball << ", mid-cable " << order_mid);
+      CHECK(order_ball > 1.8);
+      CHECK(order_ball < 2.3);
+      CHECK(order_mid > 1.8);
+      CHECK(order_mid < 2.3);
+    }
+    prev_ball = e_ball;
+    prev_mid = e_mid;
+  }
+  // The errors are of the motion the waves cause: at t = 30 s they have moved the ball by
+  // 0.059 m and the middle of the cable by 0.090 m from where the same tow is in calm water
+  // (measured), 8000 times the dt 0.1 s error; not an order measured on a tow that does not move.
+  const auto calm = positions_at_30s(0.1, 0.0);
+  INFO("the waves move the ball by " << (ref.first - calm.first).norm() << " m, mid-cable by "
+                                     << (ref.second - calm.second).norm() << " m");
+  CHECK((ref.first - calm.first).norm() > 1000.0 * prev_ball);
+  CHECK((ref.second - calm.second).norm() > 1000.0 * prev_mid);
+}
