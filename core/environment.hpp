@@ -76,19 +76,17 @@ struct Environment {
   /// The water's velocity depends on where the nodes are, so the solver reads it at
   /// predicted positions every step (M36).
   bool moving_water() const { return current.sheared() || !waves.calm(); }
-  /// The water at inertial position r for a step from t_old to t_new: the current (M34) plus
-  /// the waves' velocity and acceleration at each level (M44).
-  WaterLevels water_at(const Eigen::Vector3d& r, double t_old, double t_new) const {
+  /// The water at inertial position r for a step: the current (M34) plus, unless `waves` is
+  /// null, the waves' velocity and acceleration at each level (M44).
+  WaterLevels water_at(const Eigen::Vector3d& r, const WaveStep* waves) const {
     WaterLevels w = WaterLevels::steady(current.at_depth(r.z()));
-    if (waves.calm()) return w;
-    Eigen::Vector3d u, a;
-    waves.kinematics(r, t_old, u, a);
-    w.velocity_old += u;
-    w.acceleration_old = a;
-    waves.kinematics(r, t_new, u, a);
-    w.velocity_new += u;
-    w.acceleration_new = a;
+    if (waves) waves->add(r, w.velocity_old, w.acceleration_old, w.velocity_new, w.acceleration_new);
     return w;
+  }
+  /// The same for one point of a step from t_old to t_new.
+  WaterLevels water_at(const Eigen::Vector3d& r, double t_old, double t_new) const {
+    const WaveStep step(waves, t_old, t_new);
+    return water_at(r, &step);
   }
 };
 

@@ -31,4 +31,28 @@ struct Waves {
   double elevation(double x, double y, double t) const;
 };
 
+/// The waves through one time step, t_old to t_new, with everything that does not depend on
+/// the position computed once: the kinematics of many points at both levels then cost one
+/// sin/cos pair and one exponential per component and point (the new level's phase is the old
+/// one's turned by omega dt).
+class WaveStep {
+ public:
+  WaveStep(const Waves& waves, double t_old, double t_new);
+  /// The waves' velocity and acceleration at r (z down) at the old and the new level, added to
+  /// the four vectors (M44).
+  void add(const Eigen::Vector3d& r, Eigen::Vector3d& velocity_old, Eigen::Vector3d& acceleration_old,
+           Eigen::Vector3d& velocity_new, Eigen::Vector3d& acceleration_new) const;
+
+ private:
+  struct Part {
+    double kx, ky, k;           ///< k cos beta, k sin beta, k [1/m]
+    double cb, sb;              ///< cos beta, sin beta
+    double speed, omega;        ///< a omega [m/s], omega [rad/s]
+    double phase_old;           ///< phi - omega t_old [rad]
+    double turn_cos, turn_sin;  ///< cos and sin of omega (t_new - t_old)
+  };
+  std::vector<Part> parts_;
+  double ramp_old_, rate_old_, ramp_new_, rate_new_;  ///< rho and rho' at the two levels
+};
+
 }  // namespace cablenet

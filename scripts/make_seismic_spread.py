@@ -3,7 +3,7 @@
 docs/seismic-spread.md describes the layout and the choices behind each number).
 
     scripts/make_seismic_spread.py [--streamers N] [--current VC] [--no-turn] [--duration S]
-                                   [--heave A,T] [--waves A,T[,DIR]] OUT.json
+                                   [--heave A,T] [--waves A,T[,DIR]] [--sea HS,TP[,DIR]] OUT.json
 
 A vessel heading +x tows N streamers (6 km, 25 m segments, neutrally buoyant, 50 mm), each on its
 own lead-in from the stern, their heads tied by 100 m separation ropes, the outer heads pulled
@@ -14,7 +14,8 @@ on a 3 km radius and runs straight again; the current is across the tow, towards
 --heave A,T the vessel's stern heaves by A m at the encounter period T s (ramped in over 60 s;
 calm water by default); with --waves A,T[,DIR] the water itself moves in a regular deep-water swell
 of amplitude A m and period T s travelling towards DIR deg (default 180: against the tow's first
-heading, a head sea), ramped in over 60 s.
+heading, a head sea), ramped in over 60 s; --sea HS,TP[,DIR] makes it an irregular JONSWAP sea of
+significant height HS m and peak period TP s instead.
 """
 import argparse
 import json
@@ -78,7 +79,7 @@ def paravane(side):
     }
 
 
-def build(n, current, turn, duration, heave=None, waves=None):
+def build(n, current, turn, duration, heave=None, waves=None, sea=None):
     motion = {"type": "schedule", "speed": SPEED, "heading": 0.0,
               "legs": [{"type": "straight", "duration": STRAIGHT},
                        {"type": "turn", "radius": TURN_RADIUS, "angle": 180.0},
@@ -130,6 +131,9 @@ def build(n, current, turn, duration, heave=None, waves=None):
     if waves:
         env["waves"] = {"components": [{"amplitude": waves[0], "period": waves[1], "direction": waves[2]}],
                         "ramp_time": HEAVE_RAMP}
+    if sea:
+        env["waves"] = {"spectrum": {"type": "jonswap", "significant_height": sea[0], "peak_period": sea[1],
+                                     "direction": sea[2]}, "ramp_time": HEAVE_RAMP}
     if duration is None:
         # About 2.2 h: the hour straight, the turn (3770 s) and 550 s straight after it.
         duration = 7920.0 if turn else 600.0
@@ -152,6 +156,22 @@ def build(n, current, turn, duration, heave=None, waves=None):
     }
 
 
+def sea_of(parser, option, text, height, least):
+    """X,T[,DIR] of --waves or --sea as [X, T, DIR] (DIR 180 by default), or None."""
+    if not text:
+        return None
+    try:
+        v = [float(x) for x in text.split(",")]
+    except ValueError:
+        v = []
+    if len(v) == 2:
+        v.append(180.0)
+    if len(v) != 3 or not v[0] >= least or not v[1] > 0.0:
+        parser.error(f"{option} expects {option[2:].upper()} as X,T[,DIR]: {height}, a period > 0 [s], "
+                     "a direction [deg]")
+    return v
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("out")
@@ -161,17 +181,12 @@ def main():
     p.add_argument("--duration", type=float)
     p.add_argument("--heave", help="A,T: the stern's heave amplitude [m] and encounter period [s]")
     p.add_argument("--waves", help="A,T[,DIR]: a swell's amplitude [m], period [s] and direction [deg, default 180]")
+    p.add_argument("--sea", help="HS,TP[,DIR]: a JONSWAP sea's significant height [m], peak period [s], direction")
     a = p.parse_args()
-    waves = None
-    if a.waves:
-        try:
-            waves = [float(v) for v in a.waves.split(",")]
-        except ValueError:
-            waves = []
-        if len(waves) == 2:
-            waves.append(180.0)
-        if len(waves) != 3 or not waves[0] >= 0.0 or not waves[1] > 0.0:
-            p.error("--waves expects A,T[,DIR]: an amplitude >= 0 [m], a period > 0 [s], a direction [deg]")
+    if a.waves and a.sea:
+        p.error("give --waves (a regular swell) or --sea (an irregular sea), not both")
+    waves = sea_of(p, "--waves", a.waves, "an amplitude >= 0 [m]", 0.0)
+    sea = sea_of(p, "--sea", a.sea, "a significant height > 0 [m]", 1e-300)
     heave = None
     if a.heave:
         try:
@@ -180,7 +195,7 @@ def main():
             heave = []
         if len(heave) != 2 or not heave[0] >= 0.0 or not heave[1] > 0.0:
             p.error("--heave expects A,T: an amplitude >= 0 [m] and a period > 0 [s], e.g. 1,10")
-    spread = build(a.streamers, a.current, not a.no_turn, a.duration, heave, waves)
+    spread = build(a.streamers, a.current, not a.no_turn, a.duration, heave, waves, sea)
     with open(a.out, "w") as f:
         f.write(dumps(spread))
 

@@ -2,15 +2,15 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace cablenet {
 
 double set_water(Model& model, const StateView& state, const WaterStep& step, std::vector<double>& depths) {
   const Environment& env = model.env;
-  auto water_at = [&](const Eigen::Vector3d& r) {
-    return step.waves ? env.water_at(r, step.t_old, step.t_new)
-                      : WaterLevels::steady(env.current.at_depth(r.z()));
-  };
+  std::optional<WaveStep> waves;
+  if (step.waves) waves.emplace(env.waves, step.t_old, step.t_new);
+  auto water_at = [&](const Eigen::Vector3d& r) { return env.water_at(r, waves ? &*waves : nullptr); };
   std::vector<double> z;
   std::vector<Eigen::Vector3d> positions;
   std::vector<WaterLevels> water;

@@ -127,7 +127,7 @@ TEST_CASE("the environment adds the waves to the current at each level of a step
   const WaterLevels w = env.water_at(r, 10.0, 10.5);
   CHECK((w.velocity_old - velocity(env.waves, r, 10.0) - env.current.at_depth(7.0)).norm() < 1e-15);
   CHECK((w.velocity_new - velocity(env.waves, r, 10.5) - env.current.at_depth(7.0)).norm() < 1e-15);
-  CHECK((w.acceleration_new - acceleration(env.waves, r, 10.5)).norm() == 0.0);
+  CHECK((w.acceleration_new - acceleration(env.waves, r, 10.5)).norm() < 1e-14);  // the turned phase
   CHECK(!env.still());
   CHECK(env.moving_water());
 }
