@@ -58,6 +58,17 @@ std::string safe_name(const std::string& id) {
 /// makes a few write calls a second instead of several per step (docs/outputs.md).
 constexpr std::size_t kFlushBytes = 64 * 1024;
 constexpr double kFlushSeconds = 0.5;
+/// A flush makes one write call per file, and a write costs the kernel about 1 us however short
+/// it is (the file's lock, its time stamps, the page cache). With 64 KB shared by all the files, a
+/// model with many of them flushed every other step in writes of a hundred bytes or so (the
+/// seismic spread at 12 streamers: 548 files, 274 writes per step, the writer's cost per unknown
+/// growing 16 -> 29 ns from 1 to 12 streamers); the size therefore grows with the number of
+/// files, so that a write carries this much on average (docs/performance.md, "Step cost against
+/// the number of streamers").
+constexpr std::size_t kFlushBytesPerFile = 4 * 1024;
+
+/// The buffered size at which flush_if_due hands the rows of `files` files to them.
+std::size_t flush_bytes(std::size_t files) { return std::max(kFlushBytes, kFlushBytesPerFile * files); }
 
 /// Appends ",v" (first: "v"). format_g10 gives the same text as the stream's
 /// setprecision(10) general format (= to_chars(general, 10)), byte for byte, in about a sixth of
@@ -155,7 +166,8 @@ void ResultsWriter::flush_files() {
 void ResultsWriter::flush_if_due() {
   // The first step is written at once (a reader, e.g. tests/cli/interrupt_test.cpp, waits
   // for the first rows), later ones when the buffers are large or half a second old.
-  if (steps_ <= 1 || pending_bytes_ >= kFlushBytes ||
+  // Every node and cable has its CSV, and shapes.csv and solver.csv come with them.
+  if (steps_ <= 1 || pending_bytes_ >= flush_bytes(nodes_.size() + cables_.size() + 2) ||
       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= kFlushSeconds)
     flush_files();
 }

@@ -1,9 +1,9 @@
 #pragma once
 // The results folder of a run (docs/outputs.md): CSV histories flushed as the run goes
-// (buffered in memory and written every half second of wall time or 64 KB, at the first
-// step, at checkpoints and at the end), cable shapes at chosen times, solver statistics,
-// and summary.json written to a temporary file and renamed, so a reader never sees a
-// half-written file.
+// (buffered in memory and written every half second of wall time or 64 KB, 4 KB per file
+// when there are more than 16 files, at the first step, at checkpoints and at the end), cable shapes at
+// chosen times, solver statistics, and summary.json written to a temporary file and renamed, so a reader
+// never sees a half-written file.
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
@@ -135,7 +135,8 @@ class ResultsWriter {
   std::string read_tracks(const ResultsCheckpoint& c) const;
   /// Puts those samples back into the tracks and reopens the file for appending.
   void load_tracks(const ResultsCheckpoint& c, const std::string& bytes);
-  /// flush_files() when the buffers hold 64 KB or half a second of wall time passed.
+  /// flush_files() when the buffers hold 64 KB (4 KB per file beyond 16 files) or half a second
+  /// of wall time passed.
   void flush_if_due();
   void write_histories(bool force);
   void reserve_tracks();

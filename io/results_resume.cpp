@@ -73,17 +73,23 @@ void ResultsWriter::save_tracks() {
   if (!tracks_file_.is_open()) open_tracks(false);
   const std::size_t samples =
       nodes_.empty() ? (cables_.empty() ? 0 : cables_[0].t.size()) : nodes_[0].t.size();
-  binary::Encoder e;
-  e.bytes().reserve((samples - tracks_saved_) * sample_doubles(*topology_->model) * sizeof(double));
+  // Streamed in the encoder's blocks: collected whole, the samples since the last checkpoint
+  // were a second copy of them in memory (56 MB at the seismic spread's checkpoint 10 s of wall
+  // time after the start, its peak), and the faster the run, the more of them there are.
+  std::uint64_t hash = tracks_hash_;
+  binary::Encoder e([&](std::string_view block) {
+    tracks_file_.write(block);
+    hash = fnv1a64(block, hash);
+  });
   for (std::size_t k = tracks_saved_; k < samples; ++k) {
     for (const NodeTrack& n : nodes_)
       for (double v : {n.t[k], n.x[k], n.y[k], n.z[k]}) e.put(v);
     for (const CableTrack& c : cables_)
       for (double v : {c.t[k], c.t_start[k], c.t_end[k]}) e.put(v);
   }
-  const std::string& bytes = e.bytes();
-  tracks_file_.write(bytes);
-  tracks_hash_ = fnv1a64(bytes, tracks_hash_);
+  e.flush();
+  // Only once every block is written: a failed write leaves the record at the last checkpoint.
+  tracks_hash_ = hash;
   tracks_saved_ = samples;
 }
 
