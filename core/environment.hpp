@@ -76,11 +76,11 @@ struct Environment {
   /// The water's velocity depends on where the nodes are, so the solver reads it at
   /// predicted positions every step (M36).
   bool moving_water() const { return current.sheared() || !waves.calm(); }
-  /// The water at inertial position r for a step: the current (M34) plus, unless `waves` is
+  /// The water at inertial position r for a step: the current (M34) plus, unless `step` is
   /// null, the waves' velocity and acceleration at each level (M44).
-  WaterLevels water_at(const Eigen::Vector3d& r, const WaveStep* waves) const {
+  WaterLevels water_at(const Eigen::Vector3d& r, const WaveStep* step) const {
     WaterLevels w = WaterLevels::steady(current.at_depth(r.z()));
-    if (waves) waves->add(r, w.velocity_old, w.acceleration_old, w.velocity_new, w.acceleration_new);
+    if (step) step->add(r, w.velocity_old, w.acceleration_old, w.velocity_new, w.acceleration_new);
     return w;
   }
   /// The same for one point of a step from t_old to t_new.

@@ -100,7 +100,7 @@ SteadyReport Simulation::solve_steady() {
   const std::string pole_hint = near_pole_hint(*model_, view());
   const TimeLevels pure{Mode::kSteady, t0, t0, 0.0, 1.0, 0.0};
   const bool sheared = model_->env.current.sheared();
-  if (sheared) set_water(*model_, view(), WaterStep{}, depths_);
+  if (sheared) set_water(*model_, view(), WaterPrediction{}, depths_);
   assumed.start();  // bodies that read their depth without a hint assume where the guess put them
   double tau = settings_.steady.initial_pseudo_step;
   if (settings_.steady.method == "newton") {
@@ -127,7 +127,7 @@ SteadyReport Simulation::solve_steady() {
   // their depth see an assumed one (docs/model.md 5.2): solve again until the shape and the
   // depths agree, the current by fixed point, the assumed depths by Newton steps on all of them (M42).
   for (int pass = 0; sheared || !assumed.empty(); ++pass) {
-    const double change = sheared ? set_water(*model_, view(), WaterStep{}, depths_) : 0.0;
+    const double change = sheared ? set_water(*model_, view(), WaterPrediction{}, depths_) : 0.0;
     const double mismatch = assumed.mismatch();
     if (change < kSteadyDepthTolerance && mismatch < kAssumedDepthTolerance) break;
     if (pass == kMaxSteadyDepthPasses) {
@@ -264,8 +264,8 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
   // A sheared current and the waves at each node's position predicted to the weighted level
   // of the step (M36, M44).
   if (model_->env.moving_water())
-    set_water(*model_, view(), WaterStep{settings_.alpha * dt, time_, time_ + dt, !model_->env.waves.calm()},
-              depths_);
+    set_water(*model_, view(),
+              WaterPrediction{settings_.alpha * dt, time_, time_ + dt, !model_->env.waves.calm()}, depths_);
   if (settings_.extrapolate && have_prev_)
     x_guess_ = x_ + (dt / last_dt_) * (x_ - x_prev_);
   else

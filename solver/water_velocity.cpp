@@ -6,7 +6,8 @@
 
 namespace cablenet {
 
-double set_water(Model& model, const StateView& state, const WaterStep& step, std::vector<double>& depths) {
+double set_water(Model& model, const StateView& state, const WaterPrediction& step,
+                 std::vector<double>& depths) {
   const Environment& env = model.env;
   std::optional<WaveStep> waves;
   if (step.waves) waves.emplace(env.waves, step.t_old, step.t_new);

@@ -10,7 +10,7 @@
 namespace cablenet {
 
 /// The step (or the steady solve) the water is set for.
-struct WaterStep {
+struct WaterPrediction {
   double lead = 0.0;   ///< positions are read at r + lead dr/dt (alpha dt in a step; 0 steady) [s]
   double t_old = 0.0;  ///< [s]
   double t_new = 0.0;  ///< [s]
@@ -22,6 +22,7 @@ struct WaterStep {
 /// rebuilt along the forest's cables from the placed nodes (M5), velocities from `state` (M36).
 /// `depths` receives those positions' depths (cables' mesh nodes, then nodes); returns the
 /// largest change from the depths it held on entry (infinity when its size differs).
-double set_water(Model& model, const StateView& state, const WaterStep& step, std::vector<double>& depths);
+double set_water(Model& model, const StateView& state, const WaterPrediction& step,
+                 std::vector<double>& depths);
 
 }  // namespace cablenet

@@ -63,6 +63,30 @@ inline Json read_json_file(const std::string& relative) {
   return Json::parse(buf.str());
 }
 
+/// A ship at 3 m/s (towards -x) towing 300 m of steel cable (the paper's primary, docs/model.md
+/// section 11) to a 2 t ball depressor, in still water; simulation settings left to the caller.
+inline Json steel_ball_tow(int segments) {
+  return {{"cable_types",
+           {{"steel",
+             {{"mass_per_length", 2.7},
+              {"diameter", 0.02},
+              {"tangential_drag", 0.02},
+              {"normal_drag", 2.0},
+              {"axial_stiffness", 2.0e7}}}}},
+          {"nodes",
+           {{{"id", "ship"},
+             {"type", "ship"},
+             {"motion", {{"type", "constant_velocity"}, {"velocity", {-3.0, 0.0, 0.0}}}}},
+            {{"id", "ball"}, {"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", 19620.0}}}},
+          {"cables",
+           {{{"id", "tow"},
+             {"cable_type", "steel"},
+             {"from", "ship"},
+             {"to", "ball"},
+             {"length", 300.0},
+             {"segments", segments}}}}};
+}
+
 /// Builds a topology from JSON (label names it in messages).
 inline Topology build(const Json& j, const std::string& label = "test.json") {
   return load_topology_text(j.dump(), label, CABLENET_SOURCE_DIR, builtin_registry());

@@ -186,28 +186,9 @@ Profile integrate(const Steel& c, const Eigen::Vector3d& U, Eigen::Vector3d F, E
 
 /// A ship at 3 m/s towing 300 m of steel cable to a 2 t ball depressor in the sheared current.
 Json sheared_tow(int segments) {
-  Json j = {
-      {"environment", {{"current", {{"profile", kProfile}}}}},
-      {"cable_types",
-       {{"steel",
-         {{"mass_per_length", 2.7},
-          {"diameter", 0.02},
-          {"tangential_drag", 0.02},
-          {"normal_drag", 2.0},
-          {"axial_stiffness", 2.0e7}}}}},
-      {"nodes",
-       {{{"id", "ship"},
-         {"type", "ship"},
-         {"motion", {{"type", "constant_velocity"}, {"velocity", {-3.0, 0.0, 0.0}}}}},
-        {{"id", "ball"}, {"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", 19620.0}}}},
-      {"cables",
-       {{{"id", "tow"},
-         {"cable_type", "steel"},
-         {"from", "ship"},
-         {"to", "ball"},
-         {"length", 300.0},
-         {"segments", segments}}}},
-      {"simulation", {{"duration", 10.0}, {"dt", 0.2}, {"newton", {{"tolerance", 1e-11}}}}}};
+  Json j = cablenet::testing::steel_ball_tow(segments);
+  j["environment"] = {{"current", {{"profile", kProfile}}}};
+  j["simulation"] = {{"duration", 10.0}, {"dt", 0.2}, {"newton", {{"tolerance", 1e-11}}}};
   return j;
 }
 

@@ -16,34 +16,15 @@ using cablenet::testing::Run;
 /// regular 2 m, 8 s sea travelling towards +x (a head sea; k = 0.063 1/m, so the cable's
 /// upper half moves with the water), ramped in over one period.
 Json tow_in_waves(double dt, double amplitude = 2.0) {
-  return {{"environment",
-           {{"waves",
-             {{"components", {{{"amplitude", amplitude}, {"period", 8.0}, {"direction", 0.0}}}},
-              {"ramp_time", 8.0}}}}},
-          {"cable_types",
-           {{"steel",
-             {{"mass_per_length", 2.7},
-              {"diameter", 0.02},
-              {"tangential_drag", 0.02},
-              {"normal_drag", 2.0},
-              {"axial_stiffness", 2.0e7}}}}},
-          {"nodes",
-           {{{"id", "ship"},
-             {"type", "ship"},
-             {"motion", {{"type", "constant_velocity"}, {"velocity", {-3.0, 0.0, 0.0}}}}},
-            {{"id", "ball"}, {"type", "ball_depressor"}, {"diameter", 0.85}, {"weight_in_water", 19620.0}}}},
-          {"cables",
-           {{{"id", "tow"},
-             {"cable_type", "steel"},
-             {"from", "ship"},
-             {"to", "ball"},
-             {"length", 300.0},
-             {"segments", 30}}}},
-          {"simulation",
-           {{"duration", 30.0},
-            {"dt", dt},
-            {"alpha", 0.5},
-            {"newton", {{"tolerance", 1e-12}, {"jacobian", "exact"}}}}}};
+  Json j = cablenet::testing::steel_ball_tow(30);
+  j["environment"] = {{"waves",
+                       {{"components", {{{"amplitude", amplitude}, {"period", 8.0}, {"direction", 0.0}}}},
+                        {"ramp_time", 8.0}}}};
+  j["simulation"] = {{"duration", 30.0},
+                     {"dt", dt},
+                     {"alpha", 0.5},
+                     {"newton", {{"tolerance", 1e-12}, {"jacobian", "exact"}}}};
+  return j;
 }
 
 /// The ball's and the cable's middle mesh node's positions at t = 30 s.
