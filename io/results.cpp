@@ -17,6 +17,7 @@
 #include "io/output_error.hpp"
 #include "io/run_metadata.hpp"
 #include "io/vtk_snapshot.hpp"
+#include "io/wave_resolution.hpp"
 #include "solver/steady_start.hpp"
 
 namespace cablenet {
@@ -200,6 +201,9 @@ void ResultsWriter::begin(const SteadyReport& steady) {
   steady_ = steady;
   steady_state_ = sim_->state();
   const Model& m = *topology_->model;
+  if (const Json waves = wave_resolution_warning(m.env.waves, topology_->settings.dt);
+      !waves.is_null() && strain_.warn)
+    strain_.warn(describe_wave_resolution(waves));
   // The memory the whole run's histories need is taken before any file is touched: when it is
   // not there, the folder stays as it was (no header-only CSVs beside an earlier run's summary).
   nodes_.resize(m.nodes.size());
@@ -449,7 +453,10 @@ void ResultsWriter::finish(bool completed, const std::string& stop_reason, doubl
     cables[m.cables[c]->id()] = {{"tension_start [N]", stats(cables_[c].t_start)},
                                  {"tension_end [N]", stats(cables_[c].t_end)}};
   summary["cables"] = cables;
-  summary["warnings"] = strain_.warnings(m);
+  Json warnings = strain_.warnings(m);
+  if (Json waves = wave_resolution_warning(m.env.waves, topology_->settings.dt); !waves.is_null())
+    warnings.push_back(std::move(waves));
+  summary["warnings"] = std::move(warnings);
   summary["solver"] = {{"steps", st.steps},
                        {"newton_iterations_mean", st.steps ? double(st.newton_iterations) / st.steps : 0.0},
                        {"newton_iterations_max", st.max_iterations},
