@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "tests/support/fixtures.hpp"
 
 namespace {
@@ -65,4 +66,32 @@ TEST_CASE("waves: a tow in a regular head sea is second order in dt (model.md M4
                                      << (ref.second - calm.second).norm() << " m");
   CHECK((ref.first - calm.first).norm() > 1000.0 * prev_ball);
   CHECK((ref.second - calm.second).norm() > 1000.0 * prev_mid);
+}
+
+TEST_CASE("waves: the tow's response to a small sea is linear in its amplitude (M44, M45)", "[validation]") {
+  // For a small sea the response of a tow whose cable meets the flow at an angle everywhere (a
+  // mean cross-flow, about which the quadratic drag linearises) is linear in the amplitude a:
+  // doubling a doubles the departure from the calm run, up to a deviation that is itself of
+  // first order in a (the drag's curvature, the waves' second order), so it doubles with a too.
+  // Measured: ratios 1.99476 (a 1.25 -> 2.5 mm) and 1.98950 (2.5 -> 5 mm), departures 1.8e-5 to
+  // 7.3e-5 m at a Newton tolerance of 1e-12 (scaled); the deviation grows about 4 per metre of
+  // amplitude (ratio 1.78 at 5 -> 10 cm). A tow with a horizontal neutrally
+  // buoyant cable, like the paper's secondary, has no mean cross-flow: its drag v|v| is then
+  // quadratic at every amplitude and this limit does not exist.
+  const auto calm = positions_at_30s(0.1, 0.0);
+  auto departure = [&](double a) {
+    const auto p = positions_at_30s(0.1, a);
+    Eigen::VectorXd d(6);
+    d << p.first - calm.first, p.second - calm.second;
+    return d;
+  };
+  const Eigen::VectorXd small = departure(0.00125), twice = departure(0.0025), four = departure(0.005);
+  const double r1 = twice.norm() / small.norm(), r2 = four.norm() / twice.norm();
+  INFO("departures " << small.norm() << ", " << twice.norm() << ", " << four.norm() << " m; ratios " << r1
+                     << ", " << r2);
+  CHECK(std::abs(r1 - 2.0) < 0.01);
+  CHECK((2.0 - r2) / (2.0 - r1) > 1.8);
+  CHECK((2.0 - r2) / (2.0 - r1) < 2.2);
+  // The direction of the response is the same too (not only its size).
+  CHECK((twice - 2.0 * small).norm() < 0.01 * twice.norm());
 }
