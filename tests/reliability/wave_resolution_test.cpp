@@ -39,7 +39,7 @@ TEST_CASE("a run in waves too short for its dt warns in the log and the summary,
   TempDir dir;
   nlohmann::json j = cablenet::testing::depressor_tow(
       "tow_in_short_waves", {{"type", "constant_velocity"}, {"velocity", {-2.0, 0.0, 0.0}}}, 2.0e7);
-  j["environment"] = {{"waves", {{"components", {{{"amplitude", 0.5}, {"period", 2.0}}}}}}};
+  j["environment"] = {{"waves", {{"components", {{{"amplitude", 0.2}, {"period", 2.0}}}}}}};
   const std::string file = dir.file("tow.json", j.dump(2));
   for (const bool fine : {false, true}) {
     const fs::path out = dir.path / (fine ? "fine" : "coarse");

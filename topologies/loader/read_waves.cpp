@@ -1,6 +1,8 @@
 #include "topologies/loader/read_waves.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include "core/wave_spectrum.hpp"
@@ -9,14 +11,23 @@ namespace cablenet {
 
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+
+/// A number as a reader wants it in a message: four significant digits.
+std::string format_short(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
 
 std::shared_ptr<const KeyTable> wave_component_keys() {
   return make_table(
       "wave_component",
-      "One regular deep-water (Airy) wave: surface elevation a cos(k (x cos beta + y sin beta) - 2 pi t / T "
-      "+ "
-      "phase), k = (2 pi / T)^2 / g (docs/model.md M44)",
+      "One regular deep-water (Airy) wave: surface elevation "
+      "a cos(k (x cos beta + y sin beta) - 2 pi t / T + phase), k = (2 pi / T)^2 / g (docs/model.md M44); "
+      "no steeper than breaking, k a <= pi / 7",
       {non_negative_key("amplitude", "m", "a, the surface elevation's amplitude (half the wave height)")
            .required(),
        positive_key("period", "s", "T, the period at a fixed point (not the encounter period)").required(),
@@ -110,6 +121,14 @@ Waves read_waves(Params& env, double gravity) {
       w.period = c.get<double>("period");
       w.direction = c.get<double>("direction") * kDegree;
       w.phase = c.get<double>("phase") * kDegree;
+      // A wave of height H = 2a breaks beyond H / L = 1/7 (Michell's limit, k a = pi / 7):
+      // linear kinematics of a steeper one describe no sea.
+      const double k = std::pow(2.0 * kPi / w.period, 2) / gravity;
+      if (w.period > 0.0 && k * w.amplitude > kPi / 7.0)
+        diag.add(c.pointer("amplitude"),
+                 "a wave of period " + format_short(w.period) + " s is " + format_short(2.0 * kPi / k) +
+                     " m long and breaks above an amplitude of " + format_short(kPi / 7.0 / k) +
+                     " m (height / length 1/7); got " + format_short(w.amplitude) + " m");
       c.finish();
       out.components.push_back(w);
     }
