@@ -13,6 +13,7 @@
 #include "elements/point_body/point_body.hpp"
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/time_order.hpp"
 
 namespace {
 
@@ -326,23 +327,7 @@ TEST_CASE("sheared current: the scheme with the predicted depth is second order 
   // (z* = z_old) this case measured order 2.2 as well, the lag's error being below the box
   // scheme's own here (docs/model.md 4.1). Positions, not tensions: the top tension carries
   // the undamped axial mode of the centred scheme (model.md 8) and converges irregularly.
-  const auto ref = sheared_waves(0.025);
-  double prev_ball = 0.0, prev_mid = 0.0;
-  for (double dt : {0.4, 0.2, 0.1}) {
-    const auto r = sheared_waves(dt);
-    const double e_ball = (r.first - ref.first).norm(), e_mid = (r.second - ref.second).norm();
-    INFO("dt " << dt << ": ball position error " << e_ball << " m, mid-cable " << e_mid << " m");
-    if (prev_ball > 0.0) {
-      const double order_ball = std::log2(prev_ball / e_ball), order_mid = std::log2(prev_mid / e_mid);
-      INFO("observed order: ball " << order_ball << ", mid-cable " << order_mid);
-      CHECK(order_ball > 1.8);
-      CHECK(order_ball < 2.3);
-      CHECK(order_mid > 1.8);
-      CHECK(order_mid < 2.3);
-    }
-    prev_ball = e_ball;
-    prev_mid = e_mid;
-  }
+  cablenet::testing::check_second_order_in_dt([](double dt) { return sheared_waves(dt); });
 }
 
 namespace {

@@ -7,6 +7,7 @@
 
 #include "elements/vehicle6dof/vehicle6dof.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/time_order.hpp"
 
 namespace {
 
@@ -41,23 +42,10 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> positions_at_30s(double dt, double a
 TEST_CASE("waves: a tow in a regular head sea is second order in dt (model.md M44)", "[validation]") {
   // Position errors against dt = 0.025 s (measured: ball 2.9e-5 m at dt 0.2 s, 6.7e-6 m at 0.1 s;
   // orders 2.10 and 2.10, mid-cable 2.06 and 1.97).
-  const auto ref = positions_at_30s(0.025);
-  double prev_ball = 0.0, prev_mid = 0.0;
-  for (double dt : {0.4, 0.2, 0.1}) {
-    const auto r = positions_at_30s(dt);
-    const double e_ball = (r.first - ref.first).norm(), e_mid = (r.second - ref.second).norm();
-    INFO("dt " << dt << ": ball position error " << e_ball << " m, mid-cable " << e_mid << " m");
-    if (prev_ball > 0.0) {
-      const double order_ball = std::log2(prev_ball / e_ball), order_mid = std::log2(prev_mid / e_mid);
-      INFO("observed order: ball " << order_ball << ", mid-cable " << order_mid);
-      CHECK(order_ball > 1.8);
-      CHECK(order_ball < 2.3);
-      CHECK(order_mid > 1.8);
-      CHECK(order_mid < 2.3);
-    }
-    prev_ball = e_ball;
-    prev_mid = e_mid;
-  }
+  const cablenet::testing::TimeOrder order =
+      cablenet::testing::check_second_order_in_dt([](double dt) { return positions_at_30s(dt); });
+  const auto& ref = order.reference;
+  const double prev_ball = order.error_ball, prev_mid = order.error_mid;
   // The errors are of the motion the waves cause: at t = 30 s they have moved the ball by
   // 0.059 m and the middle of the cable by 0.090 m from where the same tow is in calm water
   // (measured), 8000 times the dt 0.1 s error; not an order measured on a tow that does not move.
