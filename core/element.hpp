@@ -311,6 +311,21 @@ V3<S> port_velocity(const CablePort& p, const S* y) {
   return apply(p.frame, from_local(f, y[kVt], y[kVn], y[kVb]));
 }
 
+/// The port velocity's derivative at y along the unknowns' change d (model.md M47): the
+/// stage form of V(new) - V(old). With t_theta = -cos(phi) b, t_phi = n, n_theta = sin(phi) b,
+/// n_phi = -t, b_theta = cos(phi) t - sin(phi) n.
+template <class S, class D>
+V3<S> port_velocity_change(const CablePort& p, const S* y, const D* d) {
+  const CableFrame<S> f = cable_frame(y[kTheta], y[kPhi]);
+  const S cp = f.n.z, sp = f.t.z;
+  const S vt = y[kVt], vn = y[kVn], vb = y[kVb];
+  // d/dtheta of vt t + vn n + vb b, and d/dphi of it.
+  const V3<S> by_theta = (vb * cp) * f.t + (-(vb * sp)) * f.n + (vn * sp - vt * cp) * f.b;
+  const V3<S> by_phi = (-vn) * f.t + vt * f.n;
+  return apply(p.frame, from_local(f, S(d[kVt]), S(d[kVn]), S(d[kVb])) + S(d[kTheta]) * by_theta +
+                            S(d[kPhi]) * by_phi);
+}
+
 /// Force the cable exerts on what is attached at this port: pull_sign * T [C] t.
 template <class S>
 V3<S> port_pull(const CablePort& p, const S* y) {

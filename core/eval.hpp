@@ -25,6 +25,11 @@ struct TimeLevels {
   double inv_dt = 0.0;  ///< 1/dt [1/s]
   double w_new = 0.5;   ///< weight of the new level (alpha)
   double w_old = 0.5;   ///< weight of the old level (1 - alpha)
+  /// A stage of the three-stage implicit Runge-Kutta scheme (docs/model.md section 1.1): w_new
+  /// = 1, w_old = 0, and the old level is the stage's starting value, a combination of the
+  /// step's earlier stages, not a solution at t_old. What an element knows as a function of
+  /// time (a prescribed path) it takes at t_new with its rate, never as a difference from t_old.
+  bool stage = false;
   double dt() const { return inv_dt > 0.0 ? 1.0 / inv_dt : 0.0; }
   bool steady() const { return mode == Mode::kSteady; }
 };

@@ -29,8 +29,9 @@ TimeLevels Simulation::transient(double t_old, double dt) const {
   return TimeLevels{Mode::kTransient, t_old, t_old + dt, 1.0 / dt, settings_.alpha, 1.0 - settings_.alpha};
 }
 
-void Simulation::accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old) {
-  const EvalContext ctx = assembler_.context(time, x_, x_old);
+void Simulation::accept_all(const TimeLevels& time, const Eigen::VectorXd& x_new,
+                            const Eigen::VectorXd& x_old) {
+  const EvalContext ctx = assembler_.context(time, x_new, x_old);
   for (auto& c : model_->cables) c->accept(ctx);
   for (auto& n : model_->nodes) n->accept(ctx);
 }
@@ -121,7 +122,7 @@ SteadyReport Simulation::solve_steady() {
       throw SolverError("slack cable in the steady state: " + *slack +
                         ". This cable model cannot represent slack (T multiplies the angle derivatives and "
                         "there is no regularisation).");
-  accept_all(pure, x_);
+  accept_all(pure, x_, x_);
   place_nodes(*model_, view(), t0);
   // A sheared current is read at the depths of the last placement (M36), and bodies that read
   // their depth see an assumed one (docs/model.md 5.2): solve again until the shape and the
@@ -159,7 +160,7 @@ SteadyReport Simulation::solve_steady() {
       continue_pseudo_transient(report, pure, tau, pole_hint);
     }
     polish_for_depths(report, pure, assumed);
-    accept_all(pure, x_);
+    accept_all(pure, x_, x_);
     place_nodes(*model_, view(), t0);
   }
   // The guess checks this where its force balance converged; the full solve may still end there.
@@ -260,6 +261,7 @@ void Simulation::continue_pseudo_transient(SteadyReport& report, const TimeLevel
 }
 
 bool Simulation::try_step(double dt, NewtonResult& result) {
+  if (settings_.scheme == TimeScheme::kSdirk3) return try_stages(dt, result);
   const TimeLevels tl = transient(time_, dt);
   // A sheared current and the waves at each node's position predicted to the weighted level
   // of the step (M36, M44).
@@ -272,28 +274,38 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
     x_guess_ = x_;
   result = newton_.solve(tl, x_guess_, x_);
   if (!result.converged) return false;
+  check_level(x_guess_, x_, tl.t_new);
+  accept_all(tl, x_guess_, x_);
+  advance(x_guess_, tl.t_new, dt, result);
+  return true;
+}
+
+void Simulation::check_level(const Eigen::VectorXd& x_new, const Eigen::VectorXd& x_from,
+                             double t_new) const {
   // slack check (docs/reliability.md): a converged state with a non-finite value or a slack
   // cable (T <= 0 makes its rows singular, model.md M14) is not accepted; the run stops with
   // its results ending at the last good step.
-  if (!x_guess_.allFinite())
-    throw SolverError("Newton returned a non-finite state at t = " + std::to_string(tl.t_new) +
+  if (!x_new.allFinite())
+    throw SolverError("Newton returned a non-finite state at t = " + std::to_string(t_new) +
                       " s; the step is not accepted.");
-  const StateView new_state(assembler_.dofs().unknown_offsets(), x_guess_.data(), x_.data());
+  const StateView new_state(assembler_.dofs().unknown_offsets(), x_new.data(), x_from.data());
   for (const auto& c : model_->cables)
     if (const std::optional<std::string> slack = c->slack_report(new_state, kSlackTension)) {
       std::ostringstream m;
-      m << "slack cable at t = " << tl.t_new << " s (step from " << time_ << " s): " << *slack
+      m << "slack cable at t = " << t_new << " s (step from " << time_ << " s): " << *slack
         << ". This cable model cannot continue through slack (T multiplies the angle derivatives and"
            " there is no regularisation), so the run stops at the last taut step.";
       throw SolverError(m.str());
     }
+}
+
+void Simulation::advance(const Eigen::VectorXd& x_new, double t_new, double dt, const NewtonResult& result) {
   x_prev3_.swap(x_prev2_);
   x_prev2_.swap(x_prev_);
   x_prev_ = x_;
-  x_ = x_guess_;
+  x_ = x_new;
   levels_known_ = std::min(levels_known_ + 1, 4);
-  accept_all(tl, x_prev_);
-  time_ = tl.t_new;
+  time_ = t_new;
   last_dt_ = dt;
   have_prev_ = true;
   ++stats_.steps;
@@ -302,7 +314,6 @@ bool Simulation::try_step(double dt, NewtonResult& result) {
   stats_.worst_residual = std::max(stats_.worst_residual, result.residual);
   last_iterations_ = result.iterations;
   last_residual_ = result.residual;
-  return true;
 }
 
 void Simulation::step(double dt) {

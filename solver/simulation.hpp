@@ -21,7 +21,14 @@ struct SteadySettings {
   int max_pseudo_steps = 400;
 };
 
+/// How a time step is taken (docs/model.md section 3).
+enum class TimeScheme {
+  kBox,     ///< the box scheme: one solve a step, centred (alpha = 1/2) or off-centred
+  kSdirk3,  ///< three implicit stages a step, third order and L-stable (docs/model.md 1.1)
+};
+
 struct SolverSettings {
+  TimeScheme scheme = TimeScheme::kBox;
   double alpha = 0.5;  ///< off-centring weight of the new level (0.5 = paper's box scheme)
   NewtonSettings newton;
   SteadySettings steady;
@@ -90,6 +97,13 @@ class Simulation {
 
  private:
   bool try_step(double dt, NewtonResult& result);
+  /// One step of the three-stage scheme (solver/simulation_stages.cpp, docs/model.md 1.1).
+  bool try_stages(double dt, NewtonResult& result);
+  /// Refuses a converged level x_new (from x_from, reaching t_new) that is not finite or
+  /// has a slack cable: throws SolverError (docs/reliability.md).
+  void check_level(const Eigen::VectorXd& x_new, const Eigen::VectorXd& x_from, double t_new) const;
+  /// Makes x_new the accepted level at t_new after a step of dt.
+  void advance(const Eigen::VectorXd& x_new, double t_new, double dt, const NewtonResult& result);
   /// Pseudo-time steps from x_ until the steady residual is below tolerance, from pseudo
   /// step tau (updated); throws SolverError naming what was tried.
   void continue_pseudo_transient(SteadyReport& report, const TimeLevels& pure, double& tau,
@@ -104,7 +118,8 @@ class Simulation {
   /// The retries of a failed step: halvings down to the floor (throws SolverError, its
   /// message ending with `history`: what the last levels before the failure showed).
   void retry_halving(double dt, NewtonResult& result, const std::string& history);
-  void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_old);
+  /// Every element's accept() of the level x_new reached from x_old.
+  void accept_all(const TimeLevels& time, const Eigen::VectorXd& x_new, const Eigen::VectorXd& x_old);
   TimeLevels transient(double t_old, double dt) const;
 
   Model* model_;

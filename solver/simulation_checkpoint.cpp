@@ -11,18 +11,11 @@
 #include <string>
 
 #include "core/diagnostics.hpp"
+#include "solver/element_states.hpp"
 
 namespace cablenet {
 
 namespace {
-
-/// Every element that can keep state, in the order accept_all() visits them.
-std::vector<Element*> stateful_elements(const Model& m) {
-  std::vector<Element*> out;
-  for (auto& c : m.cables) out.push_back(c.get());
-  for (auto& n : m.nodes) out.push_back(n.get());
-  return out;
-}
 
 void check_size(const Eigen::VectorXd& v, int n, const char* what) {
   if (v.size() != n)

@@ -15,6 +15,13 @@ struct WaterPrediction {
   double t_old = 0.0;  ///< [s]
   double t_new = 0.0;  ///< [s]
   bool waves = false;  ///< false: the current alone (the steady start is in calm water)
+  /// A Runge-Kutta stage (docs/model.md 1.1): the water at t_new only, its old level set so
+  /// that the relative velocity's difference carries (t_new - t_old) dU/dt at t_new exactly.
+  bool stage = false;
+  /// The level before `state`, and the weight of the velocity's change since it: positions
+  /// are then read at r + lead V + curve (V - V_previous), to second order in the lead (M47).
+  const StateView* previous = nullptr;
+  double curve = 0.0;
 };
 
 /// Sets every element's water (CableBase / NodeElement::set_water) to the current and, when

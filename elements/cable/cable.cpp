@@ -146,7 +146,20 @@ void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, 
     S d[kCableUnknowns];
     for (int i = 0; i < kCableUnknowns; ++i) d[i] = y[i] - old.y[i];
     // The velocity differences through the water, each level in its own frame (model.md M34).
-    for (int i = 0; i < 3; ++i) d[kVt + i] = t.vr[i] - old.terms->vr[i];
+    if (!tl.stage || c.still) {
+      if (!c.still)
+        for (int i = 0; i < 3; ++i) d[kVt + i] = t.vr[i] - old.terms->vr[i];
+    } else {
+      // A Runge-Kutta stage: the change of vr = v - [D]^T U along the unknowns' change, the
+      // water's own change being dt dU/dt (model.md M47); frame derivatives as for g below.
+      const S ut = dot(t.f.t, water.velocity), un = dot(t.f.n, water.velocity),
+              ub = dot(t.f.b, water.velocity);
+      const V3<double> du = tl.dt() * water.acceleration;
+      const S cp = t.f.n.z, sp = t.f.t.z;
+      d[kVt] = d[kVt] - ((-(cp * ub)) * d[kTheta] + un * d[kPhi]) - dot(t.f.t, du);
+      d[kVn] = d[kVn] - ((sp * ub) * d[kTheta] - ut * d[kPhi]) - dot(t.f.n, du);
+      d[kVb] = d[kVb] - (cp * ut - sp * un) * d[kTheta] - dot(t.f.b, du);
+    }
     S n_new[3];
     n_apply(c, y, t.vr, t.f, d, n_new);
     out.nd = {tl.w_new * n_new[0], tl.w_new * n_new[1], tl.w_new * n_new[2]};
@@ -155,7 +168,15 @@ void node_contribution(const Coefficients& c, const TimeLevels& tl, const S* y, 
       n_apply(c, old.y, old.terms->vr, old.terms->f, d, n_old);
       out.nd = out.nd + V3<S>{tl.w_old * n_old[0], tl.w_old * n_old[1], tl.w_old * n_old[2]};
     }
-    out.dg = t.g - old.terms->g;
+    if (tl.stage) {
+      // A Runge-Kutta stage takes the change of g = (1 + eT) t along the unknowns' change, not
+      // the difference of its values (model.md M47): t_theta = -cos(phi) b, t_phi = n.
+      const S stretch = 1.0 + c.e * y[kTension];
+      out.dg = (c.e * d[kTension]) * t.f.t + (-(stretch * t.f.n.z * d[kTheta])) * t.f.b +
+               (stretch * d[kPhi]) * t.f.n;
+    } else {
+      out.dg = t.g - old.terms->g;
+    }
   } else {
     out.nd = {S(0.0), S(0.0), S(0.0)};
     out.dg = out.nd;

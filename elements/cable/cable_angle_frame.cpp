@@ -90,7 +90,9 @@ void Cable::save_state(std::vector<double>& out) const {
 }
 
 void Cable::load_state(const double*& in) {
-  set_angle_frame(Eigen::Map<const Eigen::Matrix3d>(in));
+  // The Runge-Kutta stages load the same frame again and again: leave the water's rotation be.
+  const Eigen::Map<const Eigen::Matrix3d> frame(in);
+  if (frame != opts_.angle_frame) set_angle_frame(frame);
   in += 9;
 }
 

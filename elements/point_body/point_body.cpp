@@ -103,7 +103,8 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
       if (body) {
         const V3<double> v_old = port_velocity(p, y_old);
         const PointBodyLevel<double> old{v_old, v_old - water_old, z_old, v_old.z, tl.t_old, false, &tl};
-        c -= m_rate * to_eigen(v_old) + wo * to_eigen(level_force(old));
+        if (!tl.stage) c -= m_rate * to_eigen(v_old);
+        c -= wo * to_eigen(level_force(old));
       }
     }
     if (body) c -= push;
@@ -118,7 +119,14 @@ void PointBody::evaluate(const EvalContext& ctx, ResidualSink& sink) const {
             tl.steady() ? S(steady_depth()) : z_old + tl.dt() * (tl.w_new * v.z + tl.w_old * v0_old.z);
         const PointBodyLevel<S> now{v, v - water_new, depth, v.z, tl.t_new, true, &tl};
         // Drag and lift on the velocity through the water (model.md M34), inertia on V itself.
-        res = res + m_rate * v - wn * level_force(now);
+        if (tl.stage) {  // the stage form of V(new) - V(old) (model.md M47)
+          const double* y_old = ctx.state.old(p.node);
+          S change[kCableUnknowns];
+          for (int i = 0; i < kCableUnknowns; ++i) change[i] = y[i] - y_old[i];
+          res = res + m_rate * port_velocity_change(p, y, change) - wn * level_force(now);
+        } else {
+          res = res + m_rate * v - wn * level_force(now);
+        }
       }
       for (int i = 0; i < 3; ++i) r[i] = res[i] + c[i];
     });

@@ -51,6 +51,7 @@ void PrescribedNode::accept(const EvalContext& ctx) {
       track_gap_[a].setZero();
       continue;
     }
+    if (tl.stage) continue;  // a stage's end moves at the path's own rate: no gap opens
     const CablePort& port = ports()[a];
     const Eigen::Vector3d v_new = to_eigen(port_velocity(port, ctx.state.cur(port.node)));
     const Eigen::Vector3d v_old = to_eigen(port_velocity(port, ctx.state.old(port.node)));
@@ -90,7 +91,11 @@ void PrescribedNode::evaluate(const EvalContext& ctx, ResidualSink& sink) const 
     // Residual = wn V(new) + c, with everything not at the new level folded into c.
     double wn = 1.0;
     Eigen::Vector3d c = -steady_velocity();
-    if (!tl.steady() && motion_->imposes_velocity()) {
+    if (tl.stage) {
+      // A Runge-Kutta stage (docs/model.md section 1.1): the end moves at the path's rate at
+      // the stage's time, the stage derivative of r(t) (the path is not differenced).
+      c = -motion_->velocity(tl.t_new);
+    } else if (!tl.steady() && motion_->imposes_velocity()) {
       // model.md M38: aim at the series, read (w_new - 1/2) dt early so that the weighted
       // mean of two targets is a linear series' step mean, and take up the whole predicted
       // track gap in this step.

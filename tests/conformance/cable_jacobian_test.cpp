@@ -95,6 +95,8 @@ Eigen::VectorXd nudged(const Eigen::VectorXd& x, std::mt19937& rng, double amoun
 }
 
 TimeLevels transient() { return {Mode::kTransient, 0.0, 0.3, 1.0 / 0.3, 0.5, 0.5}; }
+/// A stage of the three-stage scheme (model.md M47): the time differences in their stage form.
+TimeLevels stage() { return {Mode::kTransient, 0.0, 0.3, 1.0 / 0.3, 1.0, 0.0, true}; }
 TimeLevels steady(double inv_dt) { return {Mode::kSteady, 0.0, 0.0, inv_dt, 1.0, 0.0}; }
 
 /// The shared checker (solver/jacobian_check) at a larger step, h = 1e-3: its steps
@@ -179,6 +181,7 @@ void check_all_states(const CableOptions& opts, const std::string& label, const 
     const std::string what = label + ", " + name;
     const bool kinks = name == "zero velocities";
     check_state(rig, transient(), xs.first, xs.second, what, kinks);
+    check_state(rig, stage(), xs.first, xs.second, what + ", stage", kinks);
     check_state(rig, steady(0.0), xs.first, xs.second, what, kinks);
     check_state(rig, steady(0.1), xs.first, xs.second, what, kinks);
   }

@@ -145,6 +145,7 @@ Eigen::VectorXd random_state(int n, std::mt19937& rng, bool zero_velocity) {
 
 const TimeLevels kTransient{Mode::kTransient, 1.2, 1.5, 1.0 / 0.3, 0.5, 0.5};
 const TimeLevels kOffCentred{Mode::kTransient, 1.2, 1.5, 1.0 / 0.3, 0.55, 0.45};
+const TimeLevels kStage{Mode::kTransient, 1.2, 1.5, 1.0 / 0.3, 1.0, 0.0, true};  // model.md M47
 const TimeLevels kPseudoSteady{Mode::kSteady, 0.0, 0.0, 1.0 / 20.0, 1.0, 0.0};
 const TimeLevels kSteady{Mode::kSteady, 0.0, 0.0, 0.0, 1.0, 0.0};
 
@@ -173,7 +174,7 @@ void check_rig(const Rig& rig, const TimeLevels& tl, const Eigen::VectorXd& x, c
 /// Checks a rig at random states (and at zero velocity) in every kind of evaluation.
 void check_all_levels(const Rig& rig, unsigned seed) {
   std::mt19937 rng(seed);
-  for (const TimeLevels& tl : {kTransient, kOffCentred, kPseudoSteady, kSteady}) {
+  for (const TimeLevels& tl : {kTransient, kOffCentred, kStage, kPseudoSteady, kSteady}) {
     for (int trial = 0; trial < 3; ++trial) {
       const bool zero = trial == 2;
       const Eigen::VectorXd x = random_state(rig.size(), rng, zero);

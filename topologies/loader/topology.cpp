@@ -91,6 +91,7 @@ RunSettings read_settings(Params& root, const std::string& name) {
   s.duration = sim.get<double>("duration");
   s.dt = sim.get<double>("dt");
   s.solver.alpha = sim.get<double>("alpha");
+  s.solver.scheme = sim.get<std::string>("scheme") == "sdirk3" ? TimeScheme::kSdirk3 : TimeScheme::kBox;
   s.solver.max_step_halvings = static_cast<int>(sim.get<long>("max_step_halvings"));
   s.solver.extrapolate = sim.get<bool>("extrapolate");
   Params newton = sim.sub("newton");

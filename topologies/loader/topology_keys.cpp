@@ -61,6 +61,11 @@ std::shared_ptr<const KeyTable> simulation_keys() {
       "simulation", "Time stepping and solver settings (docs/topology-format.md)",
       {positive_key("duration", "s", "Simulated time").defaults_to(d.duration),
        positive_key("dt", "s", "Time step, <= duration").defaults_to(d.dt),
+       choice_key("scheme", {"box", "sdirk3"},
+                  "'box': one solve a step, the box scheme centred in time by alpha; 'sdirk3': three "
+                  "solves a step, third order in dt and L-stable (docs/model.md section 1.1); alpha is "
+                  "the box scheme's")
+           .defaults_to("box"),
        number_key("alpha", "-",
                   "Weight of the new time level: 0.5 (the paper's centred box scheme) to 1 (backward Euler); "
                   "docs/model.md section 8")
