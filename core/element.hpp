@@ -40,6 +40,12 @@ class Element {
   virtual void save_state(std::vector<double>& /*out*/) const {}
   /// Reads back exactly what save_state() wrote, in order, advancing `in`.
   virtual void load_state(const double*& /*in*/) {}
+  /// The three-stage scheme (docs/model.md 1.1, M47) starts each stage from a linear
+  /// combination of these values at the earlier stages: the quantities whose rate accept()
+  /// integrates (a vehicle's tow point, not its centre, which a turn of the body moves
+  /// nonlinearly). The default is save_state(); the count must be load_stage_state()'s.
+  virtual void save_stage_state(std::vector<double>& out) const { save_state(out); }
+  virtual void load_stage_state(const double*& in) { load_state(in); }
 
  private:
   std::string id_;

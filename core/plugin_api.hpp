@@ -15,7 +15,7 @@
 
 /// Bumped whenever a change to the element interface (core/element.hpp, core/registry.hpp and
 /// what they include) would break a plug-in built before it.
-#define CABLENET_PLUGIN_API_VERSION 5
+#define CABLENET_PLUGIN_API_VERSION 6
 
 // Eigen lays out fixed-size members by the largest vector it may use: 32 bytes with AVX, 16
 // without. A plug-in and the program must agree, or an element's members are misplaced.

@@ -182,6 +182,9 @@ def main():
     p.add_argument("--heave", help="A,T: the stern's heave amplitude [m] and encounter period [s]")
     p.add_argument("--waves", help="A,T[,DIR]: a swell's amplitude [m], period [s] and direction [deg, default 180]")
     p.add_argument("--sea", help="HS,TP[,DIR]: a JONSWAP sea's significant height [m], peak period [s], direction")
+    p.add_argument("--scheme", choices=["box", "sdirk3"], default="box",
+                   help="the time scheme (docs/model.md 1.1); sdirk3 for a bird's heave at dt 1 s in a seaway")
+    p.add_argument("--dt", type=float, help="the time step [s] (default 1.5)")
     a = p.parse_args()
     if a.waves and a.sea:
         p.error("give --waves (a regular swell) or --sea (an irregular sea), not both")
@@ -195,7 +198,13 @@ def main():
             heave = []
         if len(heave) != 2 or not heave[0] >= 0.0 or not heave[1] > 0.0:
             p.error("--heave expects A,T: an amplitude >= 0 [m] and a period > 0 [s], e.g. 1,10")
+    if a.dt is not None and not a.dt > 0.0:
+        p.error("--dt expects a time step > 0 [s]")
     spread = build(a.streamers, a.current, not a.no_turn, a.duration, heave, waves, sea)
+    if a.scheme != "box":
+        spread["simulation"]["scheme"] = a.scheme
+    if a.dt is not None:
+        spread["simulation"]["dt"] = a.dt
     with open(a.out, "w") as f:
         f.write(dumps(spread))
 

@@ -14,5 +14,8 @@ std::vector<Element*> stateful_elements(const Model& m);
 std::vector<double> save_element_states(const Model& m);
 /// Gives back what save_element_states() returned (for the same model).
 void load_element_states(const Model& m, const std::vector<double>& states);
+/// Every element's save_stage_state(), and its load: what the Runge-Kutta stages combine.
+std::vector<double> save_stage_states(const Model& m);
+void load_stage_states(const Model& m, const std::vector<double>& states);
 
 }  // namespace cablenet

@@ -335,7 +335,8 @@ void Simulation::step(double dt) {
 }
 
 std::string Simulation::oscillation_report() const {
-  if (levels_known_ < 4) return "";
+  // The three-stage scheme is L-stable: it has no undamped Nyquist mode for alpha to damp.
+  if (levels_known_ < 4 || settings_.scheme == TimeScheme::kSdirk3) return "";
   const DofMap& dofs = assembler_.dofs();
   const std::optional<StepOscillation> o =
       step_oscillation({&x_, &x_prev_, &x_prev2_, &x_prev3_}, dofs.unknown_scales());

@@ -4,10 +4,11 @@
 //
 //     Yhat_i = y_n + sum_{j<i} (a_ij / gamma) (Y_j - Yhat_j),
 //
-// (Y_j - Yhat_j = gamma dt k_j, the stage derivatives), so the elements evaluate only the
-// equations they already have, at w_new = 1, w_old = 0; the states they integrate outside
-// the unknowns (positions, attitudes) are combined the same way. The scheme is stiffly
-// accurate: the last stage is the new level.
+// (Y_j - Yhat_j = gamma dt k_j, the stage derivatives). The elements evaluate their box rows at
+// w_new = 1, w_old = 0 in their stage form (TimeLevels::stage: a time difference of a nonlinear
+// function taken along the unknowns' change); what they integrate outside the unknowns
+// (Element::save_stage_state) is combined the same way. The scheme is stiffly accurate: the
+// last stage is the new level.
 #include <array>
 
 #include "solver/element_states.hpp"
@@ -34,7 +35,8 @@ V stage_start(const V& start, const std::array<V, sdirk3::kStages>& increments, 
 
 bool Simulation::try_stages(double dt, NewtonResult& result) {
   const double h = sdirk3::kGamma * dt;
-  const std::vector<double> states_n = save_element_states(*model_);
+  // The elements' states exactly (to restore them) and as the stages combine them (M47).
+  const std::vector<double> states_n = save_element_states(*model_), stage_n = save_stage_states(*model_);
   std::array<Eigen::VectorXd, sdirk3::kStages> dx;  // Y_j - Yhat_j
   std::array<std::vector<double>, sdirk3::kStages> ds;
   Eigen::VectorXd start, level;
@@ -58,7 +60,8 @@ bool Simulation::try_stages(double dt, NewtonResult& result) {
       set_water(*model_, view(), p, depths_);
     }
     start = stage_start(x_, dx, i);
-    if (i > 0) load_element_states(*model_, stage_start(states_n, ds, i));
+    const std::vector<double> stage_states = stage_start(stage_n, ds, i);
+    if (i > 0) load_stage_states(*model_, stage_states);
     // Guess: the last step's slope for the first stage, the previous stage's derivative after.
     if (i > 0)
       level = start + dx[i - 1];
@@ -85,11 +88,10 @@ bool Simulation::try_stages(double dt, NewtonResult& result) {
       load_element_states(*model_, states_n);
       throw;
     }
-    const std::vector<double> states_start = save_element_states(*model_);
     accept_all(tl, level, start);
     dx[i] = level - start;
-    ds[i] = save_element_states(*model_);
-    for (std::size_t k = 0; k < ds[i].size(); ++k) ds[i][k] -= states_start[k];
+    ds[i] = save_stage_states(*model_);
+    for (std::size_t k = 0; k < ds[i].size(); ++k) ds[i][k] -= stage_states[k];
   }
   advance(level, time_ + dt, dt, result);
   return true;

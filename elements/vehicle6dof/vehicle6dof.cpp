@@ -250,10 +250,20 @@ void Vehicle6Dof::evaluate_dynamics(const EvalContext& ctx, ResidualSink& sink) 
       water_push(x_abs, water_.acceleration_new, push);
       for (int i = 0; i < 6; ++i) phi[i] += push[i];
     }
+    // The change of the velocity through the water: in a Runge-Kutta stage along the unknowns'
+    // change (model.md M47), else the difference of the two levels.
+    S change[kVehicleUnknowns];
+    if (tl.stage) {
+      S d[kVehicleUnknowns];
+      for (int j = 0; j < kVehicleUnknowns; ++j) d[j] = x_abs[j] - x_abs_old[j];
+      stage_change_through_water(x_abs, d, water_.velocity_new, water_.velocity_old, change);
+    } else {
+      for (int j = 0; j < kVehicleUnknowns; ++j) change[j] = x[j] - old[j];
+    }
     for (int i = 0; i < 6; ++i) {
       S acc(0.0);
       if (tl.inv_dt != 0.0) {
-        for (int j = 0; j < 6; ++j) acc += mass_(i, j) * (x[j] - old[j]);
+        for (int j = 0; j < 6; ++j) acc += mass_(i, j) * change[j];
         acc *= tl.inv_dt;
       }
       r[i] = acc - (tl.w_new * phi[i] + tl.w_old * phi_old[i]);
@@ -347,6 +357,18 @@ void Vehicle6Dof::accept(const EvalContext& ctx) {
 void Vehicle6Dof::save_state(std::vector<double>& out) const {
   NodeElement::save_state(out);
   out.insert(out.end(), angles_.data(), angles_.data() + 3);
+}
+
+void Vehicle6Dof::save_stage_state(std::vector<double>& out) const {
+  const Eigen::Vector3d tow = port_position(0);
+  out.insert(out.end(), tow.data(), tow.data() + 3);
+  out.insert(out.end(), angles_.data(), angles_.data() + 3);
+}
+
+void Vehicle6Dof::load_stage_state(const double*& in) {
+  angles_ = Eigen::Vector3d(in[3], in[4], in[5]);
+  place(0, Eigen::Vector3d(in[0], in[1], in[2]));
+  in += 6;
 }
 
 void Vehicle6Dof::load_state(const double*& in) {

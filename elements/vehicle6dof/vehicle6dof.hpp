@@ -112,6 +112,9 @@ class Vehicle6Dof : public NodeElement {
   void accept(const EvalContext& ctx) override;
   /// Checkpoints: the integrated position, then the cached attitude (6 values).
   void save_state(std::vector<double>& out) const override;
+  /// The tow point (integrated by accept()) and the attitude, for the Runge-Kutta stages.
+  void save_stage_state(std::vector<double>& out) const override;
+  void load_stage_state(const double*& in) override;
   void load_state(const double*& in) override;
 
   /// Inertial velocity of the centre, [E]^T (u, v, w) [m/s].
@@ -201,6 +204,13 @@ class Vehicle6Dof : public NodeElement {
   /// still water.
   template <class S>
   void through_water(const S* x, const Eigen::Vector3d& water, S* out) const;
+  /// The stage form of through_water(x) - through_water(x_old) (model.md M47): its change at x
+  /// along d = x - x_old, the water changing from water_old to water_new: d(u, v, w) + omega_d x
+  /// [E] U - [E] (U_new - U_old), omega_d the body rotation of the Euler angles' change (seen
+  /// from the turning body a fixed U turns by -omega_d x [E] U).
+  template <class S>
+  void stage_change_through_water(const S* x, const S* d, const Eigen::Vector3d& water_new,
+                                  const Eigen::Vector3d& water_old, S* out) const;
   /// What the water's acceleration a (inertial) does to the vehicle beyond the relative form's
   /// M_tot (a, 0) (model.md M45): (B/g - m) [E] a at the centre, (B/g r_B - m r_G) x [E] a.
   template <class S>
@@ -400,6 +410,25 @@ void Vehicle6Dof::through_water(const S* x, const Eigen::Vector3d& water, S* out
   out[kU] = x[kU] - wb.x;
   out[kV] = x[kV] - wb.y;
   out[kW] = x[kW] - wb.z;
+}
+
+template <class S>
+void Vehicle6Dof::stage_change_through_water(const S* x, const S* d, const Eigen::Vector3d& water_new,
+                                             const Eigen::Vector3d& water_old, S* out) const {
+  for (int i = 0; i < kVehicleUnknowns; ++i) out[i] = d[i];
+  if (water_new == Eigen::Vector3d::Zero() && water_old == Eigen::Vector3d::Zero()) return;
+  using std::cos;
+  using std::sin;
+  const S sph = sin(x[kRoll]), cph = cos(x[kRoll]), sth = sin(x[kPitch]), cth = cos(x[kPitch]);
+  // Body rotation of the Euler angles' change (the inverse of the Euler rates of model.md M28).
+  const V3<S> omega{d[kRoll] - d[kYaw] * sth, d[kPitch] * cph + d[kYaw] * cth * sph,
+                    d[kYaw] * cth * cph - d[kPitch] * sph};
+  const V3<S> wb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(water_new));
+  const V3<S> dwb = inertial_to_body(x[kRoll], x[kPitch], x[kYaw], make_v3<S>(water_new - water_old));
+  const V3<S> turn = cross(omega, wb);  // [E] U seen from the turning body changes by -omega x [E] U
+  out[kU] = d[kU] + turn.x - dwb.x;
+  out[kV] = d[kV] + turn.y - dwb.y;
+  out[kW] = d[kW] + turn.z - dwb.z;
 }
 
 template <class S>

@@ -66,6 +66,8 @@ class FakeCable final : public CableBase {
 };
 
 TimeLevels transient_levels() { return {Mode::kTransient, 1.0, 1.3, 1.0 / 0.3, 0.5, 0.5}; }
+/// A stage of the three-stage scheme (model.md M47).
+TimeLevels stage_levels() { return {Mode::kTransient, 1.0, 1.3, 1.0 / 0.3, 1.0, 0.0, true}; }
 TimeLevels steady_levels(double inv_dt) { return {Mode::kSteady, 0.0, 0.0, inv_dt, 1.0, 0.0}; }
 
 /// Two named tow points, off the axis and apart in x, y and z.
@@ -107,10 +109,12 @@ void expect_conformance(const DenseEvaluator& ev, const BlockRegistry& blocks, c
   INFO(where);
 }
 
-/// expect_conformance in a transient step, the pure steady and the pseudo-transient problem.
+/// expect_conformance in a transient step, a Runge-Kutta stage, the pure steady and the
+/// pseudo-transient problem.
 void expect_conformance_in_every_mode(const DenseEvaluator& ev, const BlockRegistry& blocks,
                                       const Eigen::VectorXd& x, const Eigen::VectorXd& xo) {
   expect_conformance(ev, blocks, transient_levels(), x, xo);
+  expect_conformance(ev, blocks, stage_levels(), x, xo);
   expect_conformance(ev, blocks, steady_levels(0.0), x, xo);
   expect_conformance(ev, blocks, steady_levels(0.1), x, xo);
 }
@@ -359,6 +363,38 @@ TEST_CASE("vehicle6dof bridle: a steady closure through the body adds [E]^T (r_T
   for (int k = 0; k < 3; ++k) CHECK(r[k] == Approx(expected[k]).margin(1e-12));
   // The offset is not trivial here: 0.46 m between the tow points.
   CHECK(offset.norm() > 0.4);
+}
+
+TEST_CASE("vehicle6dof: a stage's change of the velocity through the water is the derivative (model.md M47)",
+          "[conformance]") {
+  // through_water(x + e d, U + e dU) - through_water(x, U) over e, as e -> 0, against the stage
+  // form at e = 1 scaled: the rotation of [E] U by the Euler angles' change and the water's own.
+  const VehicleParams p = offset_params(true);
+  Rig rig(p);
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector3d water(0.7, -0.5, 0.2), water_change(0.1, 0.3, -0.2);
+  for (int trial = 0; trial < 5; ++trial) {
+    double x[kVehicleUnknowns], d[kVehicleUnknowns];
+    for (int i = 0; i < kVehicleUnknowns; ++i) {
+      x[i] = 2.0 * u(gen);
+      d[i] = u(gen);
+    }
+    double stage[kVehicleUnknowns], plus[kVehicleUnknowns], minus[kVehicleUnknowns], xp[kVehicleUnknowns],
+        xm[kVehicleUnknowns];
+    rig.vehicle.stage_change_through_water(x, d, water, water - water_change, stage);
+    const double e = 1e-5;
+    for (int i = 0; i < kVehicleUnknowns; ++i) {
+      xp[i] = x[i] + e * d[i];
+      xm[i] = x[i] - e * d[i];
+    }
+    rig.vehicle.through_water(xp, Eigen::Vector3d(water + e * water_change), plus);
+    rig.vehicle.through_water(xm, Eigen::Vector3d(water - e * water_change), minus);
+    for (int i = 0; i < kVehicleUnknowns; ++i) {
+      INFO("trial " << trial << " unknown " << i);
+      CHECK(stage[i] == Approx((plus[i] - minus[i]) / (2.0 * e)).margin(1e-8));
+    }
+  }
 }
 
 }  // namespace cablenet

@@ -224,51 +224,56 @@ TEST_CASE("a restored simulation repeats the original bit for bit, element state
   // the same topology that, like a resumed process, never solved anything, restored from
   // the decoded bytes, must reproduce every value exactly: its first step reuses the
   // factorisation the original kept (rebuilt from the checkpoint's matrices), and the
-  // original goes on as if no checkpoint had been taken.
-  const nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
-  cablenet::testing::Run a(j);
-  struct Fresh {
-    cablenet::Topology topology;
-    std::unique_ptr<cablenet::Simulation> sim;
-    cablenet::NodeElement& node(const std::string& id) { return *topology.model->find_node(id); }
-  } b{cablenet::testing::build(j), nullptr};
-  b.sim = std::make_unique<cablenet::Simulation>(*b.topology.model, b.topology.settings.solver);
-  const double dt = a.topology.settings.dt;
-  for (int k = 0; k < 5; ++k) a.sim->step(dt);
-  cablenet::RunCheckpoint rc;
-  rc.sim = a.sim->save_checkpoint();
-  const cablenet::RunCheckpoint back =
-      cablenet::decode_checkpoint(cablenet::encode_checkpoint(rc), "in memory");
-  b.sim->restore_checkpoint(back.sim);
-  CHECK(b.sim->time() == a.sim->time());
-  CHECK(b.sim->stats().steps == a.sim->stats().steps);
-  for (int k = 0; k < 8; ++k) {
-    a.sim->step(dt);
-    b.sim->step(dt);
-  }
-  REQUIRE(a.sim->state().size() == b.sim->state().size());
-  CHECK(std::memcmp(a.sim->state().data(), b.sim->state().data(), sizeof(double) * a.sim->state().size()) ==
-        0);
-  for (const char* id : {"junction", "depressor", "vehicle"}) {
-    INFO(id);
-    CHECK(a.node(id).position() == b.node(id).position());
-  }
-  CHECK(a.node("vehicle").port_position(0) == b.node("vehicle").port_position(0));
-  CHECK(a.sim->stats().newton_iterations == b.sim->stats().newton_iterations);
-  CHECK(a.sim->klu_full_factorisations() == b.sim->klu_full_factorisations());
-  CHECK(a.sim->klu_refactorisations() == b.sim->klu_refactorisations());
-  // Taking the checkpoint did not perturb the original: a run without one takes the same steps.
-  cablenet::testing::Run d(j);
-  for (int k = 0; k < 13; ++k) d.sim->step(dt);
-  CHECK(std::memcmp(a.sim->state().data(), d.sim->state().data(), sizeof(double) * a.sim->state().size()) ==
-        0);
-  CHECK(a.sim->klu_full_factorisations() == d.sim->klu_full_factorisations());
+  // original goes on as if no checkpoint had been taken. Both time schemes (the three-stage
+  // one combines the elements' states from stage to stage, docs/model.md M47).
+  for (const char* scheme : {"box", "sdirk3"}) {
+    INFO("scheme " << scheme);
+    nlohmann::json j = cablenet::testing::read_json_file("topologies/two_part_tow.json");
+    j["simulation"]["scheme"] = scheme;
+    cablenet::testing::Run a(j);
+    struct Fresh {
+      cablenet::Topology topology;
+      std::unique_ptr<cablenet::Simulation> sim;
+      cablenet::NodeElement& node(const std::string& id) { return *topology.model->find_node(id); }
+    } b{cablenet::testing::build(j), nullptr};
+    b.sim = std::make_unique<cablenet::Simulation>(*b.topology.model, b.topology.settings.solver);
+    const double dt = a.topology.settings.dt;
+    for (int k = 0; k < 5; ++k) a.sim->step(dt);
+    cablenet::RunCheckpoint rc;
+    rc.sim = a.sim->save_checkpoint();
+    const cablenet::RunCheckpoint back =
+        cablenet::decode_checkpoint(cablenet::encode_checkpoint(rc), "in memory");
+    b.sim->restore_checkpoint(back.sim);
+    CHECK(b.sim->time() == a.sim->time());
+    CHECK(b.sim->stats().steps == a.sim->stats().steps);
+    for (int k = 0; k < 8; ++k) {
+      a.sim->step(dt);
+      b.sim->step(dt);
+    }
+    REQUIRE(a.sim->state().size() == b.sim->state().size());
+    CHECK(std::memcmp(a.sim->state().data(), b.sim->state().data(), sizeof(double) * a.sim->state().size()) ==
+          0);
+    for (const char* id : {"junction", "depressor", "vehicle"}) {
+      INFO(id);
+      CHECK(a.node(id).position() == b.node(id).position());
+    }
+    CHECK(a.node("vehicle").port_position(0) == b.node("vehicle").port_position(0));
+    CHECK(a.sim->stats().newton_iterations == b.sim->stats().newton_iterations);
+    CHECK(a.sim->klu_full_factorisations() == b.sim->klu_full_factorisations());
+    CHECK(a.sim->klu_refactorisations() == b.sim->klu_refactorisations());
+    // Taking the checkpoint did not perturb the original: a run without one takes the same steps.
+    cablenet::testing::Run d(j);
+    for (int k = 0; k < 13; ++k) d.sim->step(dt);
+    CHECK(std::memcmp(a.sim->state().data(), d.sim->state().data(), sizeof(double) * a.sim->state().size()) ==
+          0);
+    CHECK(a.sim->klu_full_factorisations() == d.sim->klu_full_factorisations());
 
-  // A checkpoint of another model is refused, naming the mismatch.
-  nlohmann::json other = j;
-  other["cables"][0]["segments"] = 31;
-  cablenet::testing::Run c(other);
-  CHECK_THROWS_WITH(c.sim->restore_checkpoint(back.sim), Catch::Contains("unknowns"));
+    // A checkpoint of another model is refused, naming the mismatch.
+    nlohmann::json other = j;
+    other["cables"][0]["segments"] = 31;
+    cablenet::testing::Run c(other);
+    CHECK_THROWS_WITH(c.sim->restore_checkpoint(back.sim), Catch::Contains("unknowns"));
+  }
 }
 
 TEST_CASE("scheduled checkpoints wait for checkpoint_wall_interval of wall time; t = 0 always",
