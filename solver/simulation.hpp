@@ -21,7 +21,7 @@ struct SteadySettings {
   int max_pseudo_steps = 400;
 };
 
-/// How a time step is taken (docs/model.md section 3).
+/// How a time step is taken (docs/model.md section 1).
 enum class TimeScheme {
   kBox,     ///< the box scheme: one solve a step, centred (alpha = 1/2) or off-centred
   kSdirk3,  ///< three implicit stages a step, third order and L-stable (docs/model.md 1.1)

@@ -187,6 +187,8 @@ void read_run(Params& root, Study& s) {
     run.accept(key);  // known, for the did-you-mean of a misspelt one
     if (run.has(key)) s.settings.push_back({std::string("/simulation/") + key, Json(run.number(key))});
   }
+  if (run.has("scheme"))  // the time scheme (docs/model.md 1.1)
+    s.settings.push_back({"/simulation/scheme", Json(run.choice("scheme", {"box", "sdirk3"}))});
   run.finish();
 }
 

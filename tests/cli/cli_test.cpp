@@ -98,6 +98,7 @@ TEST_CASE("a run writes a complete results folder with named columns", "[cli]") 
   CHECK(summary["completed"] == true);
   CHECK(summary["solver"]["steps"] == 20);
   CHECK(summary["settings"]["dt [s]"] == 0.3);
+  CHECK(summary["settings"]["scheme"] == "box");  // how the run was computed (docs/model.md 1.1)
   CHECK(summary["input"]["hash_fnv1a64"].get<std::string>().size() == 16);
   CHECK(summary["nodes"].contains("depressor"));
   std::ifstream depressor(out + "/nodes/depressor.csv");

@@ -43,7 +43,7 @@ TEST_CASE("a grid's cases vary the last parameter fastest; zipped ones go togeth
   Json z = minimal();
   z["combine"] = "zip";
   z["parameters"][1]["range"]["count"] = 2;
-  z["run"] = {{"mode", "steady"}, {"duration", 30}};
+  z["run"] = {{"mode", "steady"}, {"duration", 30}, {"scheme", "sdirk3"}};
   const Study zipped = study(z);
   const auto pairs = cablenet::study_cases(zipped);
   REQUIRE(pairs.size() == 2);
@@ -51,6 +51,8 @@ TEST_CASE("a grid's cases vary the last parameter fastest; zipped ones go togeth
   CHECK(zipped.steady_only);
   // The run settings come first, so a parameter may still change them.
   CHECK(pairs[0].overrides.front().path == "/simulation/duration");
+  CHECK(pairs[0].overrides[1].path == "/simulation/scheme");
+  CHECK(pairs[0].overrides[1].value == Json("sdirk3"));
 }
 
 TEST_CASE("a log-range is geometric and ends exactly where it says", "[unit]") {
@@ -74,6 +76,7 @@ TEST_CASE("every mistake in a study file is reported with its pointer", "[unit]"
   j["quantities"][2]["ratio"] = {"heave", "dept"};
   j["quantities"][1]["name"] = "depth";
   j["run"]["durration"] = 3;
+  j["run"]["scheme"] = "rk4";
   try {
     study(j);
     FAIL("accepted");
@@ -90,6 +93,7 @@ TEST_CASE("every mistake in a study file is reported with its pointer", "[unit]"
     CHECK(m.find("/quantities/1/name: a second quantity named \"depth\"") != std::string::npos);
     CHECK(m.find("/run/durration: unknown key \"durration\" (did you mean \"duration\"?)") !=
           std::string::npos);
+    CHECK(m.find("/run/scheme: ") != std::string::npos);
   }
   Json huge = minimal();
   huge["parameters"][1]["range"]["count"] = 100000;
