@@ -46,11 +46,13 @@ Positions at_30s(double dt, const std::string& scheme, bool sea) {
 
 struct Errors {
   double ball[3], mid[3];  ///< at dt 0.4, 0.2, 0.1 s against dt 0.025 s [m]
+  Positions reference;     ///< at dt 0.025 s
 };
 
 Errors errors(const std::string& scheme, bool sea) {
   const Positions ref = at_30s(0.025, scheme, sea);
   Errors e{};
+  e.reference = ref;
   const double dts[3] = {0.4, 0.2, 0.1};
   for (int k = 0; k < 3; ++k) {
     const Positions p = at_30s(dts[k], scheme, sea);
@@ -58,6 +60,23 @@ Errors errors(const std::string& scheme, bool sea) {
     e.mid[k] = (p.second - ref.second).norm();
   }
   return e;
+}
+
+/// Both schemes converge to the same motion: a stage whose time differences were not the
+/// derivatives of the rows' functions (model.md M47) would integrate another equation, and its
+/// own order would not show it. At dt 0.025 s the schemes differ by the box scheme's own error
+/// there, e(0.1 s) / 15 for its second order (Richardson), sdirk3's being ~1/50 of it.
+void check_same_limit(const Errors& s, const Errors& b) {
+  const double ball = (s.reference.first - b.reference.first).norm() / (b.ball[2] / 15.0),
+               mid = (s.reference.second - b.reference.second).norm() / (b.mid[2] / 15.0);
+  INFO("sdirk3 - box at dt 0.025 s over the box scheme's own error there: ball " << ball << ", mid " << mid);
+  // Measured 1.03, 0.91 behind the heaving ship, 0.82, 0.90 in the head sea (the box scheme's
+  // orders are 2.05-2.11, not 2): a difference of more than 0.4 of the box scheme's error is not
+  // its error.
+  CHECK(ball > 0.6);
+  CHECK(ball < 1.4);
+  CHECK(mid > 0.6);
+  CHECK(mid < 1.4);
 }
 
 /// The shipped two-part tow (junction, 2 t depressor, 6-DOF vehicle), its wave path ramped in
@@ -98,6 +117,7 @@ TEST_CASE("sdirk3: a tow behind a heaving ship is third order in dt (model.md M4
     CHECK(s.ball[k] < b.ball[k] / 5.0);
     CHECK(s.mid[k] < b.mid[k] / 5.0);
   }
+  check_same_limit(s, b);
 }
 
 TEST_CASE("sdirk3: in a head sea it is more accurate than the box scheme at every dt (model.md M47)",
@@ -117,24 +137,28 @@ TEST_CASE("sdirk3: in a head sea it is more accurate than the box scheme at ever
       CHECK(std::log2(s.mid[k - 1] / s.mid[k]) > 1.7);
     }
   }
+  check_same_limit(s, b);
 }
 
 TEST_CASE("sdirk3: the two-part tow with its vehicle is third order in dt (model.md M47)", "[validation]") {
   // The vehicle's position against dt = 0.0125 s (where the box scheme's Nyquist mode stops the
   // run even at alpha 0.51, docs/model.md section 8; the L-stable stages damp it). Measured in
-  // still water: 1.5e-3, 1.7e-4, 2.4e-5 m at dt 0.2, 0.1, 0.05 s (orders 3.1, 2.9); in the
-  // cross-current 1.4e-4, 3.6e-5, 6.3e-6 m (orders 2.0, 2.5: a second-order part in the
-  // current not traced, docs/model.md 1.1).
+  // still water: 1.5e-3, 1.7e-4, 2.4e-5 m at dt 0.2, 0.1, 0.05 s (orders 3.1, 2.9). In the
+  // cross-current the error is ten times smaller at dt 0.2 s (1.4e-4 m) and reaches its third
+  // order only below dt 0.05 s: 3.6e-5, 6.3e-6, 7.4e-7 m at dt 0.1, 0.05, 0.025 s (orders 2.5,
+  // 3.1; 2.0 from 0.2 to 0.1 s; the same against dt 0.00625 s). A second-order term would hold
+  // the finest order near 2.
   for (const bool current : {false, true}) {
     const Eigen::Vector3d ref = vehicle_at_20s(0.0125, current);
+    const double still_dts[3] = {0.2, 0.1, 0.05}, current_dts[3] = {0.1, 0.05, 0.025};
+    const double* dts = current ? current_dts : still_dts;
     double e[3];
-    const double dts[3] = {0.2, 0.1, 0.05};
     for (int k = 0; k < 3; ++k) e[k] = (vehicle_at_20s(dts[k], current) - ref).norm();
     for (int k = 1; k < 3; ++k) {
       const double order = std::log2(e[k - 1] / e[k]);
       INFO("current " << current << ": error " << e[k] << " m at dt " << dts[k] << " s, order " << order);
-      if (current) {
-        CHECK(order > 1.8);
+      if (current && k == 1) {
+        CHECK(order > 2.2);  // still on its way to third order (2.5)
       } else {
         CHECK(order > 2.6);
         CHECK(order < 3.4);
