@@ -32,6 +32,9 @@ int command_schema(const std::vector<std::string>& args, const ElementRegistry& 
 /// `cablenet study STUDY.json` (docs/studies.md).
 int command_study(const std::vector<std::string>& args, const ElementRegistry& registry);
 int command_bench(const std::vector<std::string>& args, const ElementRegistry& registry);
+/// `cablenet modes FILE`: the growing modes about the steady state and what the file's time
+/// scheme does to them (apps/modes_command.cpp, docs/model.md section 8).
+int command_modes(const std::vector<std::string>& args, const ElementRegistry& registry);
 /// `cablenet plot RESULTS_DIR`: figures of a results folder (docs/outputs.md, "Figures").
 int command_plot(const std::vector<std::string>& args);
 /// `cablenet conformance FILE --type TYPE`: the conformance kit's checks of an element type

@@ -1,6 +1,6 @@
-// cablenet command line: run, steady, validate, schema, study, plot, bench, conformance. Errors are caught
-// here once and printed as one clear message; exit codes: 0 ok, 1 usage, 2 bad input, 3 solver failure, 4
-// output failed (a results file could not be written), 128+signal when interrupted.
+// cablenet command line: run, steady, validate, schema, study, plot, modes, bench, conformance. Errors are
+// caught here once and printed as one clear message; exit codes: 0 ok, 1 usage, 2 bad input, 3 solver
+// failure, 4 output failed (a results file could not be written), 128+signal when interrupted.
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -33,6 +33,7 @@ const char* kUsage =
     "included\n"
     "  study STUDY.json    run the cases of a parameter study on every core, into one results.csv\n"
     "  plot RESULTS_DIR    draw a results folder's shapes, bodies, tensions and Newton iterations\n"
+    "  modes FILE.json     the growing modes about the steady state, and the dt that lets them grow\n"
     "  bench               time Newton iterations and steps of the single tow (Release build)\n"
     "  conformance FILE.json --type TYPE   check an element type (a plug-in's) as the built-ins are\n"
     "\n"
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     if (command == "schema") return cablenet::command_schema(args, registry);
     if (command == "study") return cablenet::command_study(args, registry);
     if (command == "plot") return cablenet::command_plot(args);
+    if (command == "modes") return cablenet::command_modes(args, registry);
     if (command == "bench") return cablenet::command_bench(args, registry);
     if (command == "conformance") return cablenet::command_conformance(args, registry);
     std::fprintf(stderr, "cablenet: unknown command '%s'\n\n%s", command.c_str(), kUsage);

@@ -26,9 +26,9 @@ nlohmann::json single_tow() { return cablenet::testing::read_json_file("examples
 TEST_CASE("help names every command and each command has its own help", "[cli]") {
   const auto top = run_cablenet("--help");
   CHECK(top.exit_code == 0);
-  for (const char* c : {"run", "steady", "validate", "study", "plot", "bench"})
+  for (const char* c : {"run", "steady", "validate", "study", "plot", "modes", "bench"})
     CHECK(top.output.find(c) != std::string::npos);
-  for (const char* c : {"run", "steady", "validate", "study", "plot"}) {
+  for (const char* c : {"run", "steady", "validate", "study", "plot", "modes"}) {
     const auto h = run_cablenet(std::string(c) + " --help");
     CHECK(h.exit_code == 0);
     CHECK(h.output.find("usage: cablenet " + std::string(c)) != std::string::npos);
