@@ -141,8 +141,9 @@ TEST_CASE("sdirk3: in a head sea it is more accurate than the box scheme at ever
 }
 
 TEST_CASE("sdirk3: the two-part tow with its vehicle is third order in dt (model.md M47)", "[validation]") {
-  // The vehicle's position against dt = 0.0125 s (where the box scheme's Nyquist mode stops the
-  // run even at alpha 0.51, docs/model.md section 8; the L-stable stages damp it). Measured in
+  // The vehicle's position against dt = 0.0125 s, where even at alpha 0.51 the box scheme lets
+  // the junction's growing mode of the discrete equations grow (docs/model.md section 8, "The
+  // modes, isolated"); the stages step over it there, not at 0.00625 s in still water. Measured in
   // still water: 1.5e-3, 1.7e-4, 2.4e-5 m at dt 0.2, 0.1, 0.05 s (orders 3.1, 2.9). In the
   // cross-current the error is ten times smaller at dt 0.2 s (1.4e-4 m) and reaches its third
   // order only below dt 0.05 s: 3.6e-5, 6.3e-6, 7.4e-7 m at dt 0.1, 0.05, 0.025 s (orders 2.5,
