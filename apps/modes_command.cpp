@@ -32,19 +32,12 @@ const char* kModesHelp =
 constexpr int kListed = 40;   // growing modes printed
 constexpr int kHalvings = 5;  // dt, dt/2, ..., dt/32
 
-std::string format_seconds(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g s", s);
+/// One number printed by `format` (a single %g conversion and its unit).
+std::string formatted(const char* format, double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, format, v);
   return b;
 }
-
-std::string format_rate(double r) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g 1/s", r);
-  return b;
-}
-
-const char* scheme_name(TimeScheme s) { return s == TimeScheme::kBox ? "box" : "sdirk3"; }
 
 /// The growing mode a step of dt multiplies most, and by how much (|factor|); -1 if none.
 std::pair<int, double> most_amplified(const LinearModes& modes, double dt, const SolverSettings& s) {
@@ -110,8 +103,8 @@ int command_modes(const std::vector<std::string>& args, const ElementRegistry& r
     // ln|factor| / dt: the rate the step grows the mode at, to set against the modes' own.
     const double growth = std::log(factor) / dt;
     std::printf("  dt %-10g %.6f a step: %s%s\n", dt, factor,
-                growth > 0.0 ? ("grows e-fold in " + format_seconds(1.0 / growth) + " (the mode of " +
-                                format_rate(modes.growing[k].rate.real()) + ")")
+                growth > 0.0 ? ("grows e-fold in " + formatted("%.3g s", 1.0 / growth) + " (the mode of " +
+                                formatted("%.6g 1/s", modes.growing[k].rate.real()) + ")")
                                    .c_str()
                              : "every growing mode damped",
                 h == 0 ? "; the file's dt" : "");

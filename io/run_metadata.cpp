@@ -52,7 +52,7 @@ void check_data_files_unchanged(const RunIdentity& run, const std::vector<DataFi
 Json settings_json(const RunSettings& s) {
   return Json{{"duration [s]", s.duration},
               {"dt [s]", s.dt},
-              {"scheme", s.solver.scheme == TimeScheme::kSdirk3 ? "sdirk3" : "box"},
+              {"scheme", scheme_name(s.solver.scheme)},
               {"alpha", s.solver.alpha},
               {"max_step_halvings", s.solver.max_step_halvings},
               {"extrapolate", s.solver.extrapolate},

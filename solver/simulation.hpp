@@ -27,6 +27,9 @@ enum class TimeScheme {
   kSdirk3,  ///< three implicit stages a step, third order and L-stable (docs/model.md 1.1)
 };
 
+/// The scheme's name in the topology format (`simulation.scheme`) and in summary.json.
+inline const char* scheme_name(TimeScheme s) { return s == TimeScheme::kSdirk3 ? "sdirk3" : "box"; }
+
 struct SolverSettings {
   TimeScheme scheme = TimeScheme::kBox;
   double alpha = 0.5;  ///< off-centring weight of the new level (0.5 = paper's box scheme)
